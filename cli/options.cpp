@@ -35,3 +35,41 @@ std::optional<glm::vec4> parse_color(const std::string& text) {
 }
 
 } // namespace canopy::cli
+
+namespace canopy::cli {
+
+CLI::Validator number_list(int n) {
+    return CLI::Validator(
+        [n](std::string& text) -> std::string {
+            int count = 0;
+            size_t start = 0;
+            while (start <= text.size()) {
+                size_t end = text.find(',', start);
+                if (end == std::string::npos) end = text.size();
+                size_t b = start, e = end;
+                while (b < e && text[b] == ' ') ++b;
+                while (e > b && text[e - 1] == ' ') --e;
+                double d = 0;
+                auto r = std::from_chars(text.data() + b, text.data() + e, d);
+                if (b == e || r.ec != std::errc() || r.ptr != text.data() + e || !(d - d == 0.0))
+                    return "expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'";
+                ++count;
+                start = end + 1;
+            }
+            if (count != n)
+                return "expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'";
+            return {};
+        },
+        std::to_string(n) + " NUMBERS");
+}
+
+CLI::Validator color_check() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            if (parse_color(text)) return {};
+            return "expected #rrggbb, #rrggbbaa or 'transparent', got '" + text + "'";
+        },
+        "COLOR");
+}
+
+} // namespace canopy::cli

@@ -15,9 +15,16 @@ std::optional<Size> parse_size(const std::string& text, int max_side);
 
 } // namespace canopy::cli
 
+#include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
 
 namespace canopy::cli {
+
+// CLI11 checks, so a bad value is refused while parsing, naming the flag
+// (and, from a scene file, its key and line): `n` comma-separated numbers
+// ("0.7,0.7,1"), and a colour parse_color accepts.
+CLI::Validator number_list(int n);
+CLI::Validator color_check();
 
 // "#rrggbb", "#rrggbbaa" or "transparent" to RGBA in [0, 1].
 std::optional<glm::vec4> parse_color(const std::string& text);

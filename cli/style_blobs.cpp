@@ -79,13 +79,13 @@ Status finish(const BlobArgs& a, BlobOptions& o) {
     else if (a.texture == "none")
         o.texture_target = npr::blobs::TextureTarget::None;
     else
-        return usage("--texture: expected both, leaves, branches or none, got '" + a.texture + "'");
+        return usage("--blobs-texture: expected both, leaves, branches or none, got '" + a.texture + "'");
     if (a.texture_mapping == "leaf")
         o.texture_mapping = npr::blobs::TextureMapping::PerLeaf;
     else if (a.texture_mapping == "face")
         o.texture_mapping = npr::blobs::TextureMapping::PerFace;
     else
-        return usage("--texture-mapping: expected leaf or face, got '" + a.texture_mapping + "'");
+        return usage("--blobs-texture-mapping: expected leaf or face, got '" + a.texture_mapping + "'");
     return npr::blobs::validate_blob_options(o);
 }
 
@@ -134,17 +134,20 @@ Style blobs_style() {
         app.add_option("--blob-height", o.blob_height, "blobs: height-field height in grid units (of 10)")
             ->capture_default_str();
         app.add_option(
-            "--blend-light", a->blend_light,
-            "blobs: blend light direction X,Y,Z relative to the viewer (default 0.7,0.7,1: up right)");
+               "--blend-light", a->blend_light,
+               "blobs: blend light direction X,Y,Z relative to the viewer (default 0.7,0.7,1: up right)")
+            ->check(number_list(3));
         app.add_option("--blend-strength", o.blend_light.strength, "blobs: blend light strength")
             ->capture_default_str();
         app.add_option("--blend-diffuse", o.blend_light.diffuse, "blobs: blend light diffuse share")
             ->capture_default_str();
         app.add_option("--blend-ambient", o.blend_light.ambient, "blobs: blend light ambient share")
             ->capture_default_str();
-        app.add_option("--scene-light", a->scene_light, "blobs: key scene light direction X,Y,Z (world)");
+        app.add_option("--scene-light", a->scene_light, "blobs: key scene light direction X,Y,Z (world)")
+            ->check(number_list(3));
         app.add_option("--scene-ambient", a->scene_ambient, "blobs: scene ambient grey (default 0.3)");
-        app.add_option("--outline-color", a->outline_color, "blobs: outline colour #rrggbb (default black)");
+        app.add_option("--outline-color", a->outline_color, "blobs: outline colour #rrggbb (default black)")
+            ->check(color_check());
         app.add_option("--outline-mix", o.outline_mix,
                        "blobs: outline = mix(blob colour, outline colour, this)")
             ->capture_default_str();
@@ -154,17 +157,20 @@ Style blobs_style() {
                        "blobs: outline width on the side facing --outline-direction")
             ->capture_default_str();
         app.add_option("--outline-direction", a->outline_direction,
-                       "blobs: screen direction X,Y (y up) of the wide outline (default -1,0: left)");
+                       "blobs: screen direction X,Y (y up) of the wide outline (default -1,0: left)")
+            ->check(number_list(2));
         app.add_flag("--silhouettes", o.silhouettes, "blobs: draw each leaf's silhouette on the detail");
         app.add_option("--silhouette-tone", o.silhouette_tone,
                        "blobs: silhouette colour -1 black .. 0 leaf average .. 1 white")
             ->capture_default_str();
         app.add_option("--detail", o.detail, "blobs: detail amount 0..1 (1 = the paper's blend)")
             ->capture_default_str();
-        app.add_option("--texture", a->texture, "blobs: textured parts: both, leaves, branches, none")
+        app.add_option("--blobs-texture", a->texture, "blobs: textured parts: both, leaves, branches, none")
+            ->check(CLI::IsMember({"both", "leaves", "branches", "none"}))
             ->capture_default_str();
-        app.add_option("--texture-mapping", a->texture_mapping,
+        app.add_option("--blobs-texture-mapping", a->texture_mapping,
                        "blobs: leaf texture stretched over each leaf (leaf) or on every face (face)")
+            ->check(CLI::IsMember({"leaf", "face"}))
             ->capture_default_str();
         app.add_option("--structure-level", o.structure_level,
                        "blobs: structure branches drawn up to this generation (0 = none)")

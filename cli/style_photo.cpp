@@ -1,5 +1,6 @@
 // The photoreal style: the tree's mesh under Phong lights, textured.
 #include <memory>
+#include <optional>
 
 #include "cli/exit_codes.hpp"
 #include "cli/styles.hpp"
@@ -52,12 +53,18 @@ Style photo_style() {
             ->capture_default_str();
     };
     s.render = [args](const StyleContext& ctx) {
-        plant::MeshOptions mo;
-        mo.sides = args->sides;
-        mo.leaf_thickness = args->leaf_thickness;
-        auto tm = plant::mesh_tree(*ctx.tree, mo);
-        if (!tm) return report(tm.error());
-        raster::ClipMesh cm = raster::transform(tm->mesh, ctx.camera, *ctx.pool);
+        // A mesh from a file is drawn as it is, with its textures; a grown
+        // tree is meshed here.
+        std::optional<plant::TreeMesh> tm;
+        if (!ctx.mesh) {
+            plant::MeshOptions mo;
+            mo.sides = args->sides;
+            mo.leaf_thickness = args->leaf_thickness;
+            auto m = plant::mesh_tree(*ctx.tree, mo);
+            if (!m) return report(m.error());
+            tm = std::move(*m);
+        }
+        raster::ClipMesh cm = raster::transform(ctx.mesh ? *ctx.mesh : tm->mesh, ctx.camera, *ctx.pool);
         raster::GBuffer g;
         if (Status st = raster::rasterize(cm, {}, g, *ctx.pool); !st) return report(st.error());
         raster::ImageRGBA8 img;

@@ -58,7 +58,9 @@ Error usage(const std::string& m) {
     return make_error(ErrorKind::InvalidInput, m);
 }
 
-bool parse_hex(const std::string& s, Rgb8& out) {
+// "RRGGBB" or "#RRGGBB" (the other styles' colours start with '#').
+bool parse_hex(const std::string& text, Rgb8& out) {
+    const std::string s = !text.empty() && text[0] == '#' ? text.substr(1) : text;
     if (s.size() != 6) return false;
     for (int i = 0; i < 3; ++i) {
         int v = 0;
@@ -307,8 +309,15 @@ Style regions_style() {
                "--facing-rate", args->facing_rate,
                "regions: leaves turn toward the camera by this share in [0, 1] (default: the preset's)")
             ->check(CLI::Range(0.0, 1.0));
+        const CLI::Validator hex(
+            [](std::string& t) -> std::string {
+                Rgb8 c;
+                return parse_hex(t, c) ? std::string() : "expected RRGGBB in hex, got '" + t + "'";
+            },
+            "RRGGBB");
         app.add_option("--base-color", args->base_color,
-                       "regions: the ground colour under every layer, RRGGBB (default: the preset's)");
+                       "regions: the ground colour under every layer, RRGGBB (default: the preset's)")
+            ->check(hex);
         app.add_flag("--regions-clear-layers", args->clear_layers,
                      "regions: drop the preset's layers (build your own with --regions-layer)");
         app.add_option("--regions-layer", args->layer_edits, kLayerHelp);
@@ -316,7 +325,8 @@ Style regions_style() {
                        "regions: palette, photoreal or hidden (default palette)")
             ->check(CLI::IsMember({"palette", "photoreal", "hidden"}));
         app.add_option("--branch-color", args->branch_color,
-                       "regions: flat branch colour RRGGBB (default 4A3E32)");
+                       "regions: flat branch colour RRGGBB (default 4A3E32)")
+            ->check(hex);
         app.add_option("--branch-shade", args->branch_shade,
                        "regions: branch colour factor on the side away from the light, [0, 1] (default 0.62)")
             ->check(CLI::Range(0.0, 1.0));

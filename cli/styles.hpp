@@ -16,6 +16,7 @@
 #include "plant/presets.hpp"
 #include "plant/tree_model.hpp"
 #include "raster/camera.hpp"
+#include "raster/mesh.hpp"
 #include "raster/thread_pool.hpp"
 
 namespace canopy::cli {
@@ -23,6 +24,8 @@ namespace canopy::cli {
 struct StyleContext {
     const plant::TreeModel* tree = nullptr; // the tree to draw
     const plant::Preset* preset = nullptr;  // when it came from a preset (else nullptr)
+    const raster::Mesh* mesh = nullptr;     // when it came from a mesh file: that mesh, textures bound
+                                            // (the photo style draws it as it is; `tree` is inferred from it)
     double division_diameter = 0.0;         // the blob grouping the source suggests (0 = the style decides)
     raster::Camera camera;                  // frames the tree; width/height are the output size
     raster::ThreadPool* pool = nullptr;

@@ -1,7 +1,7 @@
-// io/limits: every fixed bound of the OBJ and MTL readers, together, with its
-// reason. Passing one is ErrorKind::LimitExceeded naming the file and line,
-// never an out-of-memory or a hang: the readers are fuzz targets and meshes
-// come from anywhere.
+// io/limits: every fixed bound of the OBJ and MTL readers, of mesh-to-tree
+// inference and of scene files, together, with its reason. Passing one is ErrorKind::LimitExceeded naming the
+// file and line, never an out-of-memory or a hang: the readers are fuzz targets and meshes come from
+// anywhere.
 #pragma once
 
 #include <cstddef>
@@ -50,6 +50,26 @@ inline constexpr uint32_t kMaxGroups = 1u << 20;
 // face with long "v/vt/vn" tokens is ~16 KiB; 1 MiB bounds the buffer the
 // joiner keeps.
 inline constexpr size_t kMaxLineBytes = size_t(1) << 20;
+
+// Mesh to tree (io/mesh_tree): leaves times segments compared when hanging
+// leaves on their nearest segment (brute force): 2e8 is ~1 s; a real tree
+// has ~1e3 x 1e3.
+inline constexpr uint64_t kMaxNearestWork = 200'000'000;
+
+// Mesh to tree: rings per bark part (MeshTreeOptions::rings is clamped to
+// this): bounds the segments one part gives.
+inline constexpr int kMaxRings = 256;
+
+// Scene files (io/scene_toml): largest file read (bytes). A scene written by
+// hand is a few KiB; a generated one with many layers stays far below 1 MiB.
+inline constexpr size_t kMaxSceneBytes = size_t(1) << 20;
+
+// Scene files: values read in all (keys, counting each array element), so a
+// hostile file cannot make the CLI apply millions of options.
+inline constexpr size_t kMaxSceneValues = 4096;
+
+// Scene files: tables in an array of tables ([[regions.layers]]).
+inline constexpr size_t kMaxSceneTableArray = 256;
 
 // Warnings kept; later ones are only counted (ObjScene::warnings_dropped).
 inline constexpr size_t kMaxWarnings = 100;

@@ -43,8 +43,8 @@ MtlReader mtl_reader_for_folder(const std::string& folder) {
 Result<ObjScene> load_obj(const std::string& path) {
     Result<std::string> text = read_text_file(path, limits::kMaxObjBytes);
     if (!text) return text.error();
-    std::string folder = std::filesystem::path(path).parent_path().string();
-    if (folder.empty()) folder = ".";
+    const std::string parent = std::filesystem::path(path).parent_path().string();
+    const std::string folder = parent.empty() ? std::string(".") : parent;
     return parse_obj(*text, path, mtl_reader_for_folder(folder));
 }
 

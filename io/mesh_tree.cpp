@@ -1,5 +1,7 @@
 #include "io/mesh_tree.hpp"
 
+#include "io/limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -10,11 +12,8 @@
 namespace canopy::io {
 namespace {
 
-// Leaves times segments compared when hanging leaves on their nearest
-// segment (brute force): 2e8 is ~1 s; a real tree has ~1e3 x 1e3.
-constexpr uint64_t kMaxNearestWork = 200'000'000;
-// Rings per bark part: bounds the segments one part gives.
-constexpr int kMaxRings = 256;
+using limits::kMaxNearestWork;
+using limits::kMaxRings;
 
 struct UnionFind {
     std::vector<uint32_t> p;

@@ -1,5 +1,6 @@
 #include "io/texture_bind.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -44,6 +45,52 @@ std::string find_file(const std::string& name, const TextureOptions& options) {
     }
     for (const auto& t : tries)
         if (fs::is_regular_file(t, ec)) return t.lexically_normal().string();
+    return {};
+}
+
+std::string lower(std::string s) {
+    for (char& c : s)
+        if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+    return s;
+}
+
+// Exports often name no texture but call the material after its image
+// (Quaternius: material Tree_Leaves, file Tree_Leaves.png). The image named
+// `material` (any case, .png/.jpg/.jpeg) in the first folder searched that
+// has one; else the only one named `material`_something there. Folders are
+// listed in sorted order and at most kMaxListed entries each, so the choice
+// is the same on every machine and a huge folder costs a bounded time.
+std::string find_by_material_name(const std::string& material, const TextureOptions& options) {
+    namespace fs = std::filesystem;
+    constexpr size_t kMaxListed = 10000;
+    const std::string want = lower(material);
+    if (want.empty()) return {};
+    std::vector<fs::path> dirs{fs::path(options.obj_folder.empty() ? "." : options.obj_folder)};
+    for (const auto& d : options.texture_dirs) {
+        fs::path dir(d);
+        if (dir.is_relative() && !options.obj_folder.empty())
+            dirs.push_back(fs::path(options.obj_folder) / dir);
+        dirs.push_back(dir);
+    }
+    for (const auto& dir : dirs) {
+        std::error_code ec;
+        std::vector<fs::path> files;
+        for (fs::directory_iterator it(dir, ec), end; !ec && it != end && files.size() < kMaxListed;
+             it.increment(ec)) {
+            const std::string ext = lower(it->path().extension().string());
+            if ((ext == ".png" || ext == ".jpg" || ext == ".jpeg") && it->is_regular_file(ec))
+                files.push_back(it->path());
+        }
+        std::sort(files.begin(), files.end());
+        std::vector<fs::path> prefixed;
+        for (const auto& f : files) {
+            const std::string stem = lower(f.stem().string());
+            if (stem == want) return f.lexically_normal().string();
+            if (stem.size() > want.size() + 1 && stem.compare(0, want.size() + 1, want + "_") == 0)
+                prefixed.push_back(f);
+        }
+        if (prefixed.size() == 1) return prefixed[0].lexically_normal().string();
+    }
     return {};
 }
 
@@ -186,6 +233,13 @@ Result<std::vector<BoundTexture>> resolve_textures(const ObjScene& scene, const 
                     ErrorKind::Io, "material '" + m.name + "': map_d '" + m.map_d + "' not found", m.map_d));
             out[i].alpha = a;
         }
+    }
+    for (size_t i = 0; i < out.size(); ++i) {
+        if (!out[i].from.empty() || !scene.materials[i].mtl.map_kd.empty()) continue;
+        std::string path = find_by_material_name(out[i].material, options);
+        if (path.empty()) continue;
+        out[i].file = path;
+        out[i].from = "name";
     }
     return out;
 }

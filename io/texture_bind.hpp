@@ -3,11 +3,11 @@
 // Many exports name no texture at all (the Quaternius trees' MTL files have
 // no map_Kd), so a binding comes from, in this order: an explicit
 // "MATERIAL=FILE" given by the user, then the MTL's map_Kd (and map_d for
-// the alpha). Files are looked up relative to the OBJ's folder and to
-// `texture_dirs`. Images are decoded from memory only after stbi_info says
-// they are within io/image_io.hpp's limits, so a hostile header never makes
-// the decoder allocate gigabytes; the decoder is also a fuzz target
-// (decode_texture).
+// the alpha), then, for a material with neither, an image named after the
+// material (Tree_Leaves -> Tree_Leaves.png; or the only Birch_Leaves_*.png).
+// Files are looked up relative to the OBJ's folder and to `texture_dirs`. Images are decoded from memory only
+// after stbi_info says they are within io/image_io.hpp's limits, so a hostile header never makes the decoder
+// allocate gigabytes; the decoder is also a fuzz target (decode_texture).
 #pragma once
 
 #include <string>
@@ -39,7 +39,7 @@ struct BoundTexture {
     std::string material;
     std::string file;  // the path found (resolved), empty = none
     std::string alpha; // map_d path when it differs from the colour map, else empty
-    std::string from;  // "binding", "map_Kd" or "" (nothing bound)
+    std::string from;  // "binding", "map_Kd", "name" or "" (nothing bound)
     int texture = -1;  // index into Mesh::textures after load, -1 = none
 };
 

@@ -10,40 +10,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace {
+#include "support/cli_run.hpp"
 
-std::string tmp(const std::string& name) {
-    return "/tmp/canopy-cli-test-" + std::to_string(::getpid()) + "-" + name;
-}
-
-// Runs canopy with `args`; returns its exit code, stderr into `err`.
-int canopy(const std::string& args, std::string* err = nullptr) {
-    std::string errfile = tmp("stderr.txt");
-    std::string cmd = std::string(CANOPY_BINARY) + " " + args + " >/dev/null 2>" + errfile;
-    int status = std::system(cmd.c_str());
-    if (err) {
-        std::ifstream in(errfile);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        *err = ss.str();
-    }
-    std::remove(errfile.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-} // namespace
+using canopy::test::run_canopy;
+using canopy::test::slurp;
+using canopy::test::tmp;
 
 TEST_CASE("canopy render writes identical files with 1 and 2 threads", "[cli]") {
     const std::string a = tmp("t1.png"), b = tmp("t2.png");
-    REQUIRE(canopy("render --size 192x160 --threads 1 -o " + a) == 0);
-    REQUIRE(canopy("render --size 192x160 --threads 2 -o " + b) == 0);
+    REQUIRE(run_canopy("render --size 192x160 --threads 1 -o " + a) == 0);
+    REQUIRE(run_canopy("render --size 192x160 --threads 2 -o " + b) == 0);
     const std::string pa = slurp(a), pb = slurp(b);
     CHECK(pa.size() > 1000);
     CHECK(pa.substr(1, 3) == "PNG");
@@ -54,14 +30,14 @@ TEST_CASE("canopy render writes identical files with 1 and 2 threads", "[cli]") 
 
 TEST_CASE("bad arguments give one line and a documented exit code", "[cli]") {
     std::string err;
-    CHECK(canopy("render --size 0x5 -o /dev/null", &err) == 3);
+    CHECK(run_canopy("render --size 0x5 -o /dev/null", &err) == 3);
     CHECK(err == "canopy: --size: expected WxH with each side 1 to 16384, got '0x5'\n");
-    CHECK(canopy("render --preset nope -o /dev/null", &err) == 3);
+    CHECK(run_canopy("render --preset nope -o /dev/null", &err) == 3);
     CHECK(err == "canopy: unknown preset 'nope' (presets: broadleaf, honda, sympodial, ternary, bush)\n");
-    CHECK(canopy("render --no-such-flag", &err) == 2);
-    CHECK(canopy("render /nonexistent/tree.l -o /dev/null", &err) == 5);
+    CHECK(run_canopy("render --no-such-flag", &err) == 2);
+    CHECK(run_canopy("render /nonexistent/tree.l -o /dev/null", &err) == 5);
     CHECK(err.rfind("canopy: /nonexistent/tree.l: cannot open", 0) == 0);
-    CHECK(canopy("--version", &err) == 0);
+    CHECK(run_canopy("--version", &err) == 0);
 }
 
 TEST_CASE("a failed write leaves the existing file untouched", "[cli]") {
@@ -70,11 +46,11 @@ TEST_CASE("a failed write leaves the existing file untouched", "[cli]") {
     { std::ofstream(out) << "precious"; }
     { std::ofstream(bad) << "Axiom: F\nderivation length: 1\nF --> F[+F\nendlsystem\n"; }
     std::string err;
-    CHECK(canopy("render " + bad + " -o " + out, &err) == 3);
+    CHECK(run_canopy("render " + bad + " -o " + out, &err) == 3);
     CHECK(err.find(bad + ":") != std::string::npos);
     CHECK(slurp(out) == "precious");
     // A folder that cannot be written: the error names the path, nothing is left behind.
-    CHECK(canopy("render --size 32x32 -o /proc/canopy.png", &err) == 5);
+    CHECK(run_canopy("render --size 32x32 -o /proc/canopy.png", &err) == 5);
     CHECK(err.rfind("canopy: /proc/canopy.png: cannot write", 0) == 0);
     std::remove(out.c_str());
     std::remove(bad.c_str());

@@ -77,15 +77,15 @@ TEST_CASE("silhouettes and a white outline: golden bytes", "[blobs][golden]") {
     for (size_t i = 1; i < a->blobs.size(); ++i) CHECK(a->blobs[i - 1].depth >= a->blobs[i].depth);
 }
 
-TEST_CASE("canopy render --style blobs: a bad flag is one clear line and exit 3", "[blobs][cli]") {
+TEST_CASE("canopy render --style blobs: a bad flag value is a usage error naming the flag", "[blobs][cli]") {
     const std::string err = "/tmp/canopy-blobs-cli-err.txt";
     const std::string cmd =
         std::string(CANOPY_BINARY) +
         " render --style blobs --size 64x64 --blend-light 1,2 -o /tmp/canopy-blobs-cli.png 2> " + err;
     const int rc = std::system(cmd.c_str());
-    CHECK(WEXITSTATUS(rc) == 3);
+    CHECK(WEXITSTATUS(rc) == 2);
     std::ifstream in(err);
     std::string line;
     std::getline(in, line);
-    CHECK(line == "canopy: --blend-light: expected X,Y,Z, got '1,2'");
+    CHECK(line == "--blend-light: expected 3 comma-separated numbers, got '1,2'");
 }
