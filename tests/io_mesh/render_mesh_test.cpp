@@ -1,0 +1,80 @@
+// canopy render of a mesh file: the five textured Quaternius trees drawn
+// photoreal with their textures (bound by material name, Bark by an explicit
+// binding since no file is named after it), as golden images; the painterly
+// styles run on the tree inferred from each.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "io/image_io.hpp"
+#include "support/cli_run.hpp"
+#include "support/golden.hpp"
+
+using canopy::test::run_canopy;
+using canopy::test::tmp;
+
+namespace {
+
+const std::string kObj = std::string(CANOPY_TEST_DATA) + "/obj/meshes/quaternius-trees/OBJ/";
+const std::string kTextures = std::string(CANOPY_TEST_DATA) + "/meshes/quaternius-trees/Textures";
+
+struct Tree {
+    const char* name;
+    const char* bark; // --texture binding for the material named Bark, or ""
+};
+const Tree kTrees[] = {{"Tree_1", "Bark=Tree_Bark.jpg"},
+                       {"Tree_3", "Bark=Tree_Bark.jpg"},
+                       {"Pine_1", "Bark=Tree_Bark.jpg"},
+                       {"Birch_3", ""},
+                       {"DeadTree_1", "Bark=Tree_Bark.jpg"}}; // the pack's Bark_Dead.png is not in tests/data
+
+std::string args(const Tree& t, const std::string& out) {
+    std::string a =
+        "render " + kObj + t.name + ".obj --textures-dir " + kTextures + " --size 128x128 --threads 1";
+    if (*t.bark) a += std::string(" --texture ") + t.bark;
+    return a + " -o " + out;
+}
+
+} // namespace
+
+TEST_CASE("the Quaternius trees render photoreal with their textures", "[mesh][cli]") {
+    for (const Tree& t : kTrees) {
+        INFO(t.name);
+        const std::string out = tmp(std::string(t.name) + ".png");
+        std::string err;
+        REQUIRE(run_canopy(args(t, out), &err) == 0);
+        CHECK(err.empty());
+        auto img = canopy::io::read_image(out);
+        REQUIRE(img.ok());
+        CHECK(canopy::test::check_golden(std::string("mesh_photo_") + t.name + "_128", *img) == "");
+        // Without the textures the picture is a different one: they are used.
+        const std::string plain = tmp(std::string(t.name) + "-plain.png");
+        REQUIRE(run_canopy("render " + kObj + t.name + ".obj --size 128x128 --threads 1 -o " + plain) == 0);
+        auto p = canopy::io::read_image(plain);
+        REQUIRE(p.ok());
+        CHECK(p->pixels != img->pixels);
+        std::remove(out.c_str());
+        std::remove(plain.c_str());
+    }
+}
+
+TEST_CASE("both painterly styles run on a mesh's inferred tree", "[mesh][cli]") {
+    for (const char* style : {"blobs", "regions"}) {
+        INFO(style);
+        const std::string out = tmp(std::string("mesh-") + style + ".png");
+        REQUIRE(run_canopy(args(kTrees[0], out) + " --style " + style) == 0);
+        auto img = canopy::io::read_image(out);
+        REQUIRE(img.ok());
+        CHECK(img->width == 128);
+        std::remove(out.c_str());
+    }
+}
+
+TEST_CASE("a mesh and a preset at once is one tree too many", "[mesh][cli]") {
+    std::string err;
+    CHECK(run_canopy("render --preset bush --mesh " + kObj + "Tree_1.obj -o /dev/null", &err) == 3);
+    CHECK(err == "canopy: give one tree: a preset, an L-system file or a mesh, not 2\n");
+    CHECK(run_canopy("render " + kObj + "Tree_1.obj --texture Nope=x.png -o /dev/null", &err) == 3);
+    CHECK(err == "canopy: texture binding 'Nope=x.png': the mesh has no material 'Nope' (it has 'Bark', "
+                 "'Tree_Leaves')\n");
+}
