@@ -141,11 +141,44 @@ std::string check_jpeg_tables(std::string_view b) {
     return {};
 }
 
+// stb_image copies each IDAT chunk into a buffer it allocates on the first
+// non-empty one; a zero-length IDAT before that is a memcpy into a null
+// pointer (undefined behaviour, found by fuzz_image; tests/fuzz_regress).
+// Such a chunk carries no data, so a copy of the PNG without the empty IDAT
+// chunks decodes to the same pixels. Returns the copy, or "" when the file
+// needs none (not a PNG, no empty IDAT, or malformed: stb refuses it).
+std::string without_empty_idat(std::string_view b) {
+    static const char kSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+    if (b.size() < 8 || std::memcmp(b.data(), kSignature, 8) != 0) return {};
+    std::vector<std::pair<size_t, size_t>> drop; // [begin, end) of empty IDAT chunks
+    size_t p = 8;
+    while (p + 12 <= b.size()) {
+        const uint32_t len = uint32_t(uint8_t(b[p])) << 24 | uint32_t(uint8_t(b[p + 1])) << 16 |
+                             uint32_t(uint8_t(b[p + 2])) << 8 | uint32_t(uint8_t(b[p + 3]));
+        if (len > b.size() - p - 12) break;
+        if (len == 0 && b.substr(p + 4, 4) == "IDAT") drop.emplace_back(p, p + 12);
+        if (b.substr(p + 4, 4) == "IEND") break;
+        p += 12 + size_t(len);
+    }
+    if (drop.empty()) return {};
+    std::string out;
+    out.reserve(b.size());
+    size_t from = 0;
+    for (const auto& [begin, end] : drop) {
+        out.append(b.substr(from, begin - from));
+        from = end;
+    }
+    out.append(b.substr(from));
+    return out;
+}
+
 } // namespace
 
-Result<raster::Texture> decode_texture(std::string_view bytes, const std::string& name) {
-    if (bytes.size() > size_t(std::numeric_limits<int>::max()))
+Result<raster::Texture> decode_texture(std::string_view file_bytes, const std::string& name) {
+    if (file_bytes.size() > size_t(std::numeric_limits<int>::max()))
         return make_error(ErrorKind::LimitExceeded, "image file too large", name);
+    const std::string cleaned = without_empty_idat(file_bytes);
+    const std::string_view bytes = cleaned.empty() ? file_bytes : std::string_view(cleaned);
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     int len = int(bytes.size());
     // Before stbi_info too: reading the header already builds the tables before SOF.
@@ -163,9 +196,13 @@ Result<raster::Texture> decode_texture(std::string_view bytes, const std::string
                           name);
     int w2 = 0, h2 = 0;
     stbi_uc* px = stbi_load_from_memory(data, len, &w2, &h2, &comp, 4);
-    if (!px)
-        return make_error(ErrorKind::InvalidInput, std::string("corrupt image: ") + stbi_failure_reason(),
+    if (!px) {
+        // stb leaves the reason empty on some paths (a zlib stream that ends early).
+        const char* why = stbi_failure_reason();
+        return make_error(ErrorKind::InvalidInput,
+                          std::string("corrupt image: ") + (why && *why ? why : "the image data is damaged"),
                           name);
+    }
     if (w2 != w || h2 != h) {
         stbi_image_free(px);
         return make_error(ErrorKind::InvalidInput, "image size differs between header and data", name);

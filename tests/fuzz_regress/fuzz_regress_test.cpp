@@ -38,3 +38,43 @@ TEST_CASE("fuzz_image: a JPEG starting with a fill byte (FF FF D8) is checked li
     REQUIRE(!t.ok());
     CHECK(t.error().to_string() == "f.jpg: corrupt image: JPEG Huffman table with 747 codes (at most 256)");
 }
+
+namespace {
+
+// A PNG with a zero-length IDAT chunk put before its first IDAT.
+std::string with_empty_idat(const std::string& png) {
+    size_t p = 8;
+    while (p + 12 <= png.size() && png.compare(p + 4, 4, "IDAT") != 0) {
+        const size_t len = size_t(uint8_t(png[p])) << 24 | size_t(uint8_t(png[p + 1])) << 16 |
+                           size_t(uint8_t(png[p + 2])) << 8 | size_t(uint8_t(png[p + 3]));
+        p += 12 + len;
+    }
+    // length 0, "IDAT", the CRC-32 of "IDAT" (stb does not check it).
+    const std::string chunk("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12);
+    return png.substr(0, p) + chunk + png.substr(p);
+}
+
+} // namespace
+
+TEST_CASE("fuzz_image: an empty IDAT chunk before the image data decodes without stb's null memcpy") {
+    // The fuzzer's file (UBSan: null pointer passed to memcpy at stb_image.h
+    // stbi__getn, from the IDAT case of stbi__parse_png_file). Under the
+    // sanitizer suite the old path stops the test; now stb reads on and
+    // finds the file's real fault.
+    const std::string path = std::string(CANOPY_TEST_DATA) + "/fuzz_regress/png_empty_idat.png";
+    auto bytes = io::read_file(path, 1 << 20);
+    REQUIRE(bytes.ok());
+    auto t = io::decode_texture(*bytes, "e.png");
+    REQUIRE(!t.ok());
+    CHECK(t.error().to_string() == "e.png: corrupt image: the image data is damaged");
+
+    // And the pixels are those of the same PNG without the empty chunk.
+    const std::string golden = std::string(CANOPY_GOLDEN) + "/raster_lit_sphere.png";
+    auto png = io::read_file(golden, 1 << 22);
+    REQUIRE(png.ok());
+    auto plain = io::decode_texture(*png, "plain.png");
+    auto padded = io::decode_texture(with_empty_idat(*png), "padded.png");
+    REQUIRE(plain.ok());
+    REQUIRE(padded.ok());
+    CHECK(padded->rgba == plain->rgba);
+}
