@@ -55,7 +55,7 @@ bench: build
 
 # libFuzzer targets (fuzz/, clang): the library under ASan + UBSan, coverage
 # reaching into it. See docs/fuzzing.md.
-FUZZ_TARGETS := fuzz_obj fuzz_lsystem fuzz_image fuzz_raster
+FUZZ_TARGETS := fuzz_obj fuzz_lsystem fuzz_image fuzz_raster fuzz_scene
 FUZZ_FLAGS   := -timeout=25 -rss_limit_mb=2560 -print_final_stats=1
 .PHONY: fuzz-build fuzz-replay
 
