@@ -28,7 +28,9 @@ std::optional<std::string> table_of_group(const std::string& group) {
     return std::nullopt;
 }
 
-// Options whose values are paths (relative to the scene file's folder).
+// Options whose values are paths (relative to the scene file's folder). A
+// --texture binding's file is not one: it is searched for in the OBJ's folder
+// and the textures_dir folders, as on the command line.
 bool is_path_option(const std::string& lname) {
     static const std::set<std::string> paths = {"lsystem", "mesh",   "view-file",    "textures-dir",
                                                 "output",  "passes", "regions-file", "painting"};
@@ -215,10 +217,6 @@ Status apply_scene(const io::SceneFile& f, CLI::App& render, bool command_line_h
         const std::string lname = o->get_lnames().front();
         for (std::string& s : *t) {
             if (is_path_option(lname)) s = resolve(f, s);
-            if (lname == "texture" && o->get_group() == kGroupTree) {
-                const size_t eq = s.find('=');
-                if (eq != std::string::npos) s = s.substr(0, eq + 1) + resolve(f, s.substr(eq + 1));
-            }
         }
         file_values[o] = {&v, std::move(*t)};
     }

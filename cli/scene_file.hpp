@@ -14,7 +14,8 @@
 // --regions-layer) take the file's values first and the command line's
 // after them. The tree source (preset, lsystem, mesh) is one choice: a
 // source on the command line replaces the file's. Paths in the file are
-// relative to the file's folder. [[regions.layers]] tables replace the
+// relative to the file's folder (texture binding files are searched for as
+// on the command line: the OBJ's folder, then textures_dir). [[regions.layers]] tables replace the
 // preset's layers (like --regions-clear-layers plus one --regions-layer
 // each).
 #pragma once

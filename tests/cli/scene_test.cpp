@@ -3,11 +3,13 @@
 // mistake names the file, line, column and key.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "support/cli_run.hpp"
 
@@ -192,4 +194,22 @@ TEST_CASE("a scene file's paths start at its folder", "[cli][scene]") {
     std::ofstream(s) << "size = \"32x32\"\n[tree]\nlsystem = \"missing.l\"\n";
     CHECK(run_canopy("render " + s, &err) == 5);
     CHECK(err.find(folder(s) + "/missing.l") != std::string::npos);
+}
+
+TEST_CASE("every scene in examples/ renders", "[cli][scene]") {
+    const fs::path examples = fs::path(CANOPY_TEST_DATA) / ".." / ".." / "examples";
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(examples))
+        if (e.path().extension() == ".toml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    REQUIRE(files.size() >= 3);
+    for (const auto& f : files) {
+        INFO(f.string());
+        const std::string out = tmp(f.stem().string() + ".png");
+        std::string err;
+        CHECK(run_canopy("render " + f.string() + " --size 96x96 -o " + out, &err) == 0);
+        CHECK(err.empty());
+        CHECK(slurp(out).substr(1, 3) == "PNG");
+        fs::remove(out);
+    }
 }
