@@ -4,11 +4,14 @@ JOBS   ?= $(shell nproc)
 CMAKE_FLAGS ?=
 GCC_DIR   := build
 CLANG_DIR := build-clang
+# One clang build under ASan + UBSan serves both the sanitizer test suite and
+# the fuzzers (-fsanitize=fuzzer-no-link only adds coverage hooks), so CI
+# compiles the library three times, not four.
 ASAN_DIR  := build-asan
-FUZZ_DIR  := build-fuzz
+FUZZ_DIR  := $(ASAN_DIR)
 FUZZ_SECONDS ?= 60
 
-.PHONY: all setup build build-clang demo test test-quick test-asan bench fuzz format clean
+.PHONY: all setup build build-clang build-asan demo test test-quick test-asan bench fuzz format clean
 
 all: build
 
@@ -33,21 +36,31 @@ demo: build
 
 # Every test, built by gcc and by clang: the golden images are compared by
 # bytes, so passing under both proves both compilers give identical pixels.
-test: build build-clang
+# Then the whole suite once more under ASan + UBSan, and every fuzz corpus
+# replayed with a short smoke run of each target (docs/fuzzing.md).
+test: build build-clang build-asan
 	@echo "== gcc =="
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS)
 	@echo "== clang =="
 	@cd $(CLANG_DIR) && ctest --output-on-failure -j $(JOBS)
+	@echo "== clang, ASan + UBSan =="
+	@cd $(ASAN_DIR) && ctest --output-on-failure -j $(JOBS)
+	@$(MAKE) --no-print-directory fuzz-replay
 
 # gcc only: the quick loop while developing.
 test-quick: build
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS)
 
-# The whole suite once more under AddressSanitizer and UndefinedBehaviorSanitizer.
-test-asan: setup
+$(ASAN_DIR)/CMakeCache.txt:
 	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCANOPY_SANITIZE=ON -DCANOPY_BENCH=OFF >/dev/null
+	  -DCANOPY_SANITIZE=ON -DCANOPY_FUZZ=ON -DCANOPY_BENCH=OFF \
+	  -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link >/dev/null
+
+build-asan: setup $(ASAN_DIR)/CMakeCache.txt
 	@cmake --build $(ASAN_DIR) -j $(JOBS)
+
+# The whole suite once more under AddressSanitizer and UndefinedBehaviorSanitizer.
+test-asan: build-asan
 	@cd $(ASAN_DIR) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
@@ -59,11 +72,7 @@ FUZZ_TARGETS := fuzz_obj fuzz_lsystem fuzz_image fuzz_raster fuzz_scene
 FUZZ_FLAGS   := -timeout=25 -rss_limit_mb=2560 -print_final_stats=1
 .PHONY: fuzz-build fuzz-replay
 
-fuzz-build: setup
-	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCANOPY_FUZZ=ON -DCANOPY_SANITIZE=ON -DCANOPY_TESTS=OFF -DCANOPY_BENCH=OFF \
-	  -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link >/dev/null
-	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS)
+fuzz-build: build-asan
 
 # Each target for FUZZ_SECONDS, one after the other. New inputs go to
 # $(FUZZ_DIR)/corpus/<target> (fuzz/corpus is only read); a crash is written
@@ -95,4 +104,4 @@ format:
 	@clang-format -i $$(git ls-files '*.hpp' '*.cpp')
 
 clean:
-	rm -rf $(GCC_DIR) $(CLANG_DIR) $(ASAN_DIR) $(FUZZ_DIR)
+	rm -rf $(GCC_DIR) $(CLANG_DIR) $(ASAN_DIR)

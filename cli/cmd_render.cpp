@@ -185,14 +185,12 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
         const raster::Mesh& m = loaded->tree.mesh;
         pts.reserve(m.indices.size());
         for (uint32_t i : m.indices) pts.push_back(m.positions[i]); // only what triangles use
-    }
-    if (!loaded)
+    } else {
         for (const auto& seg : model.segments) {
             pts.emplace_back(seg.start);
             pts.emplace_back(seg.end);
             pad = std::max(pad, float(seg.radius_start));
         }
-    if (!loaded) {
         for (const auto& leaf : model.leaves) {
             pts.emplace_back(leaf.position);
             pad = std::max(pad, float(leaf.size));
