@@ -176,7 +176,10 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
         dir = direction_from(a.azimuth.value_or(az), a.elevation.value_or(el));
     }
     ctx.tree = &model;
-    if (loaded) ctx.mesh = &loaded->tree.mesh;
+    if (loaded) {
+        ctx.mesh = &loaded->tree.mesh;
+        ctx.mesh_triangle_leaf = &loaded->tree.triangle_leaf;
+    }
     // Frame what is drawn: a mesh's vertices, or segment ends and leaves
     // padded by the largest leaf and branch.
     std::vector<glm::vec3> pts;

@@ -245,6 +245,10 @@ Result<RegionOptions> options_from(const RegionArgs& a) {
 int render(const RegionArgs& a, const StyleContext& ctx) {
     auto o = options_from(a);
     if (!o) return report(o.error());
+    // A mesh's "leaves" are the modeller's parts, often whole sprays of
+    // cards: turning them about their bases tears the crown apart, so they
+    // keep their pose unless --facing-rate asks otherwise.
+    if (ctx.mesh && !a.facing_rate) o->facing_rate = 0.0;
     raster::ImageRGBA8 painting;
     if (!a.painting.empty()) {
         auto img = io::read_image(a.painting);
@@ -262,7 +266,9 @@ int render(const RegionArgs& a, const StyleContext& ctx) {
         o->background_y = int(a.tree_y * painting.height) - ctx.camera.height / 2;
     }
     npr::regions::RegionPasses passes;
-    auto f = npr::regions::render_regions(*ctx.tree, *o, ctx.camera, *ctx.pool,
+    // A mesh from a file is painted with its own triangles.
+    npr::regions::SourceMesh source{ctx.mesh, ctx.mesh_triangle_leaf};
+    auto f = npr::regions::render_regions(*ctx.tree, *o, ctx.camera, *ctx.pool, source,
                                           ctx.passes_dir.empty() ? nullptr : &passes);
     if (!f) return report(f.error());
     raster::ImageRGBA8 out = std::move(f->image);
@@ -305,9 +311,9 @@ Style regions_style() {
             ->check(CLI::Range(-360.0, 360.0));
         app.add_flag("--world-light", args->world_light,
                      "regions: longitude in world space (0 = +z, 90 = +x) instead of from the camera");
-        app.add_option(
-               "--facing-rate", args->facing_rate,
-               "regions: leaves turn toward the camera by this share in [0, 1] (default: the preset's)")
+        app.add_option("--facing-rate", args->facing_rate,
+                       "regions: leaves turn toward the camera by this share in [0, 1] (default: the "
+                       "preset's; 0 for a mesh)")
             ->check(CLI::Range(0.0, 1.0));
         const CLI::Validator hex(
             [](std::string& t) -> std::string {

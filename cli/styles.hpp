@@ -26,8 +26,9 @@ struct StyleContext {
     const plant::Preset* preset = nullptr;  // when it came from a preset (else nullptr)
     const raster::Mesh* mesh = nullptr;     // when it came from a mesh file: that mesh, textures bound
                                             // (the photo style draws it as it is; `tree` is inferred from it)
-    double division_diameter = 0.0;         // the blob grouping the source suggests (0 = the style decides)
-    raster::Camera camera;                  // frames the tree; width/height are the output size
+    const std::vector<int32_t>* mesh_triangle_leaf = nullptr; // with `mesh`: leaf of each triangle, -1 bark
+    double division_diameter = 0.0; // the blob grouping the source suggests (0 = the style decides)
+    raster::Camera camera;          // frames the tree; width/height are the output size
     raster::ThreadPool* pool = nullptr;
     std::string output;                           // PNG to write (atomically)
     std::string passes_dir;                       // "" = no intermediate passes

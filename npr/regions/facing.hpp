@@ -21,6 +21,18 @@ namespace canopy::npr::regions {
 // turns for `rate` in [0, 1] (clamped).
 double facing_angle(glm::dvec3 position, glm::dvec3 up, glm::dvec3 eye, double rate);
 
+// How one leaf turns: about `axis` through its base by the angle whose sine
+// and cosine are s and c (none when `turned` is false).
+struct LeafTurn {
+    bool turned = false;
+    glm::dvec3 axis{0.0, 1.0, 0.0};
+    double s = 0.0, c = 1.0;
+};
+LeafTurn leaf_turn(const plant::Leaf& leaf, glm::dvec3 eye, double rate);
+
+// A vector (relative to the leaf's base, or a normal) turned by `t`.
+glm::dvec3 turn(const LeafTurn& t, glm::dvec3 v);
+
 // A copy of `model` with every leaf turned toward `eye` by `rate`.
 plant::TreeModel face_leaves(const plant::TreeModel& model, glm::dvec3 eye, double rate);
 

@@ -130,8 +130,51 @@ Status validate_region_options(const RegionOptions& o) {
     return validate_layers(o.layers);
 }
 
+// The source mesh with leaf i = object i + 1, bark = `branch_id` (0 when
+// hidden), and each leaf's vertices turned as face_leaves turns its frame.
+Result<raster::Mesh> source_geometry(const plant::TreeModel& model, SourceMesh src, glm::dvec3 eye,
+                                     double rate, uint32_t branch_id) {
+    const raster::Mesh& in = *src.mesh;
+    const std::vector<int32_t>& tl = *src.triangle_leaf;
+    const size_t nt = in.triangle_count();
+    if (tl.size() != nt)
+        return make_error(ErrorKind::InvalidInput, "regions: the source mesh has " + std::to_string(nt) +
+                                                       " triangles but " + std::to_string(tl.size()) +
+                                                       " leaf entries");
+    raster::Mesh m = in;
+    m.object_ids.assign(nt, branch_id);
+    // Vertex -> leaf (components are by shared position, so a vertex is in
+    // one leaf at most; -1 = bark).
+    std::vector<int32_t> vertex_leaf(m.positions.size(), -1);
+    for (size_t t = 0; t < nt; ++t) {
+        const int32_t leaf = tl[t];
+        if (leaf < -1 || leaf >= int32_t(model.leaves.size()))
+            return make_error(ErrorKind::InvalidInput, "regions: triangle " + std::to_string(t) +
+                                                           " names leaf " + std::to_string(leaf) + " of " +
+                                                           std::to_string(model.leaves.size()));
+        if (leaf < 0) continue;
+        m.object_ids[t] = uint32_t(leaf) + 1;
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t v = m.indices[3 * t + size_t(k)];
+            if (v < vertex_leaf.size()) vertex_leaf[v] = leaf;
+        }
+    }
+    if (!(rate > 0.0)) return m;
+    std::vector<LeafTurn> turns(model.leaves.size());
+    for (size_t i = 0; i < turns.size(); ++i) turns[i] = leaf_turn(model.leaves[i], eye, rate);
+    const bool normals = m.normals.size() == m.positions.size();
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+        if (vertex_leaf[v] < 0) continue;
+        const plant::Leaf& leaf = model.leaves[size_t(vertex_leaf[v])];
+        const LeafTurn& t = turns[size_t(vertex_leaf[v])];
+        m.positions[v] = glm::vec3(leaf.position + turn(t, glm::dvec3(m.positions[v]) - leaf.position));
+        if (normals) m.normals[v] = glm::vec3(turn(t, glm::dvec3(m.normals[v])));
+    }
+    return m;
+}
+
 Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, const RegionOptions& options,
-                                               const raster::Camera& camera) {
+                                               const raster::Camera& camera, SourceMesh source) {
     if (Status s = validate_region_options(options); !s) return s.error();
     const size_t nl = model.leaves.size();
     if (nl >= 0x7ffffff0u) return make_error(ErrorKind::LimitExceeded, "regions: too many leaves");
@@ -145,6 +188,13 @@ Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, co
     geo.slf_basis = slf_basis(geo.faced, geo.clusters, camera);
     // Geometry: leaf i = object i + 1, every branch = object nl + 1.
     geo.branch_id = uint32_t(nl) + 1;
+    if (source.mesh && source.triangle_leaf) {
+        auto m = source_geometry(model, source, geo.eye, options.facing_rate,
+                                 options.branches == BranchStyle::Hidden ? 0u : geo.branch_id);
+        if (!m) return m.error();
+        geo.mesh = std::move(*m);
+        return geo;
+    }
     plant::MeshOptions mo;
     mo.leaf_thickness = 0.0;
     mo.texture_size = options.branches == BranchStyle::Photoreal ? 128 : 0;
@@ -156,6 +206,14 @@ Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, co
     if (!tm) return tm.error();
     geo.mesh = std::move(tm->mesh);
     return geo;
+}
+
+Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,
+                                   const raster::Camera& camera, raster::ThreadPool& pool, SourceMesh source,
+                                   RegionPasses* passes, const RegionRenderOptions& render) {
+    auto geo = prepare_region_geometry(model, options, camera, source);
+    if (!geo) return geo.error();
+    return render_regions(*geo, options, camera, pool, passes, render);
 }
 
 Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,

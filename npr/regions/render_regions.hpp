@@ -73,8 +73,17 @@ struct RegionGeometry {
     uint32_t branch_id = 0;
 };
 
+// A tree that came as a mesh (io::mesh_to_tree): its own triangles are drawn
+// instead of leaves meshed from the model, so the painting keeps the
+// modeller's shapes. triangle_leaf[t] is the model leaf triangle t belongs
+// to, -1 for bark. Each leaf's triangles turn with its frame (facing).
+struct SourceMesh {
+    const raster::Mesh* mesh = nullptr;
+    const std::vector<int32_t>* triangle_leaf = nullptr;
+};
+
 Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, const RegionOptions& options,
-                                               const raster::Camera& camera);
+                                               const raster::Camera& camera, SourceMesh source = {});
 
 // A frame from prepared geometry: the same bytes as render_regions(model,
 // ...) for the same options and camera. The camera's eye, the facing rate
@@ -85,6 +94,9 @@ Result<RegionFrame> render_regions(const RegionGeometry& geometry, const RegionO
                                    RegionPasses* passes = nullptr, const RegionRenderOptions& render = {});
 
 // prepare_region_geometry then the frame.
+Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,
+                                   const raster::Camera& camera, raster::ThreadPool& pool, SourceMesh source,
+                                   RegionPasses* passes = nullptr, const RegionRenderOptions& render = {});
 Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,
                                    const raster::Camera& camera, raster::ThreadPool& pool,
                                    RegionPasses* passes = nullptr, const RegionRenderOptions& render = {});

@@ -58,16 +58,24 @@ TEST_CASE("the Quaternius trees render photoreal with their textures", "[mesh][c
     }
 }
 
-TEST_CASE("both painterly styles run on a mesh's inferred tree", "[mesh][cli]") {
-    for (const char* style : {"blobs", "regions"}) {
-        INFO(style);
-        const std::string out = tmp(std::string("mesh-") + style + ".png");
-        REQUIRE(run_canopy(args(kTrees[0], out) + " --style " + style) == 0);
+TEST_CASE("colour regions paint a mesh's own triangles; blobs run on its inferred tree", "[mesh][cli]") {
+    // Regions: each leaf part in its leaf's colour, the leaves keeping the
+    // modeller's pose (facing rate 0 for meshes unless asked).
+    for (const Tree& t : {kTrees[0], kTrees[3]}) {
+        INFO(t.name);
+        const std::string out = tmp(std::string(t.name) + "-regions.png");
+        REQUIRE(run_canopy(args(t, out) + " --style regions") == 0);
         auto img = canopy::io::read_image(out);
         REQUIRE(img.ok());
-        CHECK(img->width == 128);
+        CHECK(canopy::test::check_golden(std::string("mesh_regions_") + t.name + "_128", *img) == "");
         std::remove(out.c_str());
     }
+    const std::string out = tmp("mesh-blobs.png");
+    REQUIRE(run_canopy(args(kTrees[0], out) + " --style blobs") == 0);
+    auto img = canopy::io::read_image(out);
+    REQUIRE(img.ok());
+    CHECK(img->width == 128);
+    std::remove(out.c_str());
 }
 
 TEST_CASE("a mesh and a preset at once is one tree too many", "[mesh][cli]") {
