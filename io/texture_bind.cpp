@@ -141,34 +141,75 @@ std::string check_jpeg_tables(std::string_view b) {
     return {};
 }
 
-// stb_image copies each IDAT chunk into a buffer it allocates on the first
-// non-empty one; a zero-length IDAT before that is a memcpy into a null
-// pointer (undefined behaviour, found by fuzz_image; tests/fuzz_regress).
-// Such a chunk carries no data, so a copy of the PNG without the empty IDAT
-// chunks decodes to the same pixels. Returns the copy, or "" when the file
-// needs none (not a PNG, no empty IDAT, or malformed: stb refuses it).
-std::string without_empty_idat(std::string_view b) {
+// What a PNG needs before stb_image sees it (fuzz_image's findings,
+// tests/fuzz_regress):
+// - stb reallocates its IDAT buffer to whatever length a chunk declares (up
+//   to 1 GiB) before reading it, so a 200-byte file can make it allocate a
+//   gigabyte. A chunk longer than the rest of the file is refused instead:
+//   such a file is truncated or corrupt in any case.
+// - stb copies each IDAT chunk into a buffer it allocates on the first
+//   non-empty one; a zero-length IDAT before that is a memcpy into a null
+//   pointer (undefined behaviour). Such a chunk carries no data, so a copy of
+//   the PNG without empty IDAT chunks decodes to the same pixels.
+// Why stb cannot read a JPEG it does not know, from its frame header (SOFn):
+// "" when the file is not a JPEG or its frame is baseline/progressive 8-bit.
+std::string unsupported_jpeg(std::string_view b) {
+    if (b.size() < 4 || uint8_t(b[0]) != 0xFF || uint8_t(b[1]) != 0xD8) return {};
+    size_t p = 2;
+    while (p + 4 <= b.size()) {
+        if (uint8_t(b[p]) != 0xFF) return {};
+        const uint8_t m = uint8_t(b[p + 1]);
+        if (m == 0xFF) {
+            ++p;
+            continue;
+        }
+        const size_t len = size_t(uint8_t(b[p + 2])) << 8 | uint8_t(b[p + 3]);
+        if (m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC) {
+            if (m == 0xC3 || m == 0xC7 || m == 0xCB || m == 0xCF) return "lossless JPEG";
+            if (m >= 0xC9) return "arithmetic-coded JPEG";
+            if (p + 4 < b.size() && uint8_t(b[p + 4]) != 8)
+                return std::to_string(uint8_t(b[p + 4])) + "-bit JPEG (8-bit only)";
+            return {};
+        }
+        if (m == 0xDA || len < 2) return {};
+        p += 2 + len;
+    }
+    return {};
+}
+
+struct PngCheck {
+    std::string error;   // why the file is refused, or ""
+    std::string cleaned; // the copy to decode instead, or "" (decode the file)
+};
+PngCheck check_png_chunks(std::string_view b) {
     static const char kSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
-    if (b.size() < 8 || std::memcmp(b.data(), kSignature, 8) != 0) return {};
+    PngCheck out;
+    if (b.size() < 8 || std::memcmp(b.data(), kSignature, 8) != 0) return out;
     std::vector<std::pair<size_t, size_t>> drop; // [begin, end) of empty IDAT chunks
     size_t p = 8;
-    while (p + 12 <= b.size()) {
+    while (p + 8 <= b.size()) {
         const uint32_t len = uint32_t(uint8_t(b[p])) << 24 | uint32_t(uint8_t(b[p + 1])) << 16 |
                              uint32_t(uint8_t(b[p + 2])) << 8 | uint32_t(uint8_t(b[p + 3]));
-        if (len > b.size() - p - 12) break;
-        if (len == 0 && b.substr(p + 4, 4) == "IDAT") drop.emplace_back(p, p + 12);
-        if (b.substr(p + 4, 4) == "IEND") break;
+        const std::string_view type = b.substr(p + 4, 4);
+        if (type == "IEND") break;
+        if (len > b.size() - p - 8) {
+            std::string t;
+            for (char c : type) t += (c >= 0x20 && c < 0x7f) ? c : '?';
+            out.error =
+                "PNG chunk '" + t + "' of " + std::to_string(len) + " bytes runs past the end of the file";
+            return out;
+        }
+        if (len == 0 && type == "IDAT") drop.emplace_back(p, std::min(b.size(), p + 12));
         p += 12 + size_t(len);
     }
-    if (drop.empty()) return {};
-    std::string out;
-    out.reserve(b.size());
+    if (drop.empty()) return out;
+    out.cleaned.reserve(b.size());
     size_t from = 0;
     for (const auto& [begin, end] : drop) {
-        out.append(b.substr(from, begin - from));
+        out.cleaned.append(b.substr(from, begin - from));
         from = end;
     }
-    out.append(b.substr(from));
+    out.cleaned.append(b.substr(from));
     return out;
 }
 
@@ -177,17 +218,28 @@ std::string without_empty_idat(std::string_view b) {
 Result<raster::Texture> decode_texture(std::string_view file_bytes, const std::string& name) {
     if (file_bytes.size() > size_t(std::numeric_limits<int>::max()))
         return make_error(ErrorKind::LimitExceeded, "image file too large", name);
-    const std::string cleaned = without_empty_idat(file_bytes);
-    const std::string_view bytes = cleaned.empty() ? file_bytes : std::string_view(cleaned);
+    const PngCheck png = check_png_chunks(file_bytes);
+    if (!png.error.empty()) return make_error(ErrorKind::InvalidInput, "corrupt image: " + png.error, name);
+    const std::string_view bytes = png.cleaned.empty() ? file_bytes : std::string_view(png.cleaned);
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     int len = int(bytes.size());
     // Before stbi_info too: reading the header already builds the tables before SOF.
     std::string bad = check_jpeg_tables(bytes);
     if (!bad.empty()) return make_error(ErrorKind::InvalidInput, "corrupt image: " + bad, name);
     int w = 0, h = 0, comp = 0;
-    if (!stbi_info_from_memory(data, len, &w, &h, &comp))
+    if (!stbi_info_from_memory(data, len, &w, &h, &comp)) {
+        if (std::string why = unsupported_jpeg(bytes); !why.empty())
+            return make_error(ErrorKind::Unsupported, "not a JPEG stb_image reads: " + why, name);
+        if (bytes.substr(0, 4) == "\x89PNG")
+            return make_error(
+                ErrorKind::InvalidInput,
+                bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8)
+                    ? "corrupt image: invalid PNG header (IHDR)"
+                    : "corrupt image: damaged PNG signature (sent through a text-mode transfer?)",
+                name);
         return make_error(ErrorKind::Unsupported,
                           std::string("not a readable PNG or JPEG: ") + stbi_failure_reason(), name);
+    }
     if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
         return make_error(ErrorKind::LimitExceeded,
                           "image is " + std::to_string(w) + "x" + std::to_string(h) + "; the limit is " +

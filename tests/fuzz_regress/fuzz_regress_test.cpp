@@ -59,14 +59,16 @@ std::string with_empty_idat(const std::string& png) {
 TEST_CASE("fuzz_image: an empty IDAT chunk before the image data decodes without stb's null memcpy") {
     // The fuzzer's file (UBSan: null pointer passed to memcpy at stb_image.h
     // stbi__getn, from the IDAT case of stbi__parse_png_file). Under the
-    // sanitizer suite the old path stops the test; now stb reads on and
-    // finds the file's real fault.
+    // sanitizer suite the old path stops the test. The file's last chunk
+    // also runs past its end, so it is now refused before stb reads it; the
+    // empty-IDAT path itself is checked on a valid PNG below.
     const std::string path = std::string(CANOPY_TEST_DATA) + "/fuzz_regress/png_empty_idat.png";
     auto bytes = io::read_file(path, 1 << 20);
     REQUIRE(bytes.ok());
     auto t = io::decode_texture(*bytes, "e.png");
     REQUIRE(!t.ok());
-    CHECK(t.error().to_string() == "e.png: corrupt image: the image data is damaged");
+    CHECK(t.error().to_string() ==
+          "e.png: corrupt image: PNG chunk '<???' of 879726613 bytes runs past the end of the file");
 
     // And the pixels are those of the same PNG without the empty chunk.
     const std::string golden = std::string(CANOPY_GOLDEN) + "/raster_lit_sphere.png";
@@ -77,4 +79,20 @@ TEST_CASE("fuzz_image: an empty IDAT chunk before the image data decodes without
     REQUIRE(plain.ok());
     REQUIRE(padded.ok());
     CHECK(padded->rgba == plain->rgba);
+}
+
+TEST_CASE(
+    "fuzz_image: a PNG chunk declaring more bytes than the file holds is refused before stb allocates them") {
+    // 217 bytes whose IDAT claims 1,593,835,664: stb would reallocate its
+    // IDAT buffer to 2 GiB before finding the data missing (a 12 s unit under
+    // the fuzzer).
+    const std::string path = std::string(CANOPY_TEST_DATA) + "/fuzz_regress/png_idat_length_past_end.png";
+    auto bytes = io::read_file(path, 1 << 20);
+    REQUIRE(bytes.ok());
+    REQUIRE(bytes->size() == 217);
+    auto t = io::decode_texture(*bytes, "l.png");
+    REQUIRE(!t.ok());
+    CHECK(t.error().kind == ErrorKind::InvalidInput);
+    CHECK(t.error().to_string() ==
+          "l.png: corrupt image: PNG chunk 'IDAT' of 1593835664 bytes runs past the end of the file");
 }
