@@ -194,7 +194,7 @@ PngCheck check_png_chunks(std::string_view b) {
         if (type == "IEND") break;
         if (len > b.size() - p - 8) {
             std::string t;
-            for (char c : type) t += (c >= 0x20 && c < 0x7f) ? c : '?';
+            for (char c : type) t += (c >= 0x20 && c < 0x7f) ? c : '.';
             out.error =
                 "PNG chunk '" + t + "' of " + std::to_string(len) + " bytes runs past the end of the file";
             return out;

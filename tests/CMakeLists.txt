@@ -24,4 +24,7 @@ foreach(dir ${test_dirs})
     CANOPY_BINARY="$<TARGET_FILE:canopy>")
   add_dependencies(test_${name} canopy)
   add_test(NAME ${name} COMMAND test_${name})
+  # A hang fails the run instead of stalling CI (the slowest suite takes
+  # well under a minute, under the sanitizers too).
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()

@@ -68,7 +68,7 @@ TEST_CASE("fuzz_image: an empty IDAT chunk before the image data decodes without
     auto t = io::decode_texture(*bytes, "e.png");
     REQUIRE(!t.ok());
     CHECK(t.error().to_string() ==
-          "e.png: corrupt image: PNG chunk '<???' of 879726613 bytes runs past the end of the file");
+          "e.png: corrupt image: PNG chunk '<...' of 879726613 bytes runs past the end of the file");
 
     // And the pixels are those of the same PNG without the empty chunk.
     const std::string golden = std::string(CANOPY_GOLDEN) + "/raster_lit_sphere.png";

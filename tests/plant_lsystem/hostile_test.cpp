@@ -1,10 +1,9 @@
-// Hostile grammars end with one exact, clear error, quickly: never a crash,
-// a hang or an OOM. The time bound (2 s of CPU time, so a loaded CI machine
-// does not make it flaky) is an upper bound, not a benchmark.
+// Hostile grammars end with one exact, clear error: never a crash, a hang or
+// an OOM. The work is bounded by the limits the messages name (the step at
+// which each stops is asserted); a hang would trip ctest's timeout. No wall
+// or CPU time is measured here: speed belongs to bench/, and the sanitizer
+// suite runs these several times slower.
 #include <catch2/catch.hpp>
-
-#include <chrono>
-#include <ctime>
 
 #include "helpers.hpp"
 #include "plant/lsystem/limits.hpp"
@@ -13,21 +12,6 @@ using lsys_test::error_of;
 using namespace canopy::plant;
 
 namespace {
-
-struct Timed {
-    std::string message;
-    double seconds;
-};
-
-double cpu_seconds() {
-    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
-
-Timed timed_error(const std::string& src, int steps = -1) {
-    double t0 = cpu_seconds();
-    std::string m = error_of(src, steps);
-    return {m, cpu_seconds() - t0};
-}
 
 canopy::ErrorKind kind_of(const std::string& src) {
     auto ls = lsys_test::parse(src);
@@ -47,25 +31,20 @@ TEST_CASE("unbalanced brackets", "[lsystem][hostile]") {
 
 TEST_CASE("endless doubling stops at the module limit", "[lsystem][hostile]") {
     const std::string g = "derivation length: 100\nAxiom: A\nA --> AA\n";
-    Timed t = timed_error(g);
-    CHECK(t.message ==
-          "t.l: the string would pass 5000000 modules (limits::kMaxModules) at derivation step 23");
+    const std::string t = error_of(g);
+    CHECK(t == "t.l: the string would pass 5000000 modules (limits::kMaxModules) at derivation step 23");
     CHECK(kind_of(g) == canopy::ErrorKind::LimitExceeded);
-    CHECK(t.seconds < 2.0);
 }
 
 TEST_CASE("a grammar of 10^9 modules stops at the module limit", "[lsystem][hostile]") {
     const std::string g = "derivation length: 9\nAxiom: A\nA --> AAAAAAAAAA\n";
-    Timed t = timed_error(g);
-    CHECK(t.message ==
-          "t.l: the string would pass 5000000 modules (limits::kMaxModules) at derivation step 7");
-    CHECK(t.seconds < 2.0);
+    const std::string t = error_of(g);
+    CHECK(t == "t.l: the string would pass 5000000 modules (limits::kMaxModules) at derivation step 7");
     // Parameters fill memory faster than modules: their own limit.
-    Timed p = timed_error("derivation length: 30\nAxiom: A(1,2,3,4,5,6,7,8)\nA(a,b,c,d,e,f,g,h) --> "
-                          "A(a,b,c,d,e,f,g,h)A(a,b,c,d,e,f,g,h)\n");
-    CHECK(p.message ==
+    const std::string p = error_of("derivation length: 30\nAxiom: A(1,2,3,4,5,6,7,8)\nA(a,b,c,d,e,f,g,h) --> "
+                                   "A(a,b,c,d,e,f,g,h)A(a,b,c,d,e,f,g,h)\n");
+    CHECK(p ==
           "t.l: the string would pass 10000000 parameters (limits::kMaxTotalParams) at derivation step 21");
-    CHECK(p.seconds < 2.0);
 }
 
 TEST_CASE("too many steps, too much work", "[lsystem][hostile]") {
@@ -74,16 +53,15 @@ TEST_CASE("too many steps, too much work", "[lsystem][hostile]") {
     CHECK(kind_of("derivation length: 1000000000\nAxiom: A\n") == canopy::ErrorKind::LimitExceeded);
     CHECK(error_of("Axiom: A\n", 200000) == "t.l: 200000 derivation steps is more than the limit 100000 "
                                             "(limits::kMaxSteps)");
-    // A big string rewritten (unchanged) for very many steps is bounded in time too.
+    // A big string rewritten (unchanged) for very many steps is bounded in work too.
     std::string axiom;
     for (int i = 0; i < 1000; ++i)
         axiom += "AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"
                  "AAAAA";
-    Timed t = timed_error("derivation length: 100000\nAxiom: " + axiom + "\nA --> A\n");
-    CHECK(t.message == "t.l: derivation needs more than " + std::to_string(limits::kMaxTotalWork) +
-                           " module rewrites (limits::kMaxTotalWork) at derivation step " +
-                           std::to_string(limits::kMaxTotalWork / axiom.size() + 1));
-    CHECK(t.seconds < 2.0);
+    const std::string t = error_of("derivation length: 100000\nAxiom: " + axiom + "\nA --> A\n");
+    CHECK(t == "t.l: derivation needs more than " + std::to_string(limits::kMaxTotalWork) +
+                   " module rewrites (limits::kMaxTotalWork) at derivation step " +
+                   std::to_string(limits::kMaxTotalWork / axiom.size() + 1));
 }
 
 TEST_CASE("include loops and deep includes", "[lsystem][hostile]") {
@@ -126,10 +104,9 @@ TEST_CASE("huge and NaN parameters", "[lsystem][hostile]") {
 
 TEST_CASE("deep expression nesting", "[lsystem][hostile]") {
     std::string deep = "Axiom: A\nA --> B(" + std::string(1000, '(') + "1" + std::string(1000, ')') + ")\n";
-    Timed t = timed_error(deep);
-    CHECK(t.message == "t.l:2:73: expression nested deeper than 64 (limits::kMaxExpressionDepth)");
+    const std::string t = error_of(deep);
+    CHECK(t == "t.l:2:73: expression nested deeper than 64 (limits::kMaxExpressionDepth)");
     CHECK(kind_of(deep) == canopy::ErrorKind::LimitExceeded);
-    CHECK(t.seconds < 2.0);
     CHECK(error_of("Axiom: A\nA --> B(" + std::string(100000, '-') + "1)\n") ==
           "t.l:2:72: expression nested deeper than 64 (limits::kMaxExpressionDepth)");
     CHECK(error_of("Axiom: A\nA --> B(" + std::string(1000, '!') + "1)\n") ==
@@ -147,29 +124,7 @@ TEST_CASE("exponential #define chains", "[lsystem][hostile]") {
         src += "#define a" + std::to_string(i) + " a" + std::to_string(i - 1) + " a" + std::to_string(i - 1) +
                "\n";
     src += "Axiom: a39\n";
-    double t0 = cpu_seconds();
-    std::string m = error_of(src);
-    double s = cpu_seconds() - t0;
-    CHECK(m == "t.l:41:8: more than 1000000 #define expansions (limits::kMaxDefineExpansions)");
-    CHECK(s < 2.0);
+    CHECK(error_of(src) == "t.l:41:8: more than 1000000 #define expansions (limits::kMaxDefineExpansions)");
     // Self-reference stops as in cpp: X -> Y -> X, and X is not expanded again.
     CHECK(lsys_test::derive_text("#define X Y\n#define Y X\nAxiom: X\n") == "X");
-}
-
-TEST_CASE("speed: a ~100k-module derivation takes milliseconds", "[.speed]") {
-    const std::string dir = std::string(CANOPY_TEST_DATA) + "/lsystems/abop/";
-    auto ls = parse_lsystem(lsys_test::read_text(dir + "fig1.25-bush.l"), "bush", lsys_test::file_reader());
-    REQUIRE(ls.ok());
-    auto t0 = std::chrono::steady_clock::now();
-    auto d = derive(*ls, {});
-    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    REQUIRE(d.ok());
-    WARN("fig1.25 bush: " << d->string.size() << " modules in " << s * 1000 << " ms");
-    auto m =
-        parse_lsystem(lsys_test::read_text(dir + "fig2.6a-monopodial.l"), "mono", lsys_test::file_reader());
-    t0 = std::chrono::steady_clock::now();
-    d = derive(*m, {.steps = 16, .seed = {}});
-    s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    REQUIRE(d.ok());
-    WARN("fig2.6a monopodial, 16 steps: " << d->string.size() << " modules in " << s * 1000 << " ms");
 }
