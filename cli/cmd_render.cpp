@@ -179,6 +179,7 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     if (loaded) {
         ctx.mesh = &loaded->tree.mesh;
         ctx.mesh_triangle_leaf = &loaded->tree.triangle_leaf;
+        ctx.mesh_triangle_segment = &loaded->tree.triangle_segment;
     }
     // Frame what is drawn: a mesh's vertices, or segment ends and leaves
     // padded by the largest leaf and branch.

@@ -188,8 +188,12 @@ Style blobs_style() {
         if (Status st = finish(*a, o); !st) return report(st.error());
         npr::blobs::BlobPasses passes;
         const bool want_passes = !ctx.passes_dir.empty();
-        auto f =
-            npr::blobs::render_blobs(*ctx.tree, o, ctx.camera, *ctx.pool, want_passes ? &passes : nullptr);
+        // A mesh from a file is drawn with its own triangles.
+        if (Status st = npr::blobs::validate_blob_options(o); !st) return report(st.error());
+        auto scene = npr::blobs::build_blob_scene(
+            *ctx.tree, o, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
+        if (!scene) return report(scene.error());
+        auto f = npr::blobs::render_blobs(*scene, o, ctx.camera, *ctx.pool, want_passes ? &passes : nullptr);
         if (!f) return report(f.error());
         if (want_passes)
             if (Status st = write_passes(ctx.passes_dir, passes, f->image); !st) return report(st.error());

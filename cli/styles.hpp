@@ -27,6 +27,7 @@ struct StyleContext {
     const raster::Mesh* mesh = nullptr;     // when it came from a mesh file: that mesh, textures bound
                                             // (the photo style draws it as it is; `tree` is inferred from it)
     const std::vector<int32_t>* mesh_triangle_leaf = nullptr; // with `mesh`: leaf of each triangle, -1 bark
+    const std::vector<int32_t>* mesh_triangle_segment = nullptr; // with `mesh`: segment of each, -1 leaf
     double division_diameter = 0.0; // the blob grouping the source suggests (0 = the style decides)
     raster::Camera camera;          // frames the tree; width/height are the output size
     raster::ThreadPool* pool = nullptr;

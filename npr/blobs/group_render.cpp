@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "npr/blobs/source_scene.hpp"
 #include "plant/bark_leaf_textures.hpp"
 
 namespace canopy::npr::blobs {
 
-Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOptions& options) {
+BlobScene group_triangles(BlobScene s);
+
+Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOptions& options,
+                                   SourceMesh source) {
     if (!(options.division_diameter > 0.0) || !std::isfinite(options.division_diameter))
         return make_error(ErrorKind::InvalidInput, "division diameter: expected a positive number, got " +
                                                        std::to_string(options.division_diameter));
@@ -21,6 +25,15 @@ Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOpti
         options.texture_mapping == TextureMapping::PerFace ? plant::LeafUv::PerFace : plant::LeafUv::PerLeaf;
     mo.texture_size = options.texture_size;
     mo.texture_seed = options.texture_seed;
+    if (source.given()) {
+        auto mesh = source_tree_mesh(model, source, mo);
+        if (!mesh) return mesh.error();
+        s.mesh = std::move(*mesh);
+        s.leaf_colour = mean_colour(s.mesh, plant::MeshElement::Leaf);
+        s.bark_colour = mean_colour(s.mesh, plant::MeshElement::Branch);
+        apply_texture_target(s.mesh, s.leaf_colour, s.bark_colour, options.texture_target);
+        return group_triangles(std::move(s));
+    }
     auto mesh = plant::mesh_tree(model, mo);
     if (!mesh) return mesh.error();
     s.mesh = std::move(mesh.value());
@@ -46,8 +59,11 @@ Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOpti
         mats[plant::kBarkMaterial].diffuse = s.bark_colour;
         mats[plant::kBarkMaterial].texture = -1;
     }
+    return group_triangles(std::move(s));
+}
 
-    // Triangles per group, in mesh order.
+// Triangles per group, in mesh order, and the structure triangles.
+BlobScene group_triangles(BlobScene s) {
     std::vector<std::vector<uint32_t>> per_group(s.grouping.groups.size());
     const auto& el = s.mesh.triangle_element;
     for (size_t t = 0; t < el.size(); ++t) {

@@ -15,6 +15,7 @@
 
 #include "core/status.hpp"
 #include "npr/blobs/blob_options.hpp"
+#include "npr/common/source_mesh.hpp"
 #include "plant/grouping.hpp"
 #include "plant/mesher.hpp"
 #include "raster/rasterizer.hpp"
@@ -34,8 +35,9 @@ struct BlobScene {
 
 // Groups the leaves, meshes the tree with group / structure ids (thin
 // branches inside groups omitted, as in the paper) and applies the texture
-// options.
-Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOptions& options);
+// options. With a source mesh, its own triangles are used (source_scene.hpp).
+Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOptions& options,
+                                   SourceMesh source = {});
 
 // Screen rectangle of the given triangles plus `pad`, clamped to the frame
 // (width 0 when nothing is on screen).

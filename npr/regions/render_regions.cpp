@@ -188,7 +188,7 @@ Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, co
     geo.slf_basis = slf_basis(geo.faced, geo.clusters, camera);
     // Geometry: leaf i = object i + 1, every branch = object nl + 1.
     geo.branch_id = uint32_t(nl) + 1;
-    if (source.mesh && source.triangle_leaf) {
+    if (source.given()) {
         auto m = source_geometry(model, source, geo.eye, options.facing_rate,
                                  options.branches == BranchStyle::Hidden ? 0u : geo.branch_id);
         if (!m) return m.error();

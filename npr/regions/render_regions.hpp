@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/status.hpp"
+#include "npr/common/source_mesh.hpp"
 #include "npr/regions/region_options.hpp"
 #include "npr/regions/slf.hpp"
 #include "plant/clusters.hpp"
@@ -73,14 +74,10 @@ struct RegionGeometry {
     uint32_t branch_id = 0;
 };
 
-// A tree that came as a mesh (io::mesh_to_tree): its own triangles are drawn
-// instead of leaves meshed from the model, so the painting keeps the
-// modeller's shapes. triangle_leaf[t] is the model leaf triangle t belongs
-// to, -1 for bark. Each leaf's triangles turn with its frame (facing).
-struct SourceMesh {
-    const raster::Mesh* mesh = nullptr;
-    const std::vector<int32_t>* triangle_leaf = nullptr;
-};
+// A tree that came as a mesh (npr/common/source_mesh.hpp): its own triangles
+// are drawn, each leaf's part in its leaf's colour and turned with its frame
+// (facing); bark is one object as usual.
+using SourceMesh = npr::SourceMesh;
 
 Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, const RegionOptions& options,
                                                const raster::Camera& camera, SourceMesh source = {});

@@ -58,7 +58,7 @@ TEST_CASE("the Quaternius trees render photoreal with their textures", "[mesh][c
     }
 }
 
-TEST_CASE("colour regions paint a mesh's own triangles; blobs run on its inferred tree", "[mesh][cli]") {
+TEST_CASE("the painterly styles draw a mesh's own triangles", "[mesh][cli]") {
     // Regions: each leaf part in its leaf's colour, the leaves keeping the
     // modeller's pose (facing rate 0 for meshes unless asked).
     for (const Tree& t : {kTrees[0], kTrees[3]}) {
@@ -70,12 +70,17 @@ TEST_CASE("colour regions paint a mesh's own triangles; blobs run on its inferre
         CHECK(canopy::test::check_golden(std::string("mesh_regions_") + t.name + "_128", *img) == "");
         std::remove(out.c_str());
     }
-    const std::string out = tmp("mesh-blobs.png");
-    REQUIRE(run_canopy(args(kTrees[0], out) + " --style blobs") == 0);
-    auto img = canopy::io::read_image(out);
-    REQUIRE(img.ok());
-    CHECK(img->width == 128);
-    std::remove(out.c_str());
+    // Blobs: the leaf cards of each group are the blob's detail, the mesh's
+    // trunk the structure.
+    for (const Tree& t : {kTrees[0], kTrees[3]}) {
+        INFO(t.name);
+        const std::string out = tmp(std::string(t.name) + "-blobs.png");
+        REQUIRE(run_canopy(args(t, out) + " --style blobs") == 0);
+        auto img = canopy::io::read_image(out);
+        REQUIRE(img.ok());
+        CHECK(canopy::test::check_golden(std::string("mesh_blobs_") + t.name + "_128", *img) == "");
+        std::remove(out.c_str());
+    }
 }
 
 TEST_CASE("a mesh and a preset at once is one tree too many", "[mesh][cli]") {
