@@ -1,5 +1,5 @@
 # libFuzzer targets (clang only): every fuzz_*.cpp here is one executable.
-# `make fuzz` / `make fuzz-replay` configure build-fuzz with the whole library
+# `make fuzz` / `make fuzz-replay` use build-asan: the whole library
 # under ASan + UBSan and -fsanitize=fuzzer-no-link, so coverage reaches into
 # the code under test; see docs/fuzzing.md.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
