@@ -19,6 +19,7 @@
 
 #include "bench/fill_scene.hpp"
 #include "bench/frame_compare.hpp"
+#include "bench/hash_check.hpp"
 #include "bench/llvmpipe.hpp"
 #include "bench/ours.hpp"
 #include "bench/peer_process.hpp"
@@ -34,6 +35,7 @@ namespace {
 struct Options {
     bool quick = false;
     bool peer = true;
+    bool hash = false;
     std::vector<uint64_t> sizes = {10000, 100000, 1000000};
     std::vector<int> threads = {1, 2};
     int frames = 0; // 0 = by size
@@ -57,6 +59,7 @@ const char* kUsage = R"(usage: canopy_bench [options]
   --seed N           seed of the fill-rate scene (default 1)
   --no-peer          measure Canopy only, no llvmpipe
   --dump DIR         write each 1-thread sphere frame of both renderers as PPM to DIR
+  --hash             print hashes of our G-buffers and images of the bench scenes, and exit
 )";
 
 bool parse_count(const std::string& s, uint64_t* out) {
@@ -105,6 +108,8 @@ bool parse_args(int argc, char** argv, Options* o) {
         bool ok = true;
         if (a == "--quick") {
             o->quick = true;
+        } else if (a == "--hash") {
+            o->hash = true;
         } else if (a == "--no-peer") {
             o->peer = false;
         } else if (a == "--sizes") {
@@ -418,6 +423,10 @@ int main(int argc, char** argv) {
 
     Options o;
     if (!parse_args(argc, argv, &o)) return 2;
+    if (o.hash) {
+        print_hashes(o.width, o.height);
+        return 0;
+    }
     if (o.rounds == 0) o.rounds = o.quick ? 1 : 3;
     if (o.peer && !llvmpipe_built()) {
         std::printf("peer: llvmpipe absent (built without OSMesa); measuring Canopy only\n");

@@ -86,6 +86,33 @@ inline PixelBox writable_box(const DrawOptions& opt, const Rect& region) {
     return b;
 }
 
+// What every triangle of one draw shares, worked out once per draw.
+struct DrawContext {
+    const ClipMesh* cm = nullptr;
+    DrawOptions opt;
+    Rect region;
+    int64_t ox = 0, oy = 0; // region origin in sub-pixels
+    PixelBox wbox{};        // the writable pixels (writable_box)
+};
+inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt, const Rect& region) {
+    DrawContext dc;
+    dc.cm = &cm;
+    dc.opt = opt;
+    dc.region = region;
+    dc.ox = int64_t(region.x) * limits::kSubpixel;
+    dc.oy = int64_t(region.y) * limits::kSubpixel;
+    dc.wbox = writable_box(opt, region);
+    return dc;
+}
+
+// Sets up triangle `tri` (which needs no clipping) and covers its pixels in
+// one tile, with the same bytes as setup_unclipped followed by cover_scalar.
+// Small boxes take a scalar path that does the float setup only once a pixel
+// centre is found inside; larger ones the SIMD kernel (unless
+// `scalar_reference`).
+void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
+                     bool scalar_reference);
+
 // Where a triangle goes. Most need no clipping: they are binned by index
 // (`direct`, with their pixel box) and set up by the tile that covers them, so
 // setup records never travel through memory. The few that are clipped are set
@@ -95,8 +122,7 @@ struct Bin {
     int32_t x0 = 0, y0 = 0, x1 = -1, y1 = -1;      // pixel box of a direct triangle
     uint32_t first_clipped = 0, clipped_count = 0; // its clipped setups otherwise
 };
-Bin bin_triangle(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
-                 std::vector<TriSetup>& clipped);
+Bin bin_triangle(const DrawContext& dc, uint32_t tri, std::vector<TriSetup>& clipped);
 
 // Sets up a triangle that needs no clipping; false when it covers nothing.
 bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,

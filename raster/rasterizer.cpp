@@ -192,6 +192,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
     const uint32_t ntiles = uint32_t(tiles_x * tiles_y);
     std::vector<std::unique_ptr<detail::TileBuffer>> buffers(size_t(pool.size()));
     std::vector<Chunk> chunks;
+    const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
 
     if (clear && total == 0) {
         out.clear();
@@ -211,7 +212,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
             uint64_t end = std::min<uint64_t>(begin + limits::kChunkTriangles, base + count);
             for (uint64_t i = begin; i < end; ++i) {
                 uint32_t tri = opt.triangles.empty() ? uint32_t(i) : opt.triangles[i];
-                detail::Bin b = detail::bin_triangle(cm, tri, opt, region, ch.clipped);
+                detail::Bin b = detail::bin_triangle(dc, tri, ch.clipped);
                 if (b.direct) {
                     ch.entry.push_back(tri);
                     ch.range.push_back(tile_box(b.x0, b.y0, b.x1, b.y1));
@@ -259,16 +260,15 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
                 const Chunk& ch = chunks[c];
                 for (uint32_t k = ch.offset[t]; k < ch.offset[t + 1]; ++k) {
                     const uint32_t e = ch.items[k];
-                    detail::TriSetup local;
-                    const detail::TriSetup* s = &local;
-                    if (e & kClippedEntry)
-                        s = &ch.clipped[e & ~kClippedEntry];
-                    else if (!detail::setup_unclipped(cm, e, opt, region, local))
+                    if (!(e & kClippedEntry)) {
+                        detail::cover_unclipped(dc, e, ctx, *buf, opt.scalar_reference);
                         continue;
+                    }
+                    const detail::TriSetup& s = ch.clipped[e & ~kClippedEntry];
                     if (opt.scalar_reference)
-                        detail::cover_scalar(*s, ctx, *buf);
+                        detail::cover_scalar(s, ctx, *buf);
                     else
-                        detail::cover_simd(*s, ctx, *buf);
+                        detail::cover_simd(s, ctx, *buf);
                 }
             }
             store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, out);

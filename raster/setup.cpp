@@ -147,8 +147,8 @@ SetupVertex unclipped_vertex(const ClipMesh::Screen& s, int i, int64_t ox, int64
 
 // Clips the triangle (Sutherland-Hodgman against the planes some vertex is
 // outside of) and appends the setups of the resulting fan.
-void setup_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
-                   std::vector<TriSetup>& out) {
+[[gnu::noinline]] void setup_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt,
+                                     const Rect& region, std::vector<TriSetup>& out) {
     const Mesh& mesh = *cm.mesh;
     const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
     const int64_t ox = int64_t(region.x) * limits::kSubpixel, oy = int64_t(region.y) * limits::kSubpixel;
@@ -205,41 +205,41 @@ bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, c
     return emit(v, tri, *cm.mesh, opt, region, t);
 }
 
-Bin bin_triangle(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
-                 std::vector<TriSetup>& clipped) {
+Bin bin_triangle(const DrawContext& dc, uint32_t tri, std::vector<TriSetup>& clipped) {
+    const ClipMesh& cm = *dc.cm;
     const uint32_t* idx = &cm.mesh->indices[size_t(tri) * 3];
-    const ClipMesh::Screen* s[3] = {&cm.screen[idx[0]], &cm.screen[idx[1]], &cm.screen[idx[2]]};
-    const uint32_t any = s[0]->outcode | s[1]->outcode | s[2]->outcode;
-    const uint32_t all = s[0]->outcode & s[1]->outcode & s[2]->outcode;
+    const ClipMesh::Screen& s0 = cm.screen[idx[0]];
+    const ClipMesh::Screen& s1 = cm.screen[idx[1]];
+    const ClipMesh::Screen& s2 = cm.screen[idx[2]];
+    const uint32_t any = s0.outcode | s1.outcode | s2.outcode;
     Bin bin;
-    if (any & kOutNonFinite) return bin;
-    if (all & (kOutNear | kOutFar | kOutLeft | kOutRight | kOutBottom | kOutTop)) return bin;
-    if (any & kNeedsClip) {
-        bin.first_clipped = uint32_t(clipped.size());
-        setup_clipped(cm, tri, opt, region, clipped);
-        bin.clipped_count = uint32_t(clipped.size()) - bin.first_clipped;
-        return bin;
+    if (any != 0) {
+        const uint32_t all = s0.outcode & s1.outcode & s2.outcode;
+        if (any & kOutNonFinite) return bin;
+        if (all & (kOutNear | kOutFar | kOutLeft | kOutRight | kOutBottom | kOutTop)) return bin;
+        if (any & kNeedsClip) {
+            bin.first_clipped = uint32_t(clipped.size());
+            setup_clipped(cm, tri, dc.opt, dc.region, clipped);
+            bin.clipped_count = uint32_t(clipped.size()) - bin.first_clipped;
+            return bin;
+        }
     }
     // The same box emit() computes, without the rest of the setup.
-    const int64_t ox = int64_t(region.x) * limits::kSubpixel, oy = int64_t(region.y) * limits::kSubpixel;
-    int64_t x[3], y[3];
-    for (int i = 0; i < 3; ++i) {
-        x[i] = s[i]->x - ox;
-        y[i] = s[i]->y - oy;
-    }
-    int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
-    if (area == 0) return bin;
-    bool front = area < 0;
-    if ((opt.cull == Cull::Back && !front) || (opt.cull == Cull::Front && front)) return bin;
+    const int64_t x0v = s0.x - dc.ox, x1v = s1.x - dc.ox, x2v = s2.x - dc.ox;
+    const int64_t y0v = s0.y - dc.oy, y1v = s1.y - dc.oy, y2v = s2.y - dc.oy;
     const int64_t half = limits::kSubpixel / 2;
-    const PixelBox w = writable_box(opt, region);
-    int64_t x0 =
-        std::max<int64_t>(floor_subpixel(std::min({x[0], x[1], x[2]}) - half + limits::kSubpixel - 1), w.x0);
-    int64_t x1 = std::min<int64_t>(floor_subpixel(std::max({x[0], x[1], x[2]}) - half), w.x1);
-    int64_t y0 =
-        std::max<int64_t>(floor_subpixel(std::min({y[0], y[1], y[2]}) - half + limits::kSubpixel - 1), w.y0);
-    int64_t y1 = std::min<int64_t>(floor_subpixel(std::max({y[0], y[1], y[2]}) - half), w.y1);
-    if (x0 > x1 || y0 > y1) return bin;
+    int64_t x0 = std::max<int64_t>(floor_subpixel(std::min({x0v, x1v, x2v}) - half + limits::kSubpixel - 1),
+                                   dc.wbox.x0);
+    int64_t x1 = std::min<int64_t>(floor_subpixel(std::max({x0v, x1v, x2v}) - half), dc.wbox.x1);
+    if (x0 > x1) return bin;
+    int64_t y0 = std::max<int64_t>(floor_subpixel(std::min({y0v, y1v, y2v}) - half + limits::kSubpixel - 1),
+                                   dc.wbox.y0);
+    int64_t y1 = std::min<int64_t>(floor_subpixel(std::max({y0v, y1v, y2v}) - half), dc.wbox.y1);
+    if (y0 > y1) return bin;
+    const int64_t area = (x1v - x0v) * (y2v - y0v) - (y1v - y0v) * (x2v - x0v);
+    if (area == 0) return bin;
+    const bool front = area < 0;
+    if ((dc.opt.cull == Cull::Back && !front) || (dc.opt.cull == Cull::Front && front)) return bin;
     bin.direct = true;
     bin.x0 = int32_t(x0);
     bin.y0 = int32_t(y0);

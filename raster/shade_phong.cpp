@@ -215,27 +215,33 @@ void shade_phong(const ClipMesh& cm, const GBuffer& g, const LightSet& lights, c
                            to_u8(opt.background.a)};
     uint32_t background;
     std::memcpy(&background, bg, 4);
-    const int strips = (g.width + 63) / 64;
-    const uint32_t jobs = uint32_t(strips) * uint32_t((g.height + 63) / 64);
+    // Jobs are bands of whole rows, so the G-buffer and the image are read and
+    // written front to back; each row is lit in runs of 64 pixels.
+    constexpr int kBand = 8;
+    const uint32_t jobs = uint32_t((g.height + kBand - 1) / kBand);
     pool.run(jobs, [&](uint32_t job, int) {
-        const int x0 = int(job % uint32_t(strips)) * 64;
-        const int y0 = int(job / uint32_t(strips)) * 64;
-        const int w = std::min(64, g.width - x0), h = std::min(64, g.height - y0);
+        const int y0 = int(job) * kBand, y1 = std::min(g.height, y0 + kBand);
         detail::ShadeRow row;
         int where[detail::kShadeRow];
-        for (int y = y0; y < y0 + h; ++y) {
-            int m = detail::gather_row(*cm.mesh, g, y, x0, w, background, out.at(x0, y), row, where);
-            if (m == 0) continue;
-            if (opt.scalar_reference)
-                detail::light_row_scalar(ls, row, m);
-            else
-                detail::light_row_simd(ls, row, m);
-            for (int k = 0; k < m; ++k) {
-                uint8_t* p = out.at(x0 + where[k], y);
-                p[0] = to_u8(row.r[k]);
-                p[1] = to_u8(row.g[k]);
-                p[2] = to_u8(row.b[k]);
-                p[3] = 255;
+        for (int y = y0; y < y1; ++y) {
+            for (int x0 = 0; x0 < g.width; x0 += 64) {
+                const int w = std::min(64, g.width - x0);
+                uint8_t* out_row = out.at(x0, y);
+                int m = detail::gather_row(*cm.mesh, g, y, x0, w, background, out_row, row, where);
+                if (m == 0) continue;
+                if (opt.scalar_reference) {
+                    detail::light_row_scalar(ls, row, m);
+                    for (int k = 0; k < m; ++k) {
+                        uint8_t* p = out_row + size_t(where[k]) * 4;
+                        p[0] = to_u8(row.r[k]);
+                        p[1] = to_u8(row.g[k]);
+                        p[2] = to_u8(row.b[k]);
+                        p[3] = 255;
+                    }
+                } else {
+                    detail::light_row_simd_rgba(ls, row, m);
+                    for (int k = 0; k < m; ++k) std::memcpy(out_row + size_t(where[k]) * 4, &row.rgba[k], 4);
+                }
             }
         }
     });

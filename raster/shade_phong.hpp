@@ -20,6 +20,7 @@ struct ShadeRow {
     alignas(64) float sr[kShadeRow], sg[kShadeRow], sb[kShadeRow]; // specular colour
     alignas(64) float shin[kShadeRow];                             // Phong exponent
     alignas(64) float r[kShadeRow], g[kShadeRow], b[kShadeRow];    // result
+    alignas(64) uint32_t rgba[kShadeRow];                          // result as to_u8 bytes, alpha 255
 };
 
 // A light prepared once per pass: directional vectors normalised.
@@ -41,5 +42,7 @@ struct LightingSetup {
 // Lights pixels [0, n) of the row: fills r, g, b.
 void light_row_scalar(const LightingSetup& ls, ShadeRow& row, int n);
 void light_row_simd(const LightingSetup& ls, ShadeRow& row, int n);
+// The same, then every pixel to bytes (to_u8 of r, g, b and alpha 255) in rgba.
+void light_row_simd_rgba(const LightingSetup& ls, ShadeRow& row, int n);
 
 } // namespace canopy::raster::detail

@@ -28,7 +28,7 @@ void Normalize(D d, V& x, V& y, V& z) {
     z = hn::Mul(z, inv);
 }
 
-void LightRowSimd(const LightingSetup& ls, ShadeRow& row, int n) {
+HWY_INLINE void LightRow(const LightingSetup& ls, ShadeRow& row, int n, bool rgba) {
     const hn::ScalableTag<float> d;
     const int lanes = int(hn::Lanes(d));
     const auto zero = hn::Zero(d);
@@ -74,10 +74,33 @@ void LightRowSimd(const LightingSetup& ls, ShadeRow& row, int n) {
             g = hn::Add(g, hn::Mul(hn::Set(d, L.cg), hn::Add(hn::Mul(dd, kg), hn::Mul(ss, sg))));
             b = hn::Add(b, hn::Mul(hn::Set(d, L.cb), hn::Add(hn::Mul(dd, kb), hn::Mul(ss, sb))));
         }
-        hn::Store(r, d, row.r + i);
-        hn::Store(g, d, row.g + i);
-        hn::Store(b, d, row.b + i);
+        if (rgba) {
+            const hn::RebindToSigned<decltype(d)> di;
+            const auto u = [&](hn::Vec<decltype(d)> c) {
+                // to_u8: 0 unless c > 0 (NaN too), 255 from 1 on, else c * 255 + 0.5 truncated.
+                const auto t = hn::ConvertTo(di, hn::Add(hn::Mul(c, hn::Set(d, 255.0f)), hn::Set(d, 0.5f)));
+                const auto v =
+                    hn::IfThenElse(hn::RebindMask(di, hn::Ge(c, hn::Set(d, 1.0f))), hn::Set(di, 255), t);
+                return hn::IfThenElseZero(hn::RebindMask(di, hn::Gt(c, zero)), v);
+            };
+            const auto px8 = hn::Or(hn::Or(u(r), hn::ShiftLeft<8>(u(g))),
+                                    hn::Or(hn::ShiftLeft<16>(u(b)), hn::Set(di, int32_t(0xFF000000u))));
+            hn::Store(hn::BitCast(hn::RebindToUnsigned<decltype(d)>(), px8),
+                      hn::RebindToUnsigned<decltype(d)>(), row.rgba + i);
+        } else {
+            hn::Store(r, d, row.r + i);
+            hn::Store(g, d, row.g + i);
+            hn::Store(b, d, row.b + i);
+        }
     }
+}
+
+void LightRowSimd(const LightingSetup& ls, ShadeRow& row, int n) {
+    LightRow(ls, row, n, false);
+}
+
+void LightRowSimdRgba(const LightingSetup& ls, ShadeRow& row, int n) {
+    LightRow(ls, row, n, true);
 }
 
 } // namespace HWY_NAMESPACE
@@ -89,6 +112,10 @@ namespace canopy::raster::detail {
 HWY_EXPORT(LightRowSimd);
 void light_row_simd(const LightingSetup& ls, ShadeRow& row, int n) {
     HWY_DYNAMIC_DISPATCH(LightRowSimd)(ls, row, n);
+}
+HWY_EXPORT(LightRowSimdRgba);
+void light_row_simd_rgba(const LightingSetup& ls, ShadeRow& row, int n) {
+    HWY_DYNAMIC_DISPATCH(LightRowSimdRgba)(ls, row, n);
 }
 } // namespace canopy::raster::detail
 #endif

@@ -1,0 +1,145 @@
+// Set-up and coverage fused for the common triangle (no clipping), in one
+// tile. Most triangles of a dense mesh cover a few pixels or none: their box
+// in the tile is walked with exact integer edge values first, and the float
+// set-up (1/area, the planes) is done only when a pixel centre is inside.
+// Every value is computed with the operations of emit() and cover_scalar()
+// in their order, so the bytes are theirs.
+#include <algorithm>
+#include <utility>
+
+#include "raster/pipeline.hpp"
+
+namespace canopy::raster::detail {
+namespace {
+
+// Boxes (in the tile) of at most this many pixels take the scalar walk.
+constexpr int kSmallBox = 12;
+
+struct Vert {
+    int64_t x, y;
+    float z, inv_w;
+};
+
+} // namespace
+
+void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
+                     bool scalar_reference) {
+    const ClipMesh& cm = *dc.cm;
+    const Mesh& mesh = *cm.mesh;
+    const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
+    Vert v[3];
+    for (int i = 0; i < 3; ++i) {
+        const ClipMesh::Screen& s = cm.screen[idx[i]];
+        v[i] = {s.x - dc.ox, s.y - dc.oy, s.z, s.inv_w};
+    }
+    int64_t area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
+    if (area == 0) return;
+    const bool front = area < 0;
+    if ((dc.opt.cull == Cull::Back && !front) || (dc.opt.cull == Cull::Front && front)) return;
+    // Original vertex order after the swap (emit's v[]): 0, then 1 and 2 or 2 and 1.
+    int o1 = 1, o2 = 2;
+    if (area < 0) {
+        std::swap(o1, o2);
+        area = -area;
+    }
+    const Vert& p0 = v[0];
+    const Vert& p1 = v[o1];
+    const Vert& p2 = v[o2];
+    const int64_t half = limits::kSubpixel / 2;
+    const int64_t minx = std::min({p0.x, p1.x, p2.x}), maxx = std::max({p0.x, p1.x, p2.x});
+    const int64_t miny = std::min({p0.y, p1.y, p2.y}), maxy = std::max({p0.y, p1.y, p2.y});
+    const int64_t bx0 =
+        std::max<int64_t>((minx - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.x0);
+    const int64_t bx1 = std::min<int64_t>((maxx - half) >> limits::kSubpixelBits, dc.wbox.x1);
+    const int64_t by0 =
+        std::max<int64_t>((miny - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.y0);
+    const int64_t by1 = std::min<int64_t>((maxy - half) >> limits::kSubpixelBits, dc.wbox.y1);
+    const int xa = int(std::max<int64_t>(bx0, ctx.tile_x)),
+              xb = int(std::min<int64_t>(bx1, ctx.tile_x + ctx.width - 1));
+    const int ya = int(std::max<int64_t>(by0, ctx.tile_y)),
+              yb = int(std::min<int64_t>(by1, ctx.tile_y + ctx.height - 1));
+    if (xa > xb || ya > yb) return;
+
+    bool cutout = false;
+    uint16_t material = mesh.material_of(tri);
+    if (!mesh.materials.empty()) {
+        const Material& m = mesh.materials[material];
+        cutout = m.alpha_cutoff > 0.0f && m.texture >= 0 && !mesh.uvs.empty();
+    }
+    if (cutout || (xb - xa + 1) * (yb - ya + 1) > kSmallBox) {
+        TriSetup t;
+        if (!setup_unclipped(cm, tri, dc.opt, dc.region, t)) return;
+        if (scalar_reference)
+            cover_scalar(t, ctx, tile);
+        else
+            cover_simd(t, ctx, tile);
+        return;
+    }
+
+    // Edge k is opposite vertex k (emit's loop).
+    const Vert* pv[3] = {&p0, &p1, &p2};
+    int64_t ea[3], eb[3], ec[3], et[3];
+    for (int k = 0; k < 3; ++k) {
+        const Vert& a = *pv[(k + 1) % 3];
+        const Vert& b = *pv[(k + 2) % 3];
+        const int64_t dx = b.x - a.x, dy = b.y - a.y;
+        ea[k] = -dy;
+        eb[k] = dx;
+        ec[k] = dy * a.x - dx * a.y;
+        et[k] = ((dy == 0 && dx > 0) || dy < 0) ? 0 : 1;
+    }
+    bool ready = false;
+    float inv_area = 0.0f, z0 = 0.0f, z1 = 0.0f, z2 = 0.0f, w0 = 0.0f, w1 = 0.0f, w2 = 0.0f;
+    float u0 = 0.0f, u1 = 0.0f, u2 = 0.0f, q0 = 0.0f, q1 = 0.0f, q2 = 0.0f;
+    uint32_t prim = 0, object = 0;
+    const int64_t step0 = ea[0] * limits::kSubpixel, step1 = ea[1] * limits::kSubpixel,
+                  step2 = ea[2] * limits::kSubpixel;
+    const int64_t X0 = int64_t(xa) * limits::kSubpixel + limits::kSubpixel / 2;
+    for (int y = ya; y <= yb; ++y) {
+        const int64_t Y = int64_t(y) * limits::kSubpixel + limits::kSubpixel / 2;
+        int64_t e0 = ea[0] * X0 + eb[0] * Y + ec[0];
+        int64_t e1 = ea[1] * X0 + eb[1] * Y + ec[1];
+        int64_t e2 = ea[2] * X0 + eb[2] * Y + ec[2];
+        const size_t row = size_t(y - ctx.tile_y) * kTileStride;
+        for (int x = xa; x <= xb; ++x, e0 += step0, e1 += step1, e2 += step2) {
+            if (e0 < et[0] || e1 < et[1] || e2 < et[2]) continue;
+            if (!ready) {
+                // emit()'s planes; the unclipped vertex i carries u = 1/w for i = 1, v = 1/w for i = 2.
+                const float pu0 = 0.0f, pq0 = 0.0f;
+                const float pu1 = o1 == 1 ? p1.inv_w : 0.0f, pq1 = o1 == 2 ? p1.inv_w : 0.0f;
+                const float pu2 = o2 == 1 ? p2.inv_w : 0.0f, pq2 = o2 == 2 ? p2.inv_w : 0.0f;
+                inv_area = 1.0f / float(area);
+                z0 = p0.z;
+                z1 = p1.z - p0.z;
+                z2 = p2.z - p0.z;
+                w0 = p0.inv_w;
+                w1 = p1.inv_w - p0.inv_w;
+                w2 = p2.inv_w - p0.inv_w;
+                u0 = pu0;
+                u1 = pu1 - pu0;
+                u2 = pu2 - pu0;
+                q0 = pq0;
+                q1 = pq1 - pq0;
+                q2 = pq2 - pq0;
+                prim = (tri + 1) | (front ? 0u : kBackFaceBit);
+                object = mesh.object_of(tri);
+                ready = true;
+            }
+            const float l1 = float(e1) * inv_area;
+            const float l2 = float(e2) * inv_area;
+            const float z = (z0 + l1 * z1) + l2 * z2;
+            const size_t i = row + size_t(x - ctx.tile_x);
+            if (!(z < tile.depth[i])) continue;
+            const float iw = (w0 + l1 * w1) + l2 * w2;
+            const float bu = (u0 + l1 * u1) + l2 * u2;
+            const float bv = (q0 + l1 * q1) + l2 * q2;
+            tile.depth[i] = z;
+            tile.id[i] = object;
+            tile.prim[i] = prim;
+            tile.b1[i] = bu / iw;
+            tile.b2[i] = bv / iw;
+        }
+    }
+}
+
+} // namespace canopy::raster::detail
