@@ -17,11 +17,12 @@ Result<OursRun> ours_draw(const raster::Mesh& mesh, const raster::Camera& camera
     const raster::LightSet lights = raster::default_lights();
     const raster::DrawOptions draw;
     const raster::ShadeOptions shading;
+    raster::ClipMesh clip; // kept between frames, as the G-buffer
     OursRun run;
     for (int f = -1; f < frames; ++f) { // frame -1: the untimed warm-up (first-touch of the buffers)
         double c0 = process_cpu_ms();
         auto t0 = Clock::now();
-        raster::ClipMesh clip = raster::transform(mesh, camera, pool);
+        raster::transform(mesh, camera, pool, clip);
         auto t1 = Clock::now();
         Status st = raster::rasterize(clip, draw, g, pool);
         auto t2 = Clock::now();

@@ -86,6 +86,21 @@ inline PixelBox writable_box(const DrawOptions& opt, const Rect& region) {
     return b;
 }
 
+// What transform needs besides the vertices: the view-projection matrix
+// (column-major, m[c * 4 + r]), the guard band in clip units, the frame size.
+struct TransformParams {
+    float m[16];
+    float gx, gy;
+    int width, height;
+};
+// The reference: vertices [begin, end) to clip space and snapped screen positions.
+void transform_scalar(const TransformParams& tp, const glm::vec3* pos, size_t begin, size_t end,
+                      glm::vec4* clip, ClipMesh::Screen* screen);
+// The SIMD twin: the same bytes for vertices [0, k), k = the count returned
+// (a multiple of the lane count, <= n); the caller does the rest.
+size_t transform_simd(const TransformParams& tp, const glm::vec3* pos, size_t n, glm::vec4* clip,
+                      ClipMesh::Screen* screen);
+
 // What every triangle of one draw shares, worked out once per draw.
 struct DrawContext {
     const ClipMesh* cm = nullptr;

@@ -46,8 +46,11 @@ Status validate_mesh(const Mesh& m) {
         return bad("object ids and triangles differ in count");
     if (!m.material_ids.empty() && m.material_ids.size() != nt)
         return bad("material ids and triangles differ in count");
-    for (size_t i = 0; i < m.indices.size(); ++i)
-        if (m.indices[i] >= nv) return bad("index " + std::to_string(i) + " is out of range");
+    uint32_t max_index = 0; // a plain reduction first (vectorised), the culprit only on failure
+    for (uint32_t i : m.indices) max_index = std::max(max_index, i);
+    if (!m.indices.empty() && max_index >= nv)
+        for (size_t i = 0; i < m.indices.size(); ++i)
+            if (m.indices[i] >= nv) return bad("index " + std::to_string(i) + " is out of range");
     size_t nm = std::max<size_t>(m.materials.size(), 1);
     for (uint16_t id : m.material_ids)
         if (id >= nm) return bad("material id " + std::to_string(id) + " is out of range");
@@ -62,8 +65,49 @@ Status validate_mesh(const Mesh& m) {
     return {};
 }
 
+namespace detail {
+
+void transform_scalar(const TransformParams& tp, const glm::vec3* pos, size_t begin, size_t end,
+                      glm::vec4* clip, ClipMesh::Screen* screen) {
+    const float* m = tp.m;
+    for (size_t i = begin; i < end; ++i) {
+        const glm::vec3 p = pos[i];
+        glm::vec4 c;
+        // Written out: a fixed order of operations, whatever GLM's build.
+        for (int r = 0; r < 4; ++r) c[r] = ((m[r] * p.x + m[4 + r] * p.y) + m[8 + r] * p.z) + m[12 + r];
+        clip[i] = c;
+        screen[i] = ClipMesh::Screen{};
+        uint32_t code = 0;
+        if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || !std::isfinite(c.w)) {
+            screen[i].outcode = kOutNonFinite;
+            continue;
+        }
+        if (c.z < -c.w) code |= kOutNear;
+        if (c.z > c.w) code |= kOutFar;
+        if (c.x < -c.w) code |= kOutLeft;
+        if (c.x > c.w) code |= kOutRight;
+        if (c.y < -c.w) code |= kOutBottom;
+        if (c.y > c.w) code |= kOutTop;
+        if (std::fabs(c.x) > tp.gx * c.w || std::fabs(c.y) > tp.gy * c.w) code |= kOutGuard;
+        if (code & kNeedsClip) {
+            screen[i].outcode = code;
+            continue;
+        }
+        ClipMesh::Screen s = project_vertex(c.x, c.y, c.z, c.w, tp.width, tp.height);
+        s.outcode |= code;
+        screen[i] = s;
+    }
+}
+
+} // namespace detail
+
 ClipMesh transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool) {
     ClipMesh cm;
+    transform(mesh, camera, pool, cm);
+    return cm;
+}
+
+void transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool, ClipMesh& cm) {
     cm.mesh = &mesh;
     cm.camera = camera;
     cm.status = validate_mesh(mesh);
@@ -72,44 +116,31 @@ ClipMesh transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool) {
         cm.status = Status(make_error(ErrorKind::LimitExceeded, "camera frame must be 1 to " +
                                                                     std::to_string(limits::kMaxTargetSize) +
                                                                     " pixels on each side"));
-    if (!cm.status.ok()) return cm;
+    if (!cm.status.ok()) {
+        cm.clip.clear();
+        cm.screen.clear();
+        return;
+    }
     const size_t n = mesh.positions.size();
+    // Every element is written below: resizing a reused ClipMesh costs nothing.
     cm.clip.resize(n);
     cm.screen.resize(n);
+    detail::TransformParams tp;
     const glm::mat4 m = camera.view_proj();
-    const float gx = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.width);
-    const float gy = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.height);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) tp.m[c * 4 + r] = m[c][r];
+    tp.gx = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.width);
+    tp.gy = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.height);
+    tp.width = camera.width;
+    tp.height = camera.height;
     const uint32_t block = 8192;
     pool.run(uint32_t((n + block - 1) / block), [&](uint32_t b, int) {
-        size_t end = std::min(n, size_t(b + 1) * block);
-        for (size_t i = size_t(b) * block; i < end; ++i) {
-            const glm::vec3 p = mesh.positions[i];
-            glm::vec4 c;
-            // Written out: a fixed order of operations, whatever GLM's build.
-            for (int r = 0; r < 4; ++r) c[r] = ((m[0][r] * p.x + m[1][r] * p.y) + m[2][r] * p.z) + m[3][r];
-            cm.clip[i] = c;
-            uint32_t code = 0;
-            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || !std::isfinite(c.w)) {
-                cm.screen[i].outcode = detail::kOutNonFinite;
-                continue;
-            }
-            if (c.z < -c.w) code |= detail::kOutNear;
-            if (c.z > c.w) code |= detail::kOutFar;
-            if (c.x < -c.w) code |= detail::kOutLeft;
-            if (c.x > c.w) code |= detail::kOutRight;
-            if (c.y < -c.w) code |= detail::kOutBottom;
-            if (c.y > c.w) code |= detail::kOutTop;
-            if (std::fabs(c.x) > gx * c.w || std::fabs(c.y) > gy * c.w) code |= detail::kOutGuard;
-            if (code & detail::kNeedsClip) {
-                cm.screen[i].outcode = code;
-                continue;
-            }
-            ClipMesh::Screen s = detail::project_vertex(c.x, c.y, c.z, c.w, camera.width, camera.height);
-            s.outcode |= code;
-            cm.screen[i] = s;
-        }
+        const size_t begin = size_t(b) * block, end = std::min(n, begin + block);
+        const size_t done = detail::transform_simd(tp, mesh.positions.data() + begin, end - begin,
+                                                   cm.clip.data() + begin, cm.screen.data() + begin);
+        detail::transform_scalar(tp, mesh.positions.data(), begin + done, end, cm.clip.data(),
+                                 cm.screen.data());
     });
-    return cm;
 }
 
 namespace {

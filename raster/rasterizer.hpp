@@ -50,6 +50,9 @@ struct ClipMesh {
 Status validate_mesh(const Mesh& mesh);
 
 ClipMesh transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool);
+// The same into `out`, reusing its buffers (an application drawing frame
+// after frame keeps one ClipMesh and pays no allocation).
+void transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool, ClipMesh& out);
 
 struct Rect {
     int x = 0, y = 0, width = 0, height = 0;
