@@ -173,6 +173,17 @@ void load_tile(const GBuffer& g, int tx, int ty, int w, int h, detail::TileBuffe
     }
 }
 
+void clear_gbuffer_tile(GBuffer& g, int tx, int ty, int w, int h) {
+    for (int y = 0; y < h; ++y) {
+        const size_t i = g.index(tx, ty + y);
+        std::fill_n(&g.depth[i], w, std::numeric_limits<float>::infinity());
+        std::fill_n(&g.id[i], w, 0u);
+        std::fill_n(&g.prim[i], w, 0u);
+        std::fill_n(&g.b1[i], w, 0.0f);
+        std::fill_n(&g.b2[i], w, 0.0f);
+    }
+}
+
 void clear_tile(int h, detail::TileBuffer& t) {
     const size_t n = size_t(h) * detail::kTileStride;
     std::fill_n(t.depth, n, std::numeric_limits<float>::infinity());
@@ -275,6 +286,13 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
                 any = chunks[c].offset[t + 1] > chunks[c].offset[t];
             // A cleared buffer's untouched tile must still be cleared, once.
             if (!any && !(clear && first)) return;
+            if (!any) { // cleared and nothing to draw: straight into the G-buffer
+                const int tx = int(t % uint32_t(tiles_x)) * limits::kTileSize;
+                const int ty = int(t / uint32_t(tiles_x)) * limits::kTileSize;
+                clear_gbuffer_tile(out, tx, ty, std::min(limits::kTileSize, region.width - tx),
+                                   std::min(limits::kTileSize, region.height - ty));
+                return;
+            }
             auto& buf = buffers[size_t(worker)];
             if (!buf) buf = std::make_unique<detail::TileBuffer>();
             detail::CoverContext ctx;

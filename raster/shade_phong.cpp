@@ -147,17 +147,25 @@ void fetch(const Mesh& mesh, uint32_t prim, TriangleData& d) {
 // Empty pixels get the background as they pass.
 int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_t background,
                uint8_t* out_row, ShadeRow& row, int* where) {
-    TriangleData d;
+    const size_t base = g.index(x0, y);
+    const uint32_t* const prims = g.prim.data() + base;
+    const float* const b1s = g.b1.data() + base;
+    const float* const b2s = g.b2.data() + base;
+    // Background everywhere first (covered pixels are overwritten once lit),
+    // then the covered pixels listed, so the loop below never branches on
+    // empty ones.
+    for (int j = 0; j < n; ++j) std::memcpy(out_row + size_t(j) * 4, &background, 4);
     int m = 0;
     for (int j = 0; j < n; ++j) {
-        size_t i = g.index(x0 + j, y);
-        uint32_t prim = g.prim[i];
-        if (prim == 0) {
-            std::memcpy(out_row + size_t(j) * 4, &background, 4);
-            continue;
-        }
+        where[m] = j;
+        m += prims[j] != 0;
+    }
+    TriangleData d;
+    for (int k = 0; k < m; ++k) {
+        const int j = where[k];
+        const uint32_t prim = prims[j];
         if (prim != d.prim) fetch(mesh, prim, d);
-        float b1 = g.b1[i], b2 = g.b2[i], b0 = (1.0f - b1) - b2;
+        float b1 = b1s[j], b2 = b2s[j], b0 = (1.0f - b1) - b2;
         const glm::vec3 &p0 = d.p[0], &p1 = d.p[1], &p2 = d.p[2];
         glm::vec3 nrm;
         if (d.smooth) {
@@ -177,20 +185,19 @@ int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_
             Texel tx = sample_bilinear(mesh.textures[size_t(mat.texture)], u, v);
             kd = glm::vec3(kd.r * tx.r, kd.g * tx.g, kd.b * tx.b);
         }
-        row.nx[m] = nrm.x;
-        row.ny[m] = nrm.y;
-        row.nz[m] = nrm.z;
-        row.px[m] = (p0.x * b0 + p1.x * b1) + p2.x * b2;
-        row.py[m] = (p0.y * b0 + p1.y * b1) + p2.y * b2;
-        row.pz[m] = (p0.z * b0 + p1.z * b1) + p2.z * b2;
-        row.kr[m] = kd.r;
-        row.kg[m] = kd.g;
-        row.kb[m] = kd.b;
-        row.sr[m] = mat.specular.r;
-        row.sg[m] = mat.specular.g;
-        row.sb[m] = mat.specular.b;
-        row.shin[m] = mat.shininess;
-        where[m++] = j;
+        row.nx[k] = nrm.x;
+        row.ny[k] = nrm.y;
+        row.nz[k] = nrm.z;
+        row.px[k] = (p0.x * b0 + p1.x * b1) + p2.x * b2;
+        row.py[k] = (p0.y * b0 + p1.y * b1) + p2.y * b2;
+        row.pz[k] = (p0.z * b0 + p1.z * b1) + p2.z * b2;
+        row.kr[k] = kd.r;
+        row.kg[k] = kd.g;
+        row.kb[k] = kd.b;
+        row.sr[k] = mat.specular.r;
+        row.sg[k] = mat.specular.g;
+        row.sb[k] = mat.specular.b;
+        row.shin[k] = mat.shininess;
     }
     // Pad lanes up to the widest vector with harmless values so SIMD never sees garbage.
     for (int k = m, end = (m + 15) & ~15; k < end; ++k) {

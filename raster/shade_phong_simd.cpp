@@ -28,65 +28,84 @@ void Normalize(D d, V& x, V& y, V& z) {
     z = hn::Mul(z, inv);
 }
 
+// The lighting of one vector of pixels: light_row_scalar's operations.
+template <class D, class V>
+HWY_INLINE void LightVector(D d, const LightingSetup& ls, V nx, V ny, V nz, V px, V py, V pz, V kr, V kg,
+                            V kb, V sr, V sg, V sb, V shin, V& r, V& g, V& b) {
+    const auto zero = hn::Zero(d);
+    Normalize(d, nx, ny, nz);
+    auto vx = hn::Set(d, ls.ex), vy = hn::Set(d, ls.ey), vz = hn::Set(d, ls.ez);
+    if (!ls.orthographic) {
+        vx = hn::Sub(vx, px);
+        vy = hn::Sub(vy, py);
+        vz = hn::Sub(vz, pz);
+        Normalize(d, vx, vy, vz);
+    }
+    r = hn::Mul(hn::Set(d, ls.ambient_r), kr);
+    g = hn::Mul(hn::Set(d, ls.ambient_g), kg);
+    b = hn::Mul(hn::Set(d, ls.ambient_b), kb);
+    for (int k = 0; k < ls.count; ++k) {
+        const PreparedLight& L = ls.lights[k];
+        auto lx = hn::Set(d, L.x), ly = hn::Set(d, L.y), lz = hn::Set(d, L.z);
+        if (L.point) {
+            lx = hn::Sub(lx, px);
+            ly = hn::Sub(ly, py);
+            lz = hn::Sub(lz, pz);
+            Normalize(d, lx, ly, lz);
+        }
+        const auto ndl = Dot3(d, nx, ny, nz, lx, ly, lz);
+        const auto lit = hn::Gt(ndl, zero);
+        const auto dif = hn::IfThenElseZero(lit, ndl);
+        const auto two = hn::Add(ndl, ndl);
+        const auto rx = hn::Sub(hn::Mul(two, nx), lx);
+        const auto ry = hn::Sub(hn::Mul(two, ny), ly);
+        const auto rz = hn::Sub(hn::Mul(two, nz), lz);
+        auto rdv = Dot3(d, rx, ry, rz, vx, vy, vz);
+        const auto pos = hn::Gt(rdv, zero);
+        rdv = hn::IfThenElseZero(pos, rdv);
+        // A vector needs powf only if a lit lane has rdv > 0 or an exponent
+        // that is not > 0: powf(0, y > 0) is 0, and unlit lanes are 0 anyway.
+        const auto need = hn::And(lit, hn::Or(pos, hn::Not(hn::Gt(shin, zero))));
+        const auto s = hn::AllFalse(d, need)
+                           ? zero
+                           : hn::IfThenElseZero(lit, canopy::dmath::HWY_NAMESPACE::PowF(d, rdv, shin));
+        const auto dd = hn::Mul(hn::Set(d, L.diffuse), dif);
+        const auto ss = hn::Mul(hn::Set(d, L.specular), s);
+        r = hn::Add(r, hn::Mul(hn::Set(d, L.cr), hn::Add(hn::Mul(dd, kr), hn::Mul(ss, sr))));
+        g = hn::Add(g, hn::Mul(hn::Set(d, L.cg), hn::Add(hn::Mul(dd, kg), hn::Mul(ss, sg))));
+        b = hn::Add(b, hn::Mul(hn::Set(d, L.cb), hn::Add(hn::Mul(dd, kb), hn::Mul(ss, sb))));
+    }
+}
+
+// to_u8 of r, g, b and alpha 255, packed as the bytes of one RGBA pixel.
+template <class D, class V>
+HWY_INLINE void StoreRgba(D d, V r, V g, V b, uint32_t* out) {
+    const hn::RebindToSigned<D> di;
+    const hn::RebindToUnsigned<D> du;
+    const auto zero = hn::Zero(d);
+    const auto u = [&](V c) {
+        // to_u8: 0 unless c > 0 (NaN too), 255 from 1 on, else c * 255 + 0.5 truncated.
+        const auto t = hn::ConvertTo(di, hn::Add(hn::Mul(c, hn::Set(d, 255.0f)), hn::Set(d, 0.5f)));
+        const auto v = hn::IfThenElse(hn::RebindMask(di, hn::Ge(c, hn::Set(d, 1.0f))), hn::Set(di, 255), t);
+        return hn::IfThenElseZero(hn::RebindMask(di, hn::Gt(c, zero)), v);
+    };
+    const auto px = hn::Or(hn::Or(u(r), hn::ShiftLeft<8>(u(g))),
+                           hn::Or(hn::ShiftLeft<16>(u(b)), hn::Set(di, int32_t(0xFF000000u))));
+    hn::Store(hn::BitCast(du, px), du, out);
+}
+
 HWY_INLINE void LightRow(const LightingSetup& ls, ShadeRow& row, int n, bool rgba) {
     const hn::ScalableTag<float> d;
     const int lanes = int(hn::Lanes(d));
-    const auto zero = hn::Zero(d);
     for (int i = 0; i < n; i += lanes) {
-        auto nx = hn::Load(d, row.nx + i), ny = hn::Load(d, row.ny + i), nz = hn::Load(d, row.nz + i);
-        Normalize(d, nx, ny, nz);
-        const auto px = hn::Load(d, row.px + i), py = hn::Load(d, row.py + i), pz = hn::Load(d, row.pz + i);
-        auto vx = hn::Set(d, ls.ex), vy = hn::Set(d, ls.ey), vz = hn::Set(d, ls.ez);
-        if (!ls.orthographic) {
-            vx = hn::Sub(vx, px);
-            vy = hn::Sub(vy, py);
-            vz = hn::Sub(vz, pz);
-            Normalize(d, vx, vy, vz);
-        }
-        const auto kr = hn::Load(d, row.kr + i), kg = hn::Load(d, row.kg + i), kb = hn::Load(d, row.kb + i);
-        const auto sr = hn::Load(d, row.sr + i), sg = hn::Load(d, row.sg + i), sb = hn::Load(d, row.sb + i);
-        const auto shin = hn::Load(d, row.shin + i);
-        auto r = hn::Mul(hn::Set(d, ls.ambient_r), kr);
-        auto g = hn::Mul(hn::Set(d, ls.ambient_g), kg);
-        auto b = hn::Mul(hn::Set(d, ls.ambient_b), kb);
-        for (int k = 0; k < ls.count; ++k) {
-            const PreparedLight& L = ls.lights[k];
-            auto lx = hn::Set(d, L.x), ly = hn::Set(d, L.y), lz = hn::Set(d, L.z);
-            if (L.point) {
-                lx = hn::Sub(lx, px);
-                ly = hn::Sub(ly, py);
-                lz = hn::Sub(lz, pz);
-                Normalize(d, lx, ly, lz);
-            }
-            const auto ndl = Dot3(d, nx, ny, nz, lx, ly, lz);
-            const auto lit = hn::Gt(ndl, zero);
-            const auto dif = hn::IfThenElseZero(lit, ndl);
-            const auto two = hn::Add(ndl, ndl);
-            const auto rx = hn::Sub(hn::Mul(two, nx), lx);
-            const auto ry = hn::Sub(hn::Mul(two, ny), ly);
-            const auto rz = hn::Sub(hn::Mul(two, nz), lz);
-            auto rdv = Dot3(d, rx, ry, rz, vx, vy, vz);
-            rdv = hn::IfThenElseZero(hn::Gt(rdv, zero), rdv);
-            const auto s = hn::IfThenElseZero(lit, canopy::dmath::HWY_NAMESPACE::PowF(d, rdv, shin));
-            const auto dd = hn::Mul(hn::Set(d, L.diffuse), dif);
-            const auto ss = hn::Mul(hn::Set(d, L.specular), s);
-            r = hn::Add(r, hn::Mul(hn::Set(d, L.cr), hn::Add(hn::Mul(dd, kr), hn::Mul(ss, sr))));
-            g = hn::Add(g, hn::Mul(hn::Set(d, L.cg), hn::Add(hn::Mul(dd, kg), hn::Mul(ss, sg))));
-            b = hn::Add(b, hn::Mul(hn::Set(d, L.cb), hn::Add(hn::Mul(dd, kb), hn::Mul(ss, sb))));
-        }
+        hn::Vec<decltype(d)> r, g, b;
+        LightVector(d, ls, hn::Load(d, row.nx + i), hn::Load(d, row.ny + i), hn::Load(d, row.nz + i),
+                    hn::Load(d, row.px + i), hn::Load(d, row.py + i), hn::Load(d, row.pz + i),
+                    hn::Load(d, row.kr + i), hn::Load(d, row.kg + i), hn::Load(d, row.kb + i),
+                    hn::Load(d, row.sr + i), hn::Load(d, row.sg + i), hn::Load(d, row.sb + i),
+                    hn::Load(d, row.shin + i), r, g, b);
         if (rgba) {
-            const hn::RebindToSigned<decltype(d)> di;
-            const auto u = [&](hn::Vec<decltype(d)> c) {
-                // to_u8: 0 unless c > 0 (NaN too), 255 from 1 on, else c * 255 + 0.5 truncated.
-                const auto t = hn::ConvertTo(di, hn::Add(hn::Mul(c, hn::Set(d, 255.0f)), hn::Set(d, 0.5f)));
-                const auto v =
-                    hn::IfThenElse(hn::RebindMask(di, hn::Ge(c, hn::Set(d, 1.0f))), hn::Set(di, 255), t);
-                return hn::IfThenElseZero(hn::RebindMask(di, hn::Gt(c, zero)), v);
-            };
-            const auto px8 = hn::Or(hn::Or(u(r), hn::ShiftLeft<8>(u(g))),
-                                    hn::Or(hn::ShiftLeft<16>(u(b)), hn::Set(di, int32_t(0xFF000000u))));
-            hn::Store(hn::BitCast(hn::RebindToUnsigned<decltype(d)>(), px8),
-                      hn::RebindToUnsigned<decltype(d)>(), row.rgba + i);
+            StoreRgba(d, r, g, b, row.rgba + i);
         } else {
             hn::Store(r, d, row.r + i);
             hn::Store(g, d, row.g + i);
