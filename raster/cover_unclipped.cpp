@@ -66,13 +66,10 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
         const Material& m = mesh.materials[material];
         cutout = m.alpha_cutoff > 0.0f && m.texture >= 0 && !mesh.uvs.empty();
     }
-    if (cutout || (xb - xa + 1) * (yb - ya + 1) > kSmallBox) {
+    if (cutout) { // the reference path, texture and all
         TriSetup t;
         if (!setup_unclipped(cm, tri, dc.opt, dc.region, t)) return;
-        if (scalar_reference)
-            cover_scalar(t, ctx, tile);
-        else
-            cover_simd(t, ctx, tile);
+        cover_scalar(t, ctx, tile);
         return;
     }
 
@@ -88,10 +85,57 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
         ec[k] = dy * a.x - dx * a.y;
         et[k] = ((dy == 0 && dx > 0) || dy < 0) ? 0 : 1;
     }
+    // emit()'s planes; the unclipped vertex i carries u = 1/w for i = 1, v = 1/w for i = 2.
+    const auto planes = [&](float& inv_area, float(&z)[3], float(&w)[3], float(&u)[3], float(&q)[3]) {
+        const float pu0 = 0.0f, pq0 = 0.0f;
+        const float pu1 = o1 == 1 ? p1.inv_w : 0.0f, pq1 = o1 == 2 ? p1.inv_w : 0.0f;
+        const float pu2 = o2 == 1 ? p2.inv_w : 0.0f, pq2 = o2 == 2 ? p2.inv_w : 0.0f;
+        inv_area = 1.0f / float(area);
+        z[0] = p0.z;
+        z[1] = p1.z - p0.z;
+        z[2] = p2.z - p0.z;
+        w[0] = p0.inv_w;
+        w[1] = p1.inv_w - p0.inv_w;
+        w[2] = p2.inv_w - p0.inv_w;
+        u[0] = pu0;
+        u[1] = pu1 - pu0;
+        u[2] = pu2 - pu0;
+        q[0] = pq0;
+        q[1] = pq1 - pq0;
+        q[2] = pq2 - pq0;
+    };
+    const uint32_t prim = (tri + 1) | (front ? 0u : kBackFaceBit);
+    if ((xb - xa + 1) * (yb - ya + 1) > kSmallBox) {
+        TriSetup t;
+        for (int k = 0; k < 3; ++k) {
+            t.a[k] = int32_t(ea[k]);
+            t.b[k] = int32_t(eb[k]);
+            t.c[k] = ec[k];
+            t.t[k] = uint8_t(et[k]);
+        }
+        t.cutout = 0;
+        t.x0 = int32_t(bx0);
+        t.y0 = int32_t(by0);
+        t.x1 = int32_t(bx1);
+        t.y1 = int32_t(by1);
+        planes(t.inv_area, t.z, t.w, t.u, t.v);
+        t.prim = prim;
+        t.object = mesh.object_of(tri);
+        t.material = material;
+        // Within 64 pixels a side every edge value fits int32 lanes (|E| <
+        // 2^30 with the vector overrun, see fits_int32); else ask it.
+        const int64_t span = int64_t(64) * limits::kSubpixel;
+        t.simd = (maxx - minx <= span && maxy - miny <= span) || fits_int32(t) ? 1 : 0;
+        if (scalar_reference)
+            cover_scalar(t, ctx, tile);
+        else
+            cover_simd(t, ctx, tile);
+        return;
+    }
+
     bool ready = false;
-    float inv_area = 0.0f, z0 = 0.0f, z1 = 0.0f, z2 = 0.0f, w0 = 0.0f, w1 = 0.0f, w2 = 0.0f;
-    float u0 = 0.0f, u1 = 0.0f, u2 = 0.0f, q0 = 0.0f, q1 = 0.0f, q2 = 0.0f;
-    uint32_t prim = 0, object = 0;
+    float inv_area = 0.0f, zp[3] = {}, wp[3] = {}, up[3] = {}, qp[3] = {};
+    uint32_t object = 0;
     const int64_t step0 = ea[0] * limits::kSubpixel, step1 = ea[1] * limits::kSubpixel,
                   step2 = ea[2] * limits::kSubpixel;
     const int64_t X0 = int64_t(xa) * limits::kSubpixel + limits::kSubpixel / 2;
@@ -104,35 +148,18 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
         for (int x = xa; x <= xb; ++x, e0 += step0, e1 += step1, e2 += step2) {
             if (e0 < et[0] || e1 < et[1] || e2 < et[2]) continue;
             if (!ready) {
-                // emit()'s planes; the unclipped vertex i carries u = 1/w for i = 1, v = 1/w for i = 2.
-                const float pu0 = 0.0f, pq0 = 0.0f;
-                const float pu1 = o1 == 1 ? p1.inv_w : 0.0f, pq1 = o1 == 2 ? p1.inv_w : 0.0f;
-                const float pu2 = o2 == 1 ? p2.inv_w : 0.0f, pq2 = o2 == 2 ? p2.inv_w : 0.0f;
-                inv_area = 1.0f / float(area);
-                z0 = p0.z;
-                z1 = p1.z - p0.z;
-                z2 = p2.z - p0.z;
-                w0 = p0.inv_w;
-                w1 = p1.inv_w - p0.inv_w;
-                w2 = p2.inv_w - p0.inv_w;
-                u0 = pu0;
-                u1 = pu1 - pu0;
-                u2 = pu2 - pu0;
-                q0 = pq0;
-                q1 = pq1 - pq0;
-                q2 = pq2 - pq0;
-                prim = (tri + 1) | (front ? 0u : kBackFaceBit);
+                planes(inv_area, zp, wp, up, qp);
                 object = mesh.object_of(tri);
                 ready = true;
             }
             const float l1 = float(e1) * inv_area;
             const float l2 = float(e2) * inv_area;
-            const float z = (z0 + l1 * z1) + l2 * z2;
+            const float z = (zp[0] + l1 * zp[1]) + l2 * zp[2];
             const size_t i = row + size_t(x - ctx.tile_x);
             if (!(z < tile.depth[i])) continue;
-            const float iw = (w0 + l1 * w1) + l2 * w2;
-            const float bu = (u0 + l1 * u1) + l2 * u2;
-            const float bv = (q0 + l1 * q1) + l2 * q2;
+            const float iw = (wp[0] + l1 * wp[1]) + l2 * wp[2];
+            const float bu = (up[0] + l1 * up[1]) + l2 * up[2];
+            const float bv = (qp[0] + l1 * qp[1]) + l2 * qp[2];
             tile.depth[i] = z;
             tile.id[i] = object;
             tile.prim[i] = prim;
