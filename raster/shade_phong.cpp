@@ -145,8 +145,10 @@ void fetch(const Mesh& mesh, uint32_t prim, TriangleData& d) {
 // Fills the row's inputs for the covered pixels of G-buffer row y from x0,
 // compacted: slot k is pixel x0 + where[k].
 // Empty pixels get the background as they pass.
+// `uniform`: the one untextured material every triangle has, if so (its
+// colours are then filled once per run, not per pixel).
 int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_t background,
-               uint8_t* out_row, ShadeRow& row, int* where) {
+               const Material* uniform, uint8_t* out_row, ShadeRow& row, int* where) {
     const size_t base = g.index(x0, y);
     const uint32_t* const prims = g.prim.data() + base;
     const float* const b1s = g.b1.data() + base;
@@ -175,8 +177,15 @@ int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_
         } else {
             nrm = glm::cross(p1 - p0, p2 - p0);
         }
-        const Material& mat = *d.mat;
         if (d.flip) nrm = -nrm;
+        row.nx[k] = nrm.x;
+        row.ny[k] = nrm.y;
+        row.nz[k] = nrm.z;
+        row.px[k] = (p0.x * b0 + p1.x * b1) + p2.x * b2;
+        row.py[k] = (p0.y * b0 + p1.y * b1) + p2.y * b2;
+        row.pz[k] = (p0.z * b0 + p1.z * b1) + p2.z * b2;
+        if (uniform) continue;
+        const Material& mat = *d.mat;
         glm::vec3 kd = mat.diffuse;
         if (d.textured) {
             const glm::vec2 &t0 = d.t[0], &t1 = d.t[1], &t2 = d.t[2];
@@ -185,12 +194,6 @@ int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_
             Texel tx = sample_bilinear(mesh.textures[size_t(mat.texture)], u, v);
             kd = glm::vec3(kd.r * tx.r, kd.g * tx.g, kd.b * tx.b);
         }
-        row.nx[k] = nrm.x;
-        row.ny[k] = nrm.y;
-        row.nz[k] = nrm.z;
-        row.px[k] = (p0.x * b0 + p1.x * b1) + p2.x * b2;
-        row.py[k] = (p0.y * b0 + p1.y * b1) + p2.y * b2;
-        row.pz[k] = (p0.z * b0 + p1.z * b1) + p2.z * b2;
         row.kr[k] = kd.r;
         row.kg[k] = kd.g;
         row.kb[k] = kd.b;
@@ -198,6 +201,15 @@ int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_
         row.sg[k] = mat.specular.g;
         row.sb[k] = mat.specular.b;
         row.shin[k] = mat.shininess;
+    }
+    if (uniform) {
+        std::fill_n(row.kr, m, uniform->diffuse.r);
+        std::fill_n(row.kg, m, uniform->diffuse.g);
+        std::fill_n(row.kb, m, uniform->diffuse.b);
+        std::fill_n(row.sr, m, uniform->specular.r);
+        std::fill_n(row.sg, m, uniform->specular.g);
+        std::fill_n(row.sb, m, uniform->specular.b);
+        std::fill_n(row.shin, m, uniform->shininess);
     }
     // Pad lanes up to the widest vector with harmless values so SIMD never sees garbage.
     for (int k = m, end = (m + 15) & ~15; k < end; ++k) {
@@ -226,6 +238,10 @@ void shade_phong(const ClipMesh& cm, const GBuffer& g, const LightSet& lights, c
     // written front to back; each row is lit in runs of 64 pixels.
     constexpr int kBand = 8;
     const uint32_t jobs = uint32_t((g.height + kBand - 1) / kBand);
+    static const Material kDefault{};
+    const Mesh& mesh = *cm.mesh;
+    const Material* uniform = mesh.materials.empty() ? &kDefault : &mesh.materials[0];
+    if (mesh.materials.size() > 1 || (uniform->texture >= 0 && !mesh.uvs.empty())) uniform = nullptr;
     pool.run(jobs, [&](uint32_t job, int) {
         const int y0 = int(job) * kBand, y1 = std::min(g.height, y0 + kBand);
         detail::ShadeRow row;
@@ -234,7 +250,7 @@ void shade_phong(const ClipMesh& cm, const GBuffer& g, const LightSet& lights, c
             for (int x0 = 0; x0 < g.width; x0 += 64) {
                 const int w = std::min(64, g.width - x0);
                 uint8_t* out_row = out.at(x0, y);
-                int m = detail::gather_row(*cm.mesh, g, y, x0, w, background, out_row, row, where);
+                int m = detail::gather_row(*cm.mesh, g, y, x0, w, background, uniform, out_row, row, where);
                 if (m == 0) continue;
                 if (opt.scalar_reference) {
                     detail::light_row_scalar(ls, row, m);
