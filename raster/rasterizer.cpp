@@ -35,7 +35,11 @@ ClipMesh::Screen project_vertex(double x, double y, double z, double w, int widt
 
 } // namespace detail
 
-Status validate_mesh(const Mesh& m) {
+namespace {
+
+// validate_mesh, with the index scan (the one pass over the whole index
+// buffer) split over `pool` when there is one.
+Status validate(const Mesh& m, ThreadPool* pool) {
     auto bad = [](std::string what) { return Status(make_error(ErrorKind::InvalidInput, "mesh: " + what)); };
     size_t nv = m.positions.size(), nt = m.triangle_count();
     if (m.indices.size() % 3 != 0) return bad("index count is not a multiple of 3");
@@ -46,9 +50,23 @@ Status validate_mesh(const Mesh& m) {
         return bad("object ids and triangles differ in count");
     if (!m.material_ids.empty() && m.material_ids.size() != nt)
         return bad("material ids and triangles differ in count");
-    uint32_t max_index = 0; // a plain reduction first (vectorised), the culprit only on failure
-    for (uint32_t i : m.indices) max_index = std::max(max_index, i);
-    if (!m.indices.empty() && max_index >= nv)
+    // A plain reduction first (vectorised, by blocks), the culprit only on failure.
+    const size_t ni = m.indices.size(), block = size_t(1) << 18;
+    const uint32_t nblocks = uint32_t((ni + block - 1) / block);
+    std::vector<uint32_t> block_max(nblocks, 0);
+    const auto scan = [&](uint32_t b, int) {
+        uint32_t mx = 0;
+        for (size_t i = size_t(b) * block, end = std::min(ni, i + block); i < end; ++i)
+            mx = std::max(mx, m.indices[i]);
+        block_max[b] = mx;
+    };
+    if (pool)
+        pool->run(nblocks, scan);
+    else
+        for (uint32_t b = 0; b < nblocks; ++b) scan(b, 0);
+    uint32_t max_index = 0;
+    for (uint32_t mx : block_max) max_index = std::max(max_index, mx);
+    if (ni > 0 && max_index >= nv)
         for (size_t i = 0; i < m.indices.size(); ++i)
             if (m.indices[i] >= nv) return bad("index " + std::to_string(i) + " is out of range");
     size_t nm = std::max<size_t>(m.materials.size(), 1);
@@ -63,6 +81,12 @@ Status validate_mesh(const Mesh& m) {
         }
     }
     return {};
+}
+
+} // namespace
+
+Status validate_mesh(const Mesh& m) {
+    return validate(m, nullptr);
 }
 
 namespace detail {
@@ -110,7 +134,7 @@ ClipMesh transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool) {
 void transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool, ClipMesh& cm) {
     cm.mesh = &mesh;
     cm.camera = camera;
-    cm.status = validate_mesh(mesh);
+    cm.status = validate(mesh, &pool);
     if (camera.width <= 0 || camera.height <= 0 || camera.width > limits::kMaxTargetSize ||
         camera.height > limits::kMaxTargetSize)
         cm.status = Status(make_error(ErrorKind::LimitExceeded, "camera frame must be 1 to " +

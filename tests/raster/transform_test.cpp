@@ -58,3 +58,18 @@ TEST_CASE("transform_simd matches transform_scalar bit for bit on every target",
         hwy::SetSupportedTargetsForTest(0);
     }
 }
+
+TEST_CASE("transform names the first bad index of a big mesh, whatever the thread count", "[raster][transform]") {
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    m.indices.assign(3 * 400000, 1);
+    m.indices[700001] = 3;
+    m.indices[900000] = 7;
+    const Camera cam = look_at({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 45.0f, 64, 64, 0.5f, 10.0f);
+    for (int threads : {1, 2, 3}) {
+        ThreadPool pool(threads);
+        ClipMesh cm = transform(m, cam, pool);
+        REQUIRE(!cm.status.ok());
+        CHECK(cm.status.error().to_string() == "mesh: index 700001 is out of range");
+    }
+}
