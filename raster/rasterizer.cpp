@@ -208,24 +208,34 @@ void clear_gbuffer_tile(GBuffer& g, int tx, int ty, int w, int h) {
     }
 }
 
+// Clears depth and prim only: id, b1 and b2 are written together with prim,
+// so store_tile(cleared = true) takes them where prim is set and 0 elsewhere.
 void clear_tile(int h, detail::TileBuffer& t) {
     const size_t n = size_t(h) * detail::kTileStride;
     std::fill_n(t.depth, n, std::numeric_limits<float>::infinity());
-    std::fill_n(t.id, n, 0u);
     std::fill_n(t.prim, n, 0u);
-    std::fill_n(t.b1, n, 0.0f);
-    std::fill_n(t.b2, n, 0.0f);
 }
 
-void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, GBuffer& g) {
+template <typename T>
+void copy_covered(const T* src, const uint32_t* prim, int n, T* dst) {
+    for (int i = 0; i < n; ++i) dst[i] = prim[i] != 0 ? src[i] : T(0);
+}
+
+void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, bool cleared, GBuffer& g) {
     for (int y = 0; y < h; ++y) {
         size_t dst = g.index(tx, ty + y);
         size_t src = size_t(y) * detail::kTileStride;
         std::copy_n(&t.depth[src], w, &g.depth[dst]);
-        std::copy_n(&t.id[src], w, &g.id[dst]);
         std::copy_n(&t.prim[src], w, &g.prim[dst]);
-        std::copy_n(&t.b1[src], w, &g.b1[dst]);
-        std::copy_n(&t.b2[src], w, &g.b2[dst]);
+        if (cleared) {
+            copy_covered(&t.id[src], &t.prim[src], w, &g.id[dst]);
+            copy_covered(&t.b1[src], &t.prim[src], w, &g.b1[dst]);
+            copy_covered(&t.b2[src], &t.prim[src], w, &g.b2[dst]);
+        } else {
+            std::copy_n(&t.id[src], w, &g.id[dst]);
+            std::copy_n(&t.b1[src], w, &g.b1[dst]);
+            std::copy_n(&t.b2[src], w, &g.b2[dst]);
+        }
     }
 }
 
@@ -344,7 +354,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
                         detail::cover_simd(s, ctx, *buf);
                 }
             }
-            store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, out);
+            store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, out);
         });
     }
     return {};
