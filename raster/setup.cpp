@@ -194,35 +194,6 @@ SetupVertex unclipped_vertex(const ClipMesh::Screen& s, int i, int64_t ox, int64
     }
 }
 
-// Whether the triangle covers the centre of a pixel in [x0, x1] x [y0, y1].
-bool covers_a_centre(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t cx, int64_t cy, bool front,
-                     int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
-    if (front) { // emit() swaps vertices 1 and 2 of a negative area
-        std::swap(bx, cx);
-        std::swap(by, cy);
-    }
-    const int64_t vx[3] = {ax, bx, cx}, vy[3] = {ay, by, cy};
-    int64_t ea[3], eb[3], ec[3], et[3];
-    for (int k = 0; k < 3; ++k) {
-        const int i = (k + 1) % 3, j = (k + 2) % 3;
-        const int64_t dx = vx[j] - vx[i], dy = vy[j] - vy[i];
-        ea[k] = -dy;
-        eb[k] = dx;
-        ec[k] = dy * vx[i] - dx * vy[i];
-        et[k] = ((dy == 0 && dx > 0) || dy < 0) ? 0 : 1;
-    }
-    for (int64_t y = y0; y <= y1; ++y) {
-        const int64_t Y = y * limits::kSubpixel + limits::kSubpixel / 2;
-        for (int64_t x = x0; x <= x1; ++x) {
-            const int64_t X = x * limits::kSubpixel + limits::kSubpixel / 2;
-            bool in = true;
-            for (int k = 0; k < 3; ++k) in &= ea[k] * X + eb[k] * Y + ec[k] >= et[k];
-            if (in) return true;
-        }
-    }
-    return false;
-}
-
 } // namespace
 
 bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
@@ -234,53 +205,9 @@ bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, c
     return emit(v, tri, *cm.mesh, opt, region, t);
 }
 
-Bin bin_triangle(const DrawContext& dc, uint32_t tri, std::vector<TriSetup>& clipped) {
-    const ClipMesh& cm = *dc.cm;
-    const uint32_t* idx = &cm.mesh->indices[size_t(tri) * 3];
-    const ClipMesh::Screen& s0 = cm.screen[idx[0]];
-    const ClipMesh::Screen& s1 = cm.screen[idx[1]];
-    const ClipMesh::Screen& s2 = cm.screen[idx[2]];
-    const uint32_t any = s0.outcode | s1.outcode | s2.outcode;
-    Bin bin;
-    if (any != 0) {
-        const uint32_t all = s0.outcode & s1.outcode & s2.outcode;
-        if (any & kOutNonFinite) return bin;
-        if (all & (kOutNear | kOutFar | kOutLeft | kOutRight | kOutBottom | kOutTop)) return bin;
-        if (any & kNeedsClip) {
-            bin.first_clipped = uint32_t(clipped.size());
-            setup_clipped(cm, tri, dc.opt, dc.region, clipped);
-            bin.clipped_count = uint32_t(clipped.size()) - bin.first_clipped;
-            return bin;
-        }
-    }
-    // The same box emit() computes, without the rest of the setup.
-    const int64_t x0v = s0.x - dc.ox, x1v = s1.x - dc.ox, x2v = s2.x - dc.ox;
-    const int64_t y0v = s0.y - dc.oy, y1v = s1.y - dc.oy, y2v = s2.y - dc.oy;
-    const int64_t half = limits::kSubpixel / 2;
-    int64_t x0 = std::max<int64_t>(floor_subpixel(std::min({x0v, x1v, x2v}) - half + limits::kSubpixel - 1),
-                                   dc.wbox.x0);
-    int64_t x1 = std::min<int64_t>(floor_subpixel(std::max({x0v, x1v, x2v}) - half), dc.wbox.x1);
-    if (x0 > x1) return bin;
-    int64_t y0 = std::max<int64_t>(floor_subpixel(std::min({y0v, y1v, y2v}) - half + limits::kSubpixel - 1),
-                                   dc.wbox.y0);
-    int64_t y1 = std::min<int64_t>(floor_subpixel(std::max({y0v, y1v, y2v}) - half), dc.wbox.y1);
-    if (y0 > y1) return bin;
-    const int64_t area = (x1v - x0v) * (y2v - y0v) - (y1v - y0v) * (x2v - x0v);
-    if (area == 0) return bin;
-    const bool front = area < 0;
-    if ((dc.opt.cull == Cull::Back && !front) || (dc.opt.cull == Cull::Front && front)) return bin;
-    // A box of a few pixel centres (most triangles of a dense mesh): drop the
-    // triangle here if it covers none of them, with emit()'s edge functions
-    // and top-left rule. It would write nothing, so nothing changes.
-    if ((x1 - x0 + 1) * (y1 - y0 + 1) <= 4 &&
-        !covers_a_centre(x0v, y0v, x1v, y1v, x2v, y2v, front, x0, y0, x1, y1))
-        return bin;
-    bin.direct = true;
-    bin.x0 = int32_t(x0);
-    bin.y0 = int32_t(y0);
-    bin.x1 = int32_t(x1);
-    bin.y1 = int32_t(y1);
-    return bin;
+void bin_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
+                 std::vector<TriSetup>& clipped) {
+    setup_clipped(cm, tri, opt, region, clipped);
 }
 
 } // namespace canopy::raster::detail
