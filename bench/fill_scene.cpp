@@ -37,7 +37,12 @@ FillScene make_fill_scene(uint32_t count, int width, int height, uint64_t seed, 
             lo = glm::min(lo, v);
             hi = glm::max(hi, v);
         }
-        glm::dvec2 at(rng.uniform(-lo.x, double(width) - hi.x), rng.uniform(-lo.y, double(height) - hi.y));
+        // One draw per statement: the order of a call's arguments is unspecified
+        // (gcc and clang differ), and the scene must not depend on the compiler.
+        // y first keeps the scenes gcc has always made.
+        const double at_y = rng.uniform(-lo.y, double(height) - hi.y);
+        const double at_x = rng.uniform(-lo.x, double(width) - hi.x);
+        glm::dvec2 at(at_x, at_y);
         float z = -float(rng.uniform(0.01, 0.99));
         for (auto& v : p) {
             s.mesh.indices.push_back(uint32_t(s.mesh.positions.size()));
