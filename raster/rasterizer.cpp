@@ -269,6 +269,8 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
     std::vector<std::unique_ptr<detail::TileBuffer>> buffers(size_t(pool.size()));
     std::vector<Chunk> chunks;
     const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
+    const uint32_t* const indices = mesh.indices.data();
+    const ClipMesh::Screen* const screen = cm.screen.data();
 
     if (clear && total == 0) {
         out.clear();
@@ -341,8 +343,19 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
                 load_tile(out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, *buf);
             for (uint32_t c = 0; c < nchunks; ++c) {
                 const Chunk& ch = chunks[c];
-                for (uint32_t k = ch.offset[t]; k < ch.offset[t + 1]; ++k) {
+                const uint32_t kend = ch.offset[t + 1];
+                for (uint32_t k = ch.offset[t]; k < kend; ++k) {
                     const uint32_t e = ch.items[k];
+                    // The tile's triangles are scattered over the mesh: fetch the
+                    // indices 8 entries ahead and the vertices 4 ahead.
+                    if (k + 8 < kend && !(ch.items[k + 8] & kClippedEntry))
+                        __builtin_prefetch(&indices[size_t(ch.items[k + 8]) * 3]);
+                    if (k + 4 < kend && !(ch.items[k + 4] & kClippedEntry)) {
+                        const uint32_t* ahead = &indices[size_t(ch.items[k + 4]) * 3];
+                        __builtin_prefetch(&screen[ahead[0]]);
+                        __builtin_prefetch(&screen[ahead[1]]);
+                        __builtin_prefetch(&screen[ahead[2]]);
+                    }
                     if (!(e & kClippedEntry)) {
                         detail::cover_unclipped(dc, e, ctx, *buf, opt.scalar_reference);
                         continue;
