@@ -138,6 +138,19 @@ struct Bin {
     int32_t x0 = 0, y0 = 0, x1 = -1, y1 = -1;      // pixel box of a direct triangle
     uint32_t first_clipped = 0, clipped_count = 0; // its clipped setups otherwise
 };
+// bin_simd's results for a block of triangles.
+struct BinLanes {
+    static constexpr size_t kBlock = 256; // triangles per call
+    static constexpr size_t kMax = 32;    // more double lanes than any target has
+    bool plain[kBlock];                   // all three vertices have outcode 0 (else: ignore the rest)
+    bool keep[kBlock];                    // bin_triangle would bin it directly ...
+    int32_t box[kBlock][4];               // ... with this pixel box (x0, y0, x1, y1), set when kept
+};
+// bin_triangle's decisions for tris[0, k), k = the count returned (a multiple
+// of the lane count, <= n <= kBlock), for the triangles that are plain; the
+// caller bins the others and the rest with bin_triangle.
+size_t bin_simd(const DrawContext& dc, const uint32_t* tris, size_t n, BinLanes& out);
+
 // Clips a triangle and appends the set-ups of the pieces.
 void bin_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
                  std::vector<TriSetup>& clipped);

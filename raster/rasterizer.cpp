@@ -288,17 +288,34 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
             ch.range.clear();
             uint64_t begin = base + uint64_t(c) * limits::kChunkTriangles;
             uint64_t end = std::min<uint64_t>(begin + limits::kChunkTriangles, base + count);
-            for (uint64_t i = begin; i < end; ++i) {
-                uint32_t tri = opt.triangles.empty() ? uint32_t(i) : opt.triangles[i];
-                detail::Bin b = detail::bin_triangle(dc, tri, ch.clipped);
-                if (b.direct) {
-                    ch.entry.push_back(tri);
-                    ch.range.push_back(tile_box(b.x0, b.y0, b.x1, b.y1));
-                }
-                for (uint32_t k = b.first_clipped; k < b.first_clipped + b.clipped_count; ++k) {
-                    const detail::TriSetup& s = ch.clipped[k];
-                    ch.entry.push_back(kClippedEntry | k);
-                    ch.range.push_back(tile_box(s.x0, s.y0, s.x1, s.y1));
+            detail::BinLanes lanes;
+            uint32_t ids[detail::BinLanes::kBlock];
+            for (uint64_t block = begin; block < end; block += detail::BinLanes::kBlock) {
+                const size_t m = size_t(std::min<uint64_t>(detail::BinLanes::kBlock, end - block));
+                for (size_t j = 0; j < m; ++j)
+                    ids[j] = opt.triangles.empty() ? uint32_t(block + j) : opt.triangles[block + j];
+                // The reference decides alone for the scalar reference and the tail.
+                const size_t done = opt.scalar_reference ? 0 : detail::bin_simd(dc, ids, m, lanes);
+                for (size_t j = 0; j < m; ++j) {
+                    const uint32_t tri = ids[j];
+                    if (j < done && lanes.plain[j]) {
+                        if (lanes.keep[j]) {
+                            const int32_t* bx = lanes.box[j];
+                            ch.entry.push_back(tri);
+                            ch.range.push_back(tile_box(bx[0], bx[1], bx[2], bx[3]));
+                        }
+                        continue;
+                    }
+                    detail::Bin b = detail::bin_triangle(dc, tri, ch.clipped);
+                    if (b.direct) {
+                        ch.entry.push_back(tri);
+                        ch.range.push_back(tile_box(b.x0, b.y0, b.x1, b.y1));
+                    }
+                    for (uint32_t k = b.first_clipped; k < b.first_clipped + b.clipped_count; ++k) {
+                        const detail::TriSetup& s = ch.clipped[k];
+                        ch.entry.push_back(kClippedEntry | k);
+                        ch.range.push_back(tile_box(s.x0, s.y0, s.x1, s.y1));
+                    }
                 }
             }
             ch.offset.assign(ntiles + 1, 0);
