@@ -2,7 +2,7 @@
 // outcode 0): triangles in lanes, the integer box, area and pixel-centre
 // tests in double lanes, where they are exact: an unclipped vertex lies within
 // the guard band, |x|, |y| < 2^24 sub-pixels, so every product and sum below
-// stays under 2^53.
+// stays under 2^53 (with a region origin within 2^24 sub-pixels).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "raster/bin_simd.cpp"
 #include "hwy/foreach_target.h" // IWYU pragma: keep
@@ -29,6 +29,9 @@ size_t BinSimd(const DrawContext& dc, const uint32_t* tris, size_t n, BinLanes& 
     const auto wx0 = hn::Set(d, double(dc.wbox.x0)), wx1 = hn::Set(d, double(dc.wbox.x1));
     const auto wy0 = hn::Set(d, double(dc.wbox.y0)), wy1 = hn::Set(d, double(dc.wbox.y1));
     const double ox = double(dc.ox), oy = double(dc.oy);
+    // Regions far from the frame (none of whose pixels such a triangle can
+    // reach) would take the coordinates past the exact range: the scalar path.
+    if (ox < -0x1p24 || ox > 0x1p24 || oy < -0x1p24 || oy > 0x1p24) return 0;
     const Cull cull = dc.opt.cull;
     size_t done = 0;
     for (; done + lanes <= n; done += lanes) {
