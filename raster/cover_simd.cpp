@@ -8,6 +8,7 @@
 #include "hwy/highway.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "raster/pipeline.hpp"
 
@@ -15,6 +16,77 @@ HWY_BEFORE_NAMESPACE();
 namespace canopy::raster::detail {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+
+#if HWY_TARGET != HWY_SCALAR
+// Boxes at most half a vector wide: two rows per vector (lanes [0, n/2) row
+// y, [n/2, n) row y + 1), the same per-pixel operations as below.
+template <class DI, class DF, class DU>
+HWY_INLINE void CoverTwoRows(DI di, DF df, DU du, const TriSetup& t, const CoverContext& ctx,
+                             TileBuffer& tile, int xa, int xb, int ya, int yb) {
+    const hn::Half<DF> dh;
+    const hn::Half<DU> duh;
+    const int half = int(hn::Lanes(di)) / 2;
+    const auto lane = hn::Iota(di, 0);
+    const auto col = hn::And(lane, hn::Set(di, half - 1));
+    const auto upper = hn::Gt(lane, hn::Set(di, half - 1));
+    const auto down = hn::IfThenElseZero(upper, hn::Set(di, 1));
+    // Lane offsets: col pixels right, `down` rows down (|b| * 256 < 2^24, checked by the caller).
+    const auto s0 = hn::Add(hn::Mul(col, hn::Set(di, t.a[0] * limits::kSubpixel)),
+                            hn::Mul(down, hn::Set(di, t.b[0] * limits::kSubpixel)));
+    const auto s1 = hn::Add(hn::Mul(col, hn::Set(di, t.a[1] * limits::kSubpixel)),
+                            hn::Mul(down, hn::Set(di, t.b[1] * limits::kSubpixel)));
+    const auto s2 = hn::Add(hn::Mul(col, hn::Set(di, t.a[2] * limits::kSubpixel)),
+                            hn::Mul(down, hn::Set(di, t.b[2] * limits::kSubpixel)));
+    const auto t0 = hn::Set(di, int32_t(t.t[0]) - 1), t1 = hn::Set(di, int32_t(t.t[1]) - 1),
+               t2 = hn::Set(di, int32_t(t.t[2]) - 1);
+    const auto cols = hn::Lt(col, hn::Set(di, xb - xa + 1));
+    const auto inv_area = hn::Set(df, t.inv_area);
+    const auto z0 = hn::Set(df, t.z[0]), z1 = hn::Set(df, t.z[1]), z2 = hn::Set(df, t.z[2]);
+    const auto w0 = hn::Set(df, t.w[0]), w1 = hn::Set(df, t.w[1]), w2 = hn::Set(df, t.w[2]);
+    const auto u0 = hn::Set(df, t.u[0]), u1 = hn::Set(df, t.u[1]), u2 = hn::Set(df, t.u[2]);
+    const auto v0 = hn::Set(df, t.v[0]), v1 = hn::Set(df, t.v[1]), v2 = hn::Set(df, t.v[2]);
+    const auto object = hn::Set(duh, t.object), prim = hn::Set(duh, t.prim);
+    const int64_t X = int64_t(xa) * limits::kSubpixel + limits::kSubpixel / 2;
+    for (int y = ya; y <= yb; y += 2) {
+        const int64_t Y = int64_t(y) * limits::kSubpixel + limits::kSubpixel / 2;
+        const bool two = y + 1 <= yb;
+        const auto e0 = hn::Add(hn::Set(di, int32_t(t.a[0] * X + t.b[0] * Y + t.c[0])), s0);
+        const auto e1 = hn::Add(hn::Set(di, int32_t(t.a[1] * X + t.b[1] * Y + t.c[1])), s1);
+        const auto e2 = hn::Add(hn::Set(di, int32_t(t.a[2] * X + t.b[2] * Y + t.c[2])), s2);
+        auto lanes_on = two ? cols : hn::AndNot(upper, cols);
+        auto inside = hn::And(hn::And(hn::Gt(e0, t0), hn::Gt(e1, t1)), hn::And(hn::Gt(e2, t2), lanes_on));
+        if (hn::AllFalse(di, inside)) continue;
+        const auto l1 = hn::Mul(hn::ConvertTo(df, e1), inv_area);
+        const auto l2 = hn::Mul(hn::ConvertTo(df, e2), inv_area);
+        const auto z = hn::Add(hn::Add(z0, hn::Mul(l1, z1)), hn::Mul(l2, z2));
+        const size_t i = size_t(y - ctx.tile_y) * kTileStride + size_t(xa - ctx.tile_x);
+        const size_t i2 = two ? i + kTileStride : i; // row y + 1, or (all masked) row y again
+        const auto depth = hn::Combine(df, hn::LoadU(dh, tile.depth + i2), hn::LoadU(dh, tile.depth + i));
+        const auto pass = hn::And(hn::RebindMask(df, inside), hn::Lt(z, depth));
+        if (hn::AllFalse(df, pass)) continue;
+        const auto iw = hn::Add(hn::Add(w0, hn::Mul(l1, w1)), hn::Mul(l2, w2));
+        const auto bu = hn::Add(hn::Add(u0, hn::Mul(l1, u1)), hn::Mul(l2, u2));
+        const auto bv = hn::Add(hn::Add(v0, hn::Mul(l1, v1)), hn::Mul(l2, v2));
+        const auto b1 = hn::Div(bu, iw), b2 = hn::Div(bv, iw);
+        const auto pv = hn::VecFromMask(df, pass);
+        const auto lo = hn::MaskFromVec(hn::LowerHalf(dh, pv)), hi = hn::MaskFromVec(hn::UpperHalf(dh, pv));
+        hn::BlendedStore(hn::LowerHalf(dh, z), lo, dh, tile.depth + i);
+        hn::BlendedStore(hn::LowerHalf(dh, b1), lo, dh, tile.b1 + i);
+        hn::BlendedStore(hn::LowerHalf(dh, b2), lo, dh, tile.b2 + i);
+        const auto ulo = hn::RebindMask(duh, lo);
+        hn::BlendedStore(object, ulo, duh, tile.id + i);
+        hn::BlendedStore(prim, ulo, duh, tile.prim + i);
+        if (!two) continue;
+        hn::BlendedStore(hn::UpperHalf(dh, z), hi, dh, tile.depth + i2);
+        hn::BlendedStore(hn::UpperHalf(dh, b1), hi, dh, tile.b1 + i2);
+        hn::BlendedStore(hn::UpperHalf(dh, b2), hi, dh, tile.b2 + i2);
+        const auto uhi = hn::RebindMask(duh, hi);
+        hn::BlendedStore(object, uhi, duh, tile.id + i2);
+        hn::BlendedStore(prim, uhi, duh, tile.prim + i2);
+    }
+    (void)du;
+}
+#endif
 
 void CoverSimd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) {
     if (t.cutout || !t.simd) {
@@ -27,6 +99,18 @@ void CoverSimd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) {
     const int n = int(hn::Lanes(di));
     const int xa = std::max(t.x0, ctx.tile_x), xb = std::min(t.x1, ctx.tile_x + ctx.width - 1);
     const int ya = std::max(t.y0, ctx.tile_y), yb = std::min(t.y1, ctx.tile_y + ctx.height - 1);
+#if HWY_TARGET != HWY_SCALAR
+    // A narrow triangle (its own box at most n/2 wide, so its edges' b are
+    // small enough for the row step in int32) takes two rows per vector.
+    const int64_t lim = int64_t(1) << 24;
+    if (n >= 8 && t.x1 - t.x0 + 1 <= n / 2 && yb > ya &&
+        std::llabs(int64_t(t.b[0]) * limits::kSubpixel) < lim &&
+        std::llabs(int64_t(t.b[1]) * limits::kSubpixel) < lim &&
+        std::llabs(int64_t(t.b[2]) * limits::kSubpixel) < lim) {
+        CoverTwoRows(di, df, du, t, ctx, tile, xa, xb, ya, yb);
+        return;
+    }
+#endif
 
     // Lane j of edge k adds j steps of one pixel: j * a[k] * 256 (fits, by fits_int32).
     const auto lane = hn::Iota(di, 0);
