@@ -35,7 +35,11 @@ ClipMesh::Screen project_vertex(double x, double y, double z, double w, int widt
 
 } // namespace detail
 
-Status validate_mesh(const Mesh& m) {
+namespace {
+
+// validate_mesh, with the index scan (the one pass over the whole index
+// buffer) split over `pool` when there is one.
+Status validate(const Mesh& m, ThreadPool* pool) {
     auto bad = [](std::string what) { return Status(make_error(ErrorKind::InvalidInput, "mesh: " + what)); };
     size_t nv = m.positions.size(), nt = m.triangle_count();
     if (m.indices.size() % 3 != 0) return bad("index count is not a multiple of 3");
@@ -46,8 +50,25 @@ Status validate_mesh(const Mesh& m) {
         return bad("object ids and triangles differ in count");
     if (!m.material_ids.empty() && m.material_ids.size() != nt)
         return bad("material ids and triangles differ in count");
-    for (size_t i = 0; i < m.indices.size(); ++i)
-        if (m.indices[i] >= nv) return bad("index " + std::to_string(i) + " is out of range");
+    // A plain reduction first (vectorised, by blocks), the culprit only on failure.
+    const size_t ni = m.indices.size(), block = size_t(1) << 18;
+    const uint32_t nblocks = uint32_t((ni + block - 1) / block);
+    std::vector<uint32_t> block_max(nblocks, 0);
+    const auto scan = [&](uint32_t b, int) {
+        uint32_t mx = 0;
+        for (size_t i = size_t(b) * block, end = std::min(ni, i + block); i < end; ++i)
+            mx = std::max(mx, m.indices[i]);
+        block_max[b] = mx;
+    };
+    if (pool)
+        pool->run(nblocks, scan);
+    else
+        for (uint32_t b = 0; b < nblocks; ++b) scan(b, 0);
+    uint32_t max_index = 0;
+    for (uint32_t mx : block_max) max_index = std::max(max_index, mx);
+    if (ni > 0 && max_index >= nv)
+        for (size_t i = 0; i < m.indices.size(); ++i)
+            if (m.indices[i] >= nv) return bad("index " + std::to_string(i) + " is out of range");
     size_t nm = std::max<size_t>(m.materials.size(), 1);
     for (uint16_t id : m.material_ids)
         if (id >= nm) return bad("material id " + std::to_string(id) + " is out of range");
@@ -62,54 +83,88 @@ Status validate_mesh(const Mesh& m) {
     return {};
 }
 
+} // namespace
+
+Status validate_mesh(const Mesh& m) {
+    return validate(m, nullptr);
+}
+
+namespace detail {
+
+void transform_scalar(const TransformParams& tp, const glm::vec3* pos, size_t begin, size_t end,
+                      glm::vec4* clip, ClipMesh::Screen* screen) {
+    const float* m = tp.m;
+    for (size_t i = begin; i < end; ++i) {
+        const glm::vec3 p = pos[i];
+        glm::vec4 c;
+        // Written out: a fixed order of operations, whatever GLM's build.
+        for (int r = 0; r < 4; ++r) c[r] = ((m[r] * p.x + m[4 + r] * p.y) + m[8 + r] * p.z) + m[12 + r];
+        clip[i] = c;
+        screen[i] = ClipMesh::Screen{};
+        uint32_t code = 0;
+        if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || !std::isfinite(c.w)) {
+            screen[i].outcode = kOutNonFinite;
+            continue;
+        }
+        if (c.z < -c.w) code |= kOutNear;
+        if (c.z > c.w) code |= kOutFar;
+        if (c.x < -c.w) code |= kOutLeft;
+        if (c.x > c.w) code |= kOutRight;
+        if (c.y < -c.w) code |= kOutBottom;
+        if (c.y > c.w) code |= kOutTop;
+        if (std::fabs(c.x) > tp.gx * c.w || std::fabs(c.y) > tp.gy * c.w) code |= kOutGuard;
+        if (code & kNeedsClip) {
+            screen[i].outcode = code;
+            continue;
+        }
+        ClipMesh::Screen s = project_vertex(c.x, c.y, c.z, c.w, tp.width, tp.height);
+        s.outcode |= code;
+        screen[i] = s;
+    }
+}
+
+} // namespace detail
+
 ClipMesh transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool) {
     ClipMesh cm;
+    transform(mesh, camera, pool, cm);
+    return cm;
+}
+
+void transform(const Mesh& mesh, const Camera& camera, ThreadPool& pool, ClipMesh& cm) {
     cm.mesh = &mesh;
     cm.camera = camera;
-    cm.status = validate_mesh(mesh);
+    cm.status = validate(mesh, &pool);
     if (camera.width <= 0 || camera.height <= 0 || camera.width > limits::kMaxTargetSize ||
         camera.height > limits::kMaxTargetSize)
         cm.status = Status(make_error(ErrorKind::LimitExceeded, "camera frame must be 1 to " +
                                                                     std::to_string(limits::kMaxTargetSize) +
                                                                     " pixels on each side"));
-    if (!cm.status.ok()) return cm;
+    if (!cm.status.ok()) {
+        cm.clip.clear();
+        cm.screen.clear();
+        return;
+    }
     const size_t n = mesh.positions.size();
+    // Every element is written below: resizing a reused ClipMesh costs nothing.
     cm.clip.resize(n);
     cm.screen.resize(n);
+    detail::TransformParams tp;
     const glm::mat4 m = camera.view_proj();
-    const float gx = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.width);
-    const float gy = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.height);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) tp.m[c * 4 + r] = m[c][r];
+    tp.gx = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.width);
+    tp.gy = 1.0f + 2.0f * float(limits::kGuardBand) / float(camera.height);
+    tp.width = camera.width;
+    tp.height = camera.height;
     const uint32_t block = 8192;
     pool.run(uint32_t((n + block - 1) / block), [&](uint32_t b, int) {
-        size_t end = std::min(n, size_t(b + 1) * block);
-        for (size_t i = size_t(b) * block; i < end; ++i) {
-            const glm::vec3 p = mesh.positions[i];
-            glm::vec4 c;
-            // Written out: a fixed order of operations, whatever GLM's build.
-            for (int r = 0; r < 4; ++r) c[r] = ((m[0][r] * p.x + m[1][r] * p.y) + m[2][r] * p.z) + m[3][r];
-            cm.clip[i] = c;
-            uint32_t code = 0;
-            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || !std::isfinite(c.w)) {
-                cm.screen[i].outcode = detail::kOutNonFinite;
-                continue;
-            }
-            if (c.z < -c.w) code |= detail::kOutNear;
-            if (c.z > c.w) code |= detail::kOutFar;
-            if (c.x < -c.w) code |= detail::kOutLeft;
-            if (c.x > c.w) code |= detail::kOutRight;
-            if (c.y < -c.w) code |= detail::kOutBottom;
-            if (c.y > c.w) code |= detail::kOutTop;
-            if (std::fabs(c.x) > gx * c.w || std::fabs(c.y) > gy * c.w) code |= detail::kOutGuard;
-            if (code & detail::kNeedsClip) {
-                cm.screen[i].outcode = code;
-                continue;
-            }
-            ClipMesh::Screen s = detail::project_vertex(c.x, c.y, c.z, c.w, camera.width, camera.height);
-            s.outcode |= code;
-            cm.screen[i] = s;
-        }
+        const size_t begin = size_t(b) * block, end = std::min(n, begin + block);
+        const size_t done = detail::transform_simd(tp, mesh.positions.data() + begin, end - begin,
+                                                   cm.clip.data() + begin, cm.screen.data() + begin);
+        detail::transform_scalar(tp, mesh.positions.data(), begin + done, end, cm.clip.data(),
+                                 cm.screen.data());
     });
-    return cm;
 }
 
 namespace {
@@ -142,24 +197,45 @@ void load_tile(const GBuffer& g, int tx, int ty, int w, int h, detail::TileBuffe
     }
 }
 
+void clear_gbuffer_tile(GBuffer& g, int tx, int ty, int w, int h) {
+    for (int y = 0; y < h; ++y) {
+        const size_t i = g.index(tx, ty + y);
+        std::fill_n(&g.depth[i], w, std::numeric_limits<float>::infinity());
+        std::fill_n(&g.id[i], w, 0u);
+        std::fill_n(&g.prim[i], w, 0u);
+        std::fill_n(&g.b1[i], w, 0.0f);
+        std::fill_n(&g.b2[i], w, 0.0f);
+    }
+}
+
+// Clears depth and prim only: id, b1 and b2 are written together with prim,
+// so store_tile(cleared = true) takes them where prim is set and 0 elsewhere.
 void clear_tile(int h, detail::TileBuffer& t) {
     const size_t n = size_t(h) * detail::kTileStride;
     std::fill_n(t.depth, n, std::numeric_limits<float>::infinity());
-    std::fill_n(t.id, n, 0u);
     std::fill_n(t.prim, n, 0u);
-    std::fill_n(t.b1, n, 0.0f);
-    std::fill_n(t.b2, n, 0.0f);
 }
 
-void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, GBuffer& g) {
+template <typename T>
+void copy_covered(const T* src, const uint32_t* prim, int n, T* dst) {
+    for (int i = 0; i < n; ++i) dst[i] = prim[i] != 0 ? src[i] : T(0);
+}
+
+void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, bool cleared, GBuffer& g) {
     for (int y = 0; y < h; ++y) {
         size_t dst = g.index(tx, ty + y);
         size_t src = size_t(y) * detail::kTileStride;
         std::copy_n(&t.depth[src], w, &g.depth[dst]);
-        std::copy_n(&t.id[src], w, &g.id[dst]);
         std::copy_n(&t.prim[src], w, &g.prim[dst]);
-        std::copy_n(&t.b1[src], w, &g.b1[dst]);
-        std::copy_n(&t.b2[src], w, &g.b2[dst]);
+        if (cleared) {
+            copy_covered(&t.id[src], &t.prim[src], w, &g.id[dst]);
+            copy_covered(&t.b1[src], &t.prim[src], w, &g.b1[dst]);
+            copy_covered(&t.b2[src], &t.prim[src], w, &g.b2[dst]);
+        } else {
+            std::copy_n(&t.id[src], w, &g.id[dst]);
+            std::copy_n(&t.b1[src], w, &g.b1[dst]);
+            std::copy_n(&t.b2[src], w, &g.b2[dst]);
+        }
     }
 }
 
@@ -192,6 +268,9 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
     const uint32_t ntiles = uint32_t(tiles_x * tiles_y);
     std::vector<std::unique_ptr<detail::TileBuffer>> buffers(size_t(pool.size()));
     std::vector<Chunk> chunks;
+    const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
+    const uint32_t* const indices = mesh.indices.data();
+    const ClipMesh::Screen* const screen = cm.screen.data();
 
     if (clear && total == 0) {
         out.clear();
@@ -209,17 +288,34 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
             ch.range.clear();
             uint64_t begin = base + uint64_t(c) * limits::kChunkTriangles;
             uint64_t end = std::min<uint64_t>(begin + limits::kChunkTriangles, base + count);
-            for (uint64_t i = begin; i < end; ++i) {
-                uint32_t tri = opt.triangles.empty() ? uint32_t(i) : opt.triangles[i];
-                detail::Bin b = detail::bin_triangle(cm, tri, opt, region, ch.clipped);
-                if (b.direct) {
-                    ch.entry.push_back(tri);
-                    ch.range.push_back(tile_box(b.x0, b.y0, b.x1, b.y1));
-                }
-                for (uint32_t k = b.first_clipped; k < b.first_clipped + b.clipped_count; ++k) {
-                    const detail::TriSetup& s = ch.clipped[k];
-                    ch.entry.push_back(kClippedEntry | k);
-                    ch.range.push_back(tile_box(s.x0, s.y0, s.x1, s.y1));
+            detail::BinLanes lanes;
+            uint32_t ids[detail::BinLanes::kBlock];
+            for (uint64_t block = begin; block < end; block += detail::BinLanes::kBlock) {
+                const size_t m = size_t(std::min<uint64_t>(detail::BinLanes::kBlock, end - block));
+                for (size_t j = 0; j < m; ++j)
+                    ids[j] = opt.triangles.empty() ? uint32_t(block + j) : opt.triangles[block + j];
+                // The reference decides alone for the scalar reference and the tail.
+                const size_t done = opt.scalar_reference ? 0 : detail::bin_simd(dc, ids, m, lanes);
+                for (size_t j = 0; j < m; ++j) {
+                    const uint32_t tri = ids[j];
+                    if (j < done && lanes.plain[j]) {
+                        if (lanes.keep[j]) {
+                            const int32_t* bx = lanes.box[j];
+                            ch.entry.push_back(tri);
+                            ch.range.push_back(tile_box(bx[0], bx[1], bx[2], bx[3]));
+                        }
+                        continue;
+                    }
+                    detail::Bin b = detail::bin_triangle(dc, tri, ch.clipped);
+                    if (b.direct) {
+                        ch.entry.push_back(tri);
+                        ch.range.push_back(tile_box(b.x0, b.y0, b.x1, b.y1));
+                    }
+                    for (uint32_t k = b.first_clipped; k < b.first_clipped + b.clipped_count; ++k) {
+                        const detail::TriSetup& s = ch.clipped[k];
+                        ch.entry.push_back(kClippedEntry | k);
+                        ch.range.push_back(tile_box(s.x0, s.y0, s.x1, s.y1));
+                    }
                 }
             }
             ch.offset.assign(ntiles + 1, 0);
@@ -243,6 +339,13 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
                 any = chunks[c].offset[t + 1] > chunks[c].offset[t];
             // A cleared buffer's untouched tile must still be cleared, once.
             if (!any && !(clear && first)) return;
+            if (!any) { // cleared and nothing to draw: straight into the G-buffer
+                const int tx = int(t % uint32_t(tiles_x)) * limits::kTileSize;
+                const int ty = int(t / uint32_t(tiles_x)) * limits::kTileSize;
+                clear_gbuffer_tile(out, tx, ty, std::min(limits::kTileSize, region.width - tx),
+                                   std::min(limits::kTileSize, region.height - ty));
+                return;
+            }
             auto& buf = buffers[size_t(worker)];
             if (!buf) buf = std::make_unique<detail::TileBuffer>();
             detail::CoverContext ctx;
@@ -257,21 +360,31 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
                 load_tile(out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, *buf);
             for (uint32_t c = 0; c < nchunks; ++c) {
                 const Chunk& ch = chunks[c];
-                for (uint32_t k = ch.offset[t]; k < ch.offset[t + 1]; ++k) {
+                const uint32_t kend = ch.offset[t + 1];
+                for (uint32_t k = ch.offset[t]; k < kend; ++k) {
                     const uint32_t e = ch.items[k];
-                    detail::TriSetup local;
-                    const detail::TriSetup* s = &local;
-                    if (e & kClippedEntry)
-                        s = &ch.clipped[e & ~kClippedEntry];
-                    else if (!detail::setup_unclipped(cm, e, opt, region, local))
+                    // The tile's triangles are scattered over the mesh: fetch the
+                    // indices 8 entries ahead and the vertices 4 ahead.
+                    if (k + 8 < kend && !(ch.items[k + 8] & kClippedEntry))
+                        __builtin_prefetch(&indices[size_t(ch.items[k + 8]) * 3]);
+                    if (k + 4 < kend && !(ch.items[k + 4] & kClippedEntry)) {
+                        const uint32_t* ahead = &indices[size_t(ch.items[k + 4]) * 3];
+                        __builtin_prefetch(&screen[ahead[0]]);
+                        __builtin_prefetch(&screen[ahead[1]]);
+                        __builtin_prefetch(&screen[ahead[2]]);
+                    }
+                    if (!(e & kClippedEntry)) {
+                        detail::cover_unclipped(dc, e, ctx, *buf, opt.scalar_reference);
                         continue;
+                    }
+                    const detail::TriSetup& s = ch.clipped[e & ~kClippedEntry];
                     if (opt.scalar_reference)
-                        detail::cover_scalar(*s, ctx, *buf);
+                        detail::cover_scalar(s, ctx, *buf);
                     else
-                        detail::cover_simd(*s, ctx, *buf);
+                        detail::cover_simd(s, ctx, *buf);
                 }
             }
-            store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, out);
+            store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, out);
         });
     }
     return {};

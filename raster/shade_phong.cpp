@@ -145,19 +145,29 @@ void fetch(const Mesh& mesh, uint32_t prim, TriangleData& d) {
 // Fills the row's inputs for the covered pixels of G-buffer row y from x0,
 // compacted: slot k is pixel x0 + where[k].
 // Empty pixels get the background as they pass.
+// `uniform`: the one untextured material every triangle has, if so (its
+// colours are then filled once per run, not per pixel).
 int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_t background,
-               uint8_t* out_row, ShadeRow& row, int* where) {
-    TriangleData d;
+               const Material* uniform, uint8_t* out_row, ShadeRow& row, int* where) {
+    const size_t base = g.index(x0, y);
+    const uint32_t* const prims = g.prim.data() + base;
+    const float* const b1s = g.b1.data() + base;
+    const float* const b2s = g.b2.data() + base;
+    // Background everywhere first (covered pixels are overwritten once lit),
+    // then the covered pixels listed, so the loop below never branches on
+    // empty ones.
+    for (int j = 0; j < n; ++j) std::memcpy(out_row + size_t(j) * 4, &background, 4);
     int m = 0;
     for (int j = 0; j < n; ++j) {
-        size_t i = g.index(x0 + j, y);
-        uint32_t prim = g.prim[i];
-        if (prim == 0) {
-            std::memcpy(out_row + size_t(j) * 4, &background, 4);
-            continue;
-        }
+        where[m] = j;
+        m += prims[j] != 0;
+    }
+    TriangleData d;
+    for (int k = 0; k < m; ++k) {
+        const int j = where[k];
+        const uint32_t prim = prims[j];
         if (prim != d.prim) fetch(mesh, prim, d);
-        float b1 = g.b1[i], b2 = g.b2[i], b0 = (1.0f - b1) - b2;
+        float b1 = b1s[j], b2 = b2s[j], b0 = (1.0f - b1) - b2;
         const glm::vec3 &p0 = d.p[0], &p1 = d.p[1], &p2 = d.p[2];
         glm::vec3 nrm;
         if (d.smooth) {
@@ -167,8 +177,15 @@ int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_
         } else {
             nrm = glm::cross(p1 - p0, p2 - p0);
         }
-        const Material& mat = *d.mat;
         if (d.flip) nrm = -nrm;
+        row.nx[k] = nrm.x;
+        row.ny[k] = nrm.y;
+        row.nz[k] = nrm.z;
+        row.px[k] = (p0.x * b0 + p1.x * b1) + p2.x * b2;
+        row.py[k] = (p0.y * b0 + p1.y * b1) + p2.y * b2;
+        row.pz[k] = (p0.z * b0 + p1.z * b1) + p2.z * b2;
+        if (uniform) continue;
+        const Material& mat = *d.mat;
         glm::vec3 kd = mat.diffuse;
         if (d.textured) {
             const glm::vec2 &t0 = d.t[0], &t1 = d.t[1], &t2 = d.t[2];
@@ -177,20 +194,22 @@ int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_
             Texel tx = sample_bilinear(mesh.textures[size_t(mat.texture)], u, v);
             kd = glm::vec3(kd.r * tx.r, kd.g * tx.g, kd.b * tx.b);
         }
-        row.nx[m] = nrm.x;
-        row.ny[m] = nrm.y;
-        row.nz[m] = nrm.z;
-        row.px[m] = (p0.x * b0 + p1.x * b1) + p2.x * b2;
-        row.py[m] = (p0.y * b0 + p1.y * b1) + p2.y * b2;
-        row.pz[m] = (p0.z * b0 + p1.z * b1) + p2.z * b2;
-        row.kr[m] = kd.r;
-        row.kg[m] = kd.g;
-        row.kb[m] = kd.b;
-        row.sr[m] = mat.specular.r;
-        row.sg[m] = mat.specular.g;
-        row.sb[m] = mat.specular.b;
-        row.shin[m] = mat.shininess;
-        where[m++] = j;
+        row.kr[k] = kd.r;
+        row.kg[k] = kd.g;
+        row.kb[k] = kd.b;
+        row.sr[k] = mat.specular.r;
+        row.sg[k] = mat.specular.g;
+        row.sb[k] = mat.specular.b;
+        row.shin[k] = mat.shininess;
+    }
+    if (uniform) {
+        std::fill_n(row.kr, m, uniform->diffuse.r);
+        std::fill_n(row.kg, m, uniform->diffuse.g);
+        std::fill_n(row.kb, m, uniform->diffuse.b);
+        std::fill_n(row.sr, m, uniform->specular.r);
+        std::fill_n(row.sg, m, uniform->specular.g);
+        std::fill_n(row.sb, m, uniform->specular.b);
+        std::fill_n(row.shin, m, uniform->shininess);
     }
     // Pad lanes up to the widest vector with harmless values so SIMD never sees garbage.
     for (int k = m, end = (m + 15) & ~15; k < end; ++k) {
@@ -215,27 +234,37 @@ void shade_phong(const ClipMesh& cm, const GBuffer& g, const LightSet& lights, c
                            to_u8(opt.background.a)};
     uint32_t background;
     std::memcpy(&background, bg, 4);
-    const int strips = (g.width + 63) / 64;
-    const uint32_t jobs = uint32_t(strips) * uint32_t((g.height + 63) / 64);
+    // Jobs are bands of whole rows, so the G-buffer and the image are read and
+    // written front to back; each row is lit in runs of 64 pixels.
+    constexpr int kBand = 8;
+    const uint32_t jobs = uint32_t((g.height + kBand - 1) / kBand);
+    static const Material kDefault{};
+    const Mesh& mesh = *cm.mesh;
+    const Material* uniform = mesh.materials.empty() ? &kDefault : &mesh.materials[0];
+    if (mesh.materials.size() > 1 || (uniform->texture >= 0 && !mesh.uvs.empty())) uniform = nullptr;
     pool.run(jobs, [&](uint32_t job, int) {
-        const int x0 = int(job % uint32_t(strips)) * 64;
-        const int y0 = int(job / uint32_t(strips)) * 64;
-        const int w = std::min(64, g.width - x0), h = std::min(64, g.height - y0);
+        const int y0 = int(job) * kBand, y1 = std::min(g.height, y0 + kBand);
         detail::ShadeRow row;
         int where[detail::kShadeRow];
-        for (int y = y0; y < y0 + h; ++y) {
-            int m = detail::gather_row(*cm.mesh, g, y, x0, w, background, out.at(x0, y), row, where);
-            if (m == 0) continue;
-            if (opt.scalar_reference)
-                detail::light_row_scalar(ls, row, m);
-            else
-                detail::light_row_simd(ls, row, m);
-            for (int k = 0; k < m; ++k) {
-                uint8_t* p = out.at(x0 + where[k], y);
-                p[0] = to_u8(row.r[k]);
-                p[1] = to_u8(row.g[k]);
-                p[2] = to_u8(row.b[k]);
-                p[3] = 255;
+        for (int y = y0; y < y1; ++y) {
+            for (int x0 = 0; x0 < g.width; x0 += 64) {
+                const int w = std::min(64, g.width - x0);
+                uint8_t* out_row = out.at(x0, y);
+                int m = detail::gather_row(*cm.mesh, g, y, x0, w, background, uniform, out_row, row, where);
+                if (m == 0) continue;
+                if (opt.scalar_reference) {
+                    detail::light_row_scalar(ls, row, m);
+                    for (int k = 0; k < m; ++k) {
+                        uint8_t* p = out_row + size_t(where[k]) * 4;
+                        p[0] = to_u8(row.r[k]);
+                        p[1] = to_u8(row.g[k]);
+                        p[2] = to_u8(row.b[k]);
+                        p[3] = 255;
+                    }
+                } else {
+                    detail::light_row_simd_rgba(ls, row, m);
+                    for (int k = 0; k < m; ++k) std::memcpy(out_row + size_t(where[k]) * 4, &row.rgba[k], 4);
+                }
             }
         }
     });
