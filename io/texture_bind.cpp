@@ -218,6 +218,25 @@ PngCheck check_png_chunks(std::string_view b) {
 Result<raster::Texture> decode_texture(std::string_view file_bytes, const std::string& name) {
     if (file_bytes.size() > size_t(std::numeric_limits<int>::max()))
         return make_error(ErrorKind::LimitExceeded, "image file too large", name);
+    // PNG and JPEG only, by their magic, before stb sees the bytes: stb also
+    // reads TGA (which has no magic at all), PSD, HDR, PIC, PNM, GIF and BMP,
+    // and a 109-byte "TGA" declaring 4096x4096 run-length pixels costs seconds
+    // and 64 MB (fuzz_image's slow units). A PNG whose signature lost or
+    // gained bytes on the way gets its own message.
+    {
+        const std::string_view b = file_bytes;
+        size_t q = 0;
+        while (q < b.size() && uint8_t(b[q]) == 0xFF) ++q; // stb skips fill bytes before SOI
+        const bool jpeg = q >= 1 && q < b.size() && uint8_t(b[q]) == 0xD8;
+        const bool png = b.size() >= 8 && b.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8);
+        if (!png && b.substr(0, 4) == "\x89PNG")
+            return make_error(ErrorKind::InvalidInput,
+                              "corrupt image: damaged PNG signature (sent through a text-mode transfer?)",
+                              name);
+        if (!png && !jpeg)
+            return make_error(ErrorKind::Unsupported,
+                              "not a PNG or JPEG file (the image formats Canopy reads)", name);
+    }
     const PngCheck png = check_png_chunks(file_bytes);
     if (!png.error.empty()) return make_error(ErrorKind::InvalidInput, "corrupt image: " + png.error, name);
     const std::string_view bytes = png.cleaned.empty() ? file_bytes : std::string_view(png.cleaned);
@@ -231,12 +250,7 @@ Result<raster::Texture> decode_texture(std::string_view file_bytes, const std::s
         if (std::string why = unsupported_jpeg(bytes); !why.empty())
             return make_error(ErrorKind::Unsupported, "not a JPEG stb_image reads: " + why, name);
         if (bytes.substr(0, 4) == "\x89PNG")
-            return make_error(
-                ErrorKind::InvalidInput,
-                bytes.substr(0, 8) == std::string_view("\x89PNG\r\n\x1a\n", 8)
-                    ? "corrupt image: invalid PNG header (IHDR)"
-                    : "corrupt image: damaged PNG signature (sent through a text-mode transfer?)",
-                name);
+            return make_error(ErrorKind::InvalidInput, "corrupt image: invalid PNG header (IHDR)", name);
         return make_error(ErrorKind::Unsupported,
                           std::string("not a readable PNG or JPEG: ") + stbi_failure_reason(), name);
     }

@@ -96,3 +96,18 @@ TEST_CASE(
     CHECK(t.error().to_string() ==
           "l.png: corrupt image: PNG chunk 'IDAT' of 1593835664 bytes runs past the end of the file");
 }
+
+TEST_CASE("fuzz_image: only PNG and JPEG reach stb (a 109-byte TGA declaring 4096x4096 pixels is refused)") {
+    const std::string path = std::string(CANOPY_TEST_DATA) + "/fuzz_regress/tga_rle_4096.bin";
+    auto bytes = io::read_file(path, 1 << 20);
+    REQUIRE(bytes.ok());
+    REQUIRE(bytes->size() == 109);
+    auto t = io::decode_texture(*bytes, "t.tga");
+    REQUIRE(!t.ok());
+    CHECK(t.error().kind == ErrorKind::Unsupported);
+    CHECK(t.error().to_string() == "t.tga: not a PNG or JPEG file (the image formats Canopy reads)");
+    // A JPEG after fill bytes, as stb reads it, still counts as a JPEG.
+    auto j = io::decode_texture(std::string("\xff\xff\xd8\xff", 4), "j.jpg");
+    REQUIRE(!j.ok());
+    CHECK(j.error().message.rfind("not a PNG or JPEG file", 0) != 0);
+}

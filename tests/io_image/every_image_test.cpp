@@ -49,8 +49,8 @@ TEST_CASE("every shared image decodes or is refused clearly", "[io][image]") {
         {"pngsuite/png/xhdn0g08.png", "32x32"},
         {"pngsuite/png/xlfn0g04.png",
          "corrupt image: damaged PNG signature (sent through a text-mode transfer?)"},
-        {"pngsuite/png/xs1n0g01.png", "not a readable PNG or JPEG: unknown image type"},
-        {"pngsuite/png/xs4n0g01.png", "not a readable PNG or JPEG: unknown image type"},
+        {"pngsuite/png/xs1n0g01.png", "not a PNG or JPEG file (the image formats Canopy reads)"},
+        {"pngsuite/png/xs4n0g01.png", "not a PNG or JPEG file (the image formats Canopy reads)"},
         {"pngsuite/png/z00n2c08.png", "32x32"},
         {"pngsuite/png/z09n2c08.png", "32x32"},
     };
