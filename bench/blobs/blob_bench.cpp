@@ -2,6 +2,8 @@
 // stage, at 1 and 2 threads; medians over rounds, and the peak resident
 // memory of the process.
 //   canopy_blob_bench [--size N] [--rounds R] [--preset NAME]
+// Last, FNV-1a hashes of the frame's bytes under a few option sets (and of
+// every --passes image), so a speed-up can show it left the bytes alone.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -22,6 +24,11 @@ static double cpu_seconds() {
     getrusage(RUSAGE_SELF, &ru);
     return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
            1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+static uint64_t fnv1a(const std::vector<uint8_t>& bytes, uint64_t h = 1469598103934665603ull) {
+    for (uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+    return h;
 }
 
 static double median(std::vector<double> v) {
@@ -92,5 +99,35 @@ int main(int argc, char** argv) {
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peak resident memory: %.1f MB\n", double(ru.ru_maxrss) / 1024.0);
+    struct Variant {
+        const char* name;
+        void (*set)(npr::blobs::BlobOptions&);
+    };
+    const Variant variants[] = {
+        {"default", [](npr::blobs::BlobOptions&) {}},
+        {"silhouettes", [](npr::blobs::BlobOptions& v) { v.silhouettes = true; }},
+        {"scalar-reference", [](npr::blobs::BlobOptions& v) { v.scalar_reference = true; }},
+        {"detail-0.4", [](npr::blobs::BlobOptions& v) { v.detail = 0.4f; }},
+    };
+    raster::ThreadPool two(2);
+    for (const Variant& v : variants) {
+        npr::blobs::BlobOptions vo = o;
+        v.set(vo);
+        auto f = npr::blobs::render_blobs(scene.value(), vo, cam, two);
+        if (!f) return 1;
+        std::printf("frame hash %-16s %016llx\n", v.name, (unsigned long long)fnv1a(f->image.pixels));
+    }
+    {
+        npr::blobs::BlobPasses passes;
+        auto f = npr::blobs::render_blobs(scene.value(), o, cam, two, &passes);
+        if (!f) return 1;
+        uint64_t h = fnv1a(f->image.pixels);
+        h = fnv1a(passes.structure.pixels, h);
+        for (const auto& g : passes.groups)
+            for (const raster::ImageRGBA8* im :
+                 {&g.group, &g.shrink, &g.peaks, &g.side, &g.abstract, &g.mask, &g.detail, &g.billboard})
+                h = fnv1a(im->pixels, h);
+        std::printf("frame hash %-16s %016llx\n", "passes", (unsigned long long)h);
+    }
     return 0;
 }
