@@ -30,10 +30,12 @@ raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& cam
 //   mask = ambient_b + sum_b diffuse_b * colour_b.r * max(0, n . l_b)
 // with n the interpolated vertex normal (flipped on back faces), l toward
 // each light (directional, or from the pixel's position to a point light).
-// Empty pixels: wash = colour, mask = white. Images get g's size.
+// Empty pixels, and with `only` the pixels where only[i] == 0 (a width x
+// height mask, e.g. the billboard's inside), get wash = colour, mask = white.
+// Images get g's size (their buffers are reused when big enough).
 void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm::vec3 colour,
                          const raster::LightSet& scene, const raster::LightSet& blend,
-                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask);
+                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const uint8_t* only = nullptr);
 
 // out[i] = to_u8(A*a + D*(1 - a)) per byte i, with A = abstract[i]/255,
 // D = detail[i]/255, a = 1 - amount * (1 - mask[i]/255); all channels alike

@@ -48,6 +48,23 @@ struct Shared {
     glm::vec3 ink_colour;
 };
 
+// One worker's buffers, reused from blob to blob (they grow to the largest
+// region the worker meets), so a blob allocates only its billboard.
+struct Scratch {
+    raster::GBuffer group, blob;
+    CoverageMask cov;
+    std::vector<uint8_t> inside;
+    std::vector<uint32_t> prim;
+    std::vector<float> ink;
+    raster::ImageRGBA8 abstract, mask, detail, combined;
+};
+
+void reshape(raster::ImageRGBA8& im, int w, int h) {
+    im.width = w;
+    im.height = h;
+    im.pixels.resize(size_t(w) * size_t(h) * 4);
+}
+
 struct BlobOut {
     bool visible = false;
     Billboard billboard;
@@ -84,24 +101,27 @@ void side_view(const raster::Mesh& blob, const raster::Camera& cam, int w, int h
     raster::shade_phong(cm, g, ls, so, out, one);
 }
 
-BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroupPasses* passes) {
+BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc, BlobStageTimes& times,
+                    BlobGroupPasses* passes) {
     BlobOut r;
     raster::ThreadPool one(1);
     auto t = Clock::now();
     const plant::LeafGroup& group = sh.scene.grouping.groups[sh.scene.leafy[k]];
     const std::vector<uint32_t>& tris = sh.scene.triangles[k];
-    const int pad = int(std::ceil(sh.outline.wide)) + 3;
-    const raster::Rect region = screen_rect(sh.tree, tris, pad);
     if (region.width <= 0) return r;
-    raster::GBuffer g;
+    raster::GBuffer& g = sc.group;
     if (Status s = group_render(sh.tree, tris, region, g, one); !s) {
         r.status = s;
         return r;
     }
     const int W = region.width, H = region.height;
-    CoverageMask cov{W, H, std::vector<uint8_t>(size_t(W) * size_t(H))};
+    const size_t npix = size_t(W) * size_t(H);
+    CoverageMask& cov = sc.cov;
+    cov.width = W;
+    cov.height = H;
+    cov.covered.resize(npix);
     float depth = std::numeric_limits<float>::infinity();
-    for (size_t i = 0; i < cov.covered.size(); ++i) {
+    for (size_t i = 0; i < npix; ++i) {
         cov.covered[i] = g.id[i] != 0;
         depth = std::min(depth, g.depth[i]);
     }
@@ -116,7 +136,7 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
     times.shrink_wrap += since(t);
     const std::vector<glm::vec2> poly =
         bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference);
-    std::vector<uint8_t> inside;
+    std::vector<uint8_t>& inside = sc.inside;
     fill_polygon(poly, W, H, inside);
     times.spline += since(t);
 
@@ -140,7 +160,7 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
     if (!(vz < 0.0f)) vz = -1e-3f;
     raster::Mesh blob = blob_mesh(hf, sh.camera, vz, sh.opt.blob_height, sh.scene.leaf_colour);
     const raster::ClipMesh bcm = raster::transform(blob, sh.camera, one);
-    raster::GBuffer bg;
+    raster::GBuffer& bg = sc.blob;
     raster::DrawOptions bd;
     bd.region = region;
     if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
@@ -149,23 +169,44 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
     }
     times.geometry += since(t);
 
-    // Wash, mask, detail.
+    // Wash, mask, detail. The billboard shows the mix only inside the
+    // outline (clip_to_outline), so without passes to keep, the wash, the
+    // mask and the detail are shaded only there; the other pixels of these
+    // images take their empty values and never reach the billboard.
+    const bool all = passes != nullptr;
     raster::ShadeOptions so;
     so.scalar_reference = sh.opt.scalar_reference;
-    so.background = glm::vec4(sh.scene.leaf_colour, 1.0f);
-    raster::ImageRGBA8 abstract, mask, detail;
-    shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask);
     so.background = glm::vec4(0.0f);
-    raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+    raster::ImageRGBA8 &abstract = sc.abstract, &mask = sc.mask, &detail = sc.detail;
+    shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask,
+                        all ? nullptr : inside.data());
+    reshape(detail, W, H);
+    if (all) {
+        raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+    } else {
+        // The group's ids outside the outline are dropped for the Phong pass
+        // only (silhouettes below still see every leaf's neighbours).
+        sc.prim.resize(npix);
+        for (size_t i = 0; i < npix; ++i) sc.prim[i] = inside[i] ? g.prim[i] : 0u;
+        std::swap(sc.prim, g.prim);
+        raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+        std::swap(sc.prim, g.prim);
+    }
     if (sh.opt.silhouettes)
         draw_silhouettes(g, sh.scene.mesh.triangle_element,
                          silhouette_colour(sh.scene.leaf_colour, sh.opt.silhouette_tone), detail);
-    raster::ImageRGBA8 detail_filled = detail;
-    for (size_t i = 0; i < cov.covered.size(); ++i)
+    if (passes) {
+        passes->detail = detail;
+        flatten(passes->detail, {255, 255, 255, 255});
+    }
+    // Empty detail pixels take the wash.
+    raster::ImageRGBA8& detail_filled = detail;
+    for (size_t i = 0; i < npix; ++i)
         if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
     times.shading += since(t);
 
-    raster::ImageRGBA8 combined(W, H);
+    raster::ImageRGBA8& combined = sc.combined;
+    reshape(combined, W, H);
     if (sh.opt.scalar_reference)
         combine_scalar(abstract.pixels.data(), mask.pixels.data(), detail_filled.pixels.data(), sh.opt.detail,
                        combined.pixels.data(), combined.pixels.size());
@@ -174,7 +215,7 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
                      combined.pixels.data(), combined.pixels.size());
     times.combine += since(t);
 
-    std::vector<float> ink;
+    std::vector<float>& ink = sc.ink;
     outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference);
     r.billboard.id = group.id;
     r.billboard.region = region;
@@ -230,8 +271,6 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
         side_view(blob, sh.camera, W, H, passes->side);
         passes->abstract = abstract;
         passes->mask = mask;
-        passes->detail = detail;
-        flatten(passes->detail, {255, 255, 255, 255});
         passes->billboard = r.billboard.image;
         flatten(passes->billboard, {255, 255, 255, 255});
     }
@@ -326,12 +365,29 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     sh.outline.direction = dl > 0.0f ? dir / dl : glm::vec2(0.0f);
     sh.ink_colour = scene.leaf_colour + (options.outline_color - scene.leaf_colour) * options.outline_mix;
 
+    // Each group's rectangle: its triangles' screen box plus room for the
+    // outline. The largest go first, so the last blob a worker takes is a
+    // small one and the workers finish together (the bytes do not depend on
+    // the order: each blob has its own output).
     const size_t n = scene.leafy.size();
+    const int pad = int(std::ceil(sh.outline.wide)) + 3;
+    std::vector<raster::Rect> regions(n);
+    std::vector<uint32_t> order_of_work(n);
+    for (size_t k = 0; k < n; ++k) {
+        regions[k] = screen_rect(tree, scene.triangles[k], pad);
+        order_of_work[k] = uint32_t(k);
+    }
+    auto area = [&](uint32_t k) { return int64_t(regions[k].width) * int64_t(regions[k].height); };
+    std::stable_sort(order_of_work.begin(), order_of_work.end(),
+                     [&](uint32_t a, uint32_t b) { return area(a) > area(b); });
     std::vector<BlobOut> outs(n);
     std::vector<BlobStageTimes> worker_times(size_t(pool.size()));
+    std::vector<Scratch> scratch(size_t(pool.size()));
     std::vector<BlobGroupPasses> group_passes(passes ? n : 0);
-    pool.run(uint32_t(n), [&](uint32_t k, int worker) {
-        outs[k] = render_blob(sh, k, worker_times[size_t(worker)], passes ? &group_passes[k] : nullptr);
+    pool.run(uint32_t(n), [&](uint32_t j, int worker) {
+        const uint32_t k = order_of_work[j];
+        outs[k] = render_blob(sh, k, regions[k], scratch[size_t(worker)], worker_times[size_t(worker)],
+                              passes ? &group_passes[k] : nullptr);
     });
     std::vector<Billboard> billboards;
     std::vector<BlobInfo> infos;
