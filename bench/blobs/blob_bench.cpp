@@ -1,7 +1,7 @@
 // canopy_blob_bench: one blob-style frame of the default tree, stage by
 // stage, at 1 and 2 threads; medians over rounds, and the peak resident
 // memory of the process.
-//   canopy_blob_bench [--size N] [--rounds R] [--preset NAME]
+//   canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]
 // Last, FNV-1a hashes of the frame's bytes under a few option sets (and of
 // every --passes image), so a speed-up can show it left the bytes alone.
 #include <sys/resource.h>
@@ -37,19 +37,21 @@ static double median(std::vector<double> v) {
 }
 
 int main(int argc, char** argv) {
-    int size = 1024, rounds = 15;
+    int size = 1024, rounds = 15, hashes = 1;
     std::string preset = "broadleaf";
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--size"))
             size = std::atoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--rounds"))
             rounds = std::atoi(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--hashes"))
+            hashes = std::atoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--preset"))
             preset = argv[i + 1];
     }
     const plant::Preset* p = plant::find_preset(preset);
     if (!p || size < 16 || rounds < 1) {
-        std::fprintf(stderr, "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME]\n");
+        std::fprintf(stderr, "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]\n");
         return 2;
     }
     auto grown = plant::grow_preset(*p);
@@ -99,6 +101,7 @@ int main(int argc, char** argv) {
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peak resident memory: %.1f MB\n", double(ru.ru_maxrss) / 1024.0);
+    if (!hashes) return 0;
     struct Variant {
         const char* name;
         void (*set)(npr::blobs::BlobOptions&);

@@ -59,6 +59,19 @@ struct Scratch {
     raster::ImageRGBA8 abstract, mask, detail, combined;
 };
 
+// The smallest of n depths. The rasterizer never stores a NaN depth (empty
+// pixels hold +inf), so min is associative here and four running minima
+// give the one-by-one result.
+float min_depth(const float* d, size_t n) {
+    float m[4];
+    std::fill_n(m, 4, std::numeric_limits<float>::infinity());
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+        for (int k = 0; k < 4; ++k) m[k] = std::min(m[k], d[i + size_t(k)]);
+    for (; i < n; ++i) m[0] = std::min(m[0], d[i]);
+    return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+}
+
 void reshape(raster::ImageRGBA8& im, int w, int h) {
     im.width = w;
     im.height = h;
@@ -120,11 +133,12 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     cov.width = W;
     cov.height = H;
     cov.covered.resize(npix);
-    float depth = std::numeric_limits<float>::infinity();
-    for (size_t i = 0; i < npix; ++i) {
-        cov.covered[i] = g.id[i] != 0;
-        depth = std::min(depth, g.depth[i]);
+    {
+        const uint32_t* id = g.id.data();
+        uint8_t* covered = cov.covered.data();
+        for (size_t i = 0; i < npix; ++i) covered[i] = id[i] != 0;
     }
+    const float depth = min_depth(g.depth.data(), npix);
     times.group_render += since(t);
     if (!std::isfinite(depth)) return r; // nothing on screen
 

@@ -9,29 +9,47 @@
 namespace canopy::npr::blobs {
 
 glm::vec2 coverage_centroid(const CoverageMask& mask) {
-    double sx = 0.0, sy = 0.0;
-    size_t n = 0;
-    for (int y = 0; y < mask.height; ++y)
-        for (int x = 0; x < mask.width; ++x)
-            if (mask.covered[size_t(y) * size_t(mask.width) + size_t(x)]) {
-                sx += double(x) + 0.5;
-                sy += double(y) + 0.5;
-                ++n;
-            }
+    // Sums of pixel indices are integers, so per-row sums in int64 and the
+    // half-pixel offsets added after give the same doubles as summing
+    // x + 0.5 pixel by pixel (every partial sum is exact either way).
+    int64_t sum_x = 0, sum_y = 0, n = 0;
+    for (int y = 0; y < mask.height; ++y) {
+        const uint8_t* row = mask.covered.data() + size_t(y) * size_t(mask.width);
+        int64_t rx = 0, rn = 0;
+        for (int x = 0; x < mask.width; ++x) {
+            const int64_t on = row[x] != 0;
+            rn += on;
+            rx += on * x;
+        }
+        sum_x += rx;
+        sum_y += rn * y;
+        n += rn;
+    }
     if (n == 0) return {float(mask.width) * 0.5f, float(mask.height) * 0.5f};
+    const double sx = double(sum_x) + 0.5 * double(n), sy = double(sum_y) + 0.5 * double(n);
     return {float(sx / double(n)), float(sy / double(n))};
 }
 
 float enclosing_radius(const CoverageMask& mask, glm::vec2 centre) {
+    // In a row the farthest corner belongs to its first or last covered pixel
+    // (the squared distance grows with |x - centre.x|), so only those two are
+    // measured; max is exact, so this is the all-pixel maximum.
     double r2 = 0.0;
-    for (int y = 0; y < mask.height; ++y)
-        for (int x = 0; x < mask.width; ++x) {
-            if (!mask.covered[size_t(y) * size_t(mask.width) + size_t(x)]) continue;
-            for (int c = 0; c < 4; ++c) {
-                const double dx = double(x + (c & 1)) - centre.x, dy = double(y + (c >> 1)) - centre.y;
-                r2 = std::max(r2, dx * dx + dy * dy);
-            }
+    auto corners = [&](int x, int y) {
+        for (int c = 0; c < 4; ++c) {
+            const double dx = double(x + (c & 1)) - centre.x, dy = double(y + (c >> 1)) - centre.y;
+            r2 = std::max(r2, dx * dx + dy * dy);
         }
+    };
+    for (int y = 0; y < mask.height; ++y) {
+        const uint8_t* row = mask.covered.data() + size_t(y) * size_t(mask.width);
+        int first = 0, last = mask.width - 1;
+        while (first < mask.width && !row[first]) ++first;
+        if (first == mask.width) continue;
+        while (!row[last]) --last;
+        corners(first, y);
+        corners(last, y);
+    }
     return float(std::sqrt(r2)) + 1.0f;
 }
 

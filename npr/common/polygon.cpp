@@ -9,21 +9,45 @@ void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std
     mask.assign(size_t(std::max(width, 0)) * size_t(std::max(height, 0)), 0);
     const size_t n = polygon.size();
     if (n < 3 || width <= 0 || height <= 0) return;
+    // Edge by edge, the rows whose centre line it crosses (so a row costs its
+    // own crossings, not every edge), gathered per row in two passes (count,
+    // then place); each row's crossings are then sorted, so the order the
+    // edges come in does not matter.
+    std::vector<uint32_t> start(size_t(height) + 1, 0);
     std::vector<double> xs;
-    for (int y = 0; y < height; ++y) {
-        const double cy = double(y) + 0.5;
-        xs.clear();
-        for (size_t i = 0; i < n; ++i) {
-            const glm::dvec2 a(polygon[i]), b(polygon[(i + 1) % n]);
-            // Half-open in y: an edge counts when cy is in [min, max).
-            if ((a.y <= cy && b.y > cy) || (b.y <= cy && a.y > cy))
-                xs.push_back(a.x + (cy - a.y) * (b.x - a.x) / (b.y - a.y));
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<uint32_t> fill;
+        if (pass == 1) {
+            for (int y = 0; y < height; ++y) start[size_t(y) + 1] += start[size_t(y)];
+            xs.resize(start[size_t(height)]);
+            fill.assign(start.begin(), start.end() - 1);
         }
-        std::sort(xs.begin(), xs.end());
+        for (size_t i = 0; i < n; ++i) {
+            const glm::dvec2 a(polygon[i]), b(polygon[i + 1 < n ? i + 1 : 0]);
+            const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+            if (!(lo < hi)) continue; // horizontal, or not a number: crosses no row
+            // Candidate rows, one more each side; the test below decides.
+            const int y0 = int(std::clamp(std::floor(lo - 0.5) - 1.0, 0.0, double(height)));
+            const int y1 = int(std::clamp(std::ceil(hi) + 1.0, 0.0, double(height)));
+            for (int y = y0; y < y1; ++y) {
+                const double cy = double(y) + 0.5;
+                // Half-open in y: an edge counts when cy is in [min, max).
+                if (!((a.y <= cy && b.y > cy) || (b.y <= cy && a.y > cy))) continue;
+                if (pass == 0)
+                    ++start[size_t(y) + 1];
+                else
+                    xs[fill[size_t(y)]++] = a.x + (cy - a.y) * (b.x - a.x) / (b.y - a.y);
+            }
+        }
+    }
+    for (int y = 0; y < height; ++y) {
+        double* const first = xs.data() + start[size_t(y)];
+        double* const last = xs.data() + start[size_t(y) + 1];
+        std::sort(first, last);
         uint8_t* row = mask.data() + size_t(y) * size_t(width);
-        for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+        for (const double* k = first; k + 1 < last; k += 2) {
             // Pixels whose centre x + 0.5 lies in [xs[k], xs[k+1]).
-            const double lo = std::ceil(xs[k] - 0.5), hi = std::ceil(xs[k + 1] - 0.5);
+            const double lo = std::ceil(k[0] - 0.5), hi = std::ceil(k[1] - 0.5);
             const int x0 = int(std::clamp(lo, 0.0, double(width)));
             const int x1 = int(std::clamp(hi, 0.0, double(width)));
             for (int x = x0; x < x1; ++x) row[x] = 1;
