@@ -23,100 +23,168 @@ raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& cam
     return ls;
 }
 
+namespace detail {
+
 namespace {
-
-// A light with what does not change over the pixels worked out once (the
-// same float operations as per pixel, so the same values).
-struct PreparedLight {
-    bool point = false;
-    glm::vec3 d{0.0f};  // directional: the vector toward the light
-    float len = 0.0f;   // directional: its length
-    glm::vec3 dc{0.0f}; // diffuse share times colour, per channel
-};
-
-struct PreparedSet {
-    glm::vec3 ambient{0.0f};
-    std::vector<PreparedLight> lights;
-};
-
-float length3(glm::vec3 d) {
-    return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+float length3(float x, float y, float z) {
+    return std::sqrt(x * x + y * y + z * z);
 }
+} // namespace
 
-PreparedSet prepare(const raster::LightSet& ls) {
-    PreparedSet p;
-    p.ambient = ls.ambient;
-    for (const raster::Light& l : ls.lights) {
-        PreparedLight q;
+WashLights prepare_wash_lights(const raster::LightSet& set) {
+    WashLights p;
+    for (int c = 0; c < 3; ++c) p.ambient[c] = set.ambient[c];
+    for (const raster::Light& l : set.lights) {
+        WashLight q;
         q.point = l.kind == raster::Light::Kind::Point;
-        q.d = l.vector;
-        q.len = length3(l.vector);
+        q.x = l.vector.x;
+        q.y = l.vector.y;
+        q.z = l.vector.z;
+        q.len = length3(q.x, q.y, q.z);
         for (int c = 0; c < 3; ++c) q.dc[c] = l.diffuse * l.color[c];
         p.lights.push_back(q);
     }
     return p;
 }
 
-// sum over channels `channels` of ambient + sum_l diffuse_l * colour_l * max(0, n . l)
+namespace {
 template <int Channels>
-void light_terms(const PreparedSet& ls, glm::vec3 n, glm::vec3 p, float* sum) {
+void light_terms(const WashLights& ls, float nx, float ny, float nz, float px, float py, float pz,
+                 float* sum) {
     for (int c = 0; c < Channels; ++c) sum[c] = ls.ambient[c];
-    for (const PreparedLight& l : ls.lights) {
-        glm::vec3 d = l.d;
-        float len = l.len;
+    for (const WashLight& l : ls.lights) {
+        float dx = l.x, dy = l.y, dz = l.z, len = l.len;
         if (l.point) {
-            d = l.d - p;
-            len = length3(d);
+            dx = l.x - px;
+            dy = l.y - py;
+            dz = l.z - pz;
+            len = length3(dx, dy, dz);
         }
         if (!(len > 0.0f)) continue;
-        const float nl = (n.x * d.x + n.y * d.y + n.z * d.z) / len;
+        const float nl = (nx * dx + ny * dy + nz * dz) / len;
         if (nl > 0.0f)
             for (int c = 0; c < Channels; ++c) sum[c] += l.dc[c] * nl;
     }
 }
+} // namespace
 
+void wash_row_scalar(const WashLights& scene, const WashLights& blend, glm::vec3 colour, const WashRow& row,
+                     int n) {
+    for (int i = 0; i < n; ++i) {
+        float nx = row.nx[i], ny = row.ny[i], nz = row.nz[i];
+        const float len = length3(nx, ny, nz);
+        if (len > 0.0f) {
+            nx = nx / len;
+            ny = ny / len;
+            nz = nz / len;
+        } else {
+            nx = 0.0f;
+            ny = 0.0f;
+            nz = 1.0f;
+        }
+        nx = nx * row.s[i];
+        ny = ny * row.s[i];
+        nz = nz * row.s[i];
+        float lw[3], lm[1];
+        light_terms<3>(scene, nx, ny, nz, row.px[i], row.py[i], row.pz[i], lw);
+        light_terms<1>(blend, nx, ny, nz, row.px[i], row.py[i], row.pz[i], lm);
+        row.r[i] = raster::to_u8(colour.r * lw[0]);
+        row.g[i] = raster::to_u8(colour.g * lw[1]);
+        row.b[i] = raster::to_u8(colour.b * lw[2]);
+        row.a[i] = raster::to_u8(lm[0]);
+    }
+}
+
+} // namespace detail
+
+namespace {
 void reshape(raster::ImageRGBA8& im, int w, int h) {
     im.width = w;
     im.height = h;
     im.pixels.resize(size_t(w) * size_t(h) * 4);
 }
-
 } // namespace
 
 void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm::vec3 colour,
                          const raster::LightSet& scene, const raster::LightSet& blend,
-                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const uint8_t* only) {
-    reshape(wash, g.width, g.height);
-    reshape(mask, g.width, g.height);
-    const PreparedSet sl = prepare(scene), bl = prepare(blend);
+                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const uint8_t* only,
+                         bool scalar_reference) {
+    const int W = g.width, H = g.height;
+    reshape(wash, W, H);
+    reshape(mask, W, H);
+    const detail::WashLights sl = detail::prepare_wash_lights(scene), bl = detail::prepare_wash_lights(blend);
+    bool points = false;
+    for (const auto* ls : {&sl, &bl})
+        for (const detail::WashLight& l : ls->lights) points = points || l.point;
     const uint8_t bg[4] = {raster::to_u8(colour.r), raster::to_u8(colour.g), raster::to_u8(colour.b), 255};
-    const size_t n = size_t(g.width) * size_t(g.height);
     const size_t tris = blob.triangle_count();
-    for (size_t i = 0; i < n; ++i) {
-        uint8_t* w = &wash.pixels[i * 4];
-        uint8_t* m = &mask.pixels[i * 4];
-        const uint32_t prim = g.prim[i];
-        const uint32_t t = (prim & ~raster::kBackFaceBit) - 1u;
-        if (prim == 0 || t >= tris || (only && !only[i])) {
-            std::copy(bg, bg + 4, w);
-            std::fill(m, m + 4, uint8_t(255));
-            continue;
+    // Row buffers: 7 float and 4 byte arrays of the row's length rounded up to 16.
+    const size_t cap = (size_t(std::max(W, 0)) + 15) & ~size_t(15);
+    std::vector<float> fbuf(cap * 7);
+    std::vector<uint8_t> bbuf(cap * 4);
+    std::vector<int> where(cap);
+    detail::WashRow row{fbuf.data(),           fbuf.data() + cap,     fbuf.data() + cap * 2,
+                        fbuf.data() + cap * 3, fbuf.data() + cap * 4, fbuf.data() + cap * 5,
+                        fbuf.data() + cap * 6, bbuf.data(),           bbuf.data() + cap,
+                        bbuf.data() + cap * 2, bbuf.data() + cap * 3};
+    for (int y = 0; y < H; ++y) {
+        const size_t base = size_t(y) * size_t(W);
+        int m = 0;
+        uint32_t last = 0;
+        glm::vec3 n0{}, n1{}, n2{}, p0{}, p1{}, p2{};
+        for (int x = 0; x < W; ++x) {
+            const size_t i = base + size_t(x);
+            const uint32_t prim = g.prim[i];
+            const uint32_t t = (prim & ~raster::kBackFaceBit) - 1u;
+            if (prim == 0 || t >= tris || (only && !only[i])) {
+                std::copy(bg, bg + 4, &wash.pixels[i * 4]);
+                std::fill_n(&mask.pixels[i * 4], 4, uint8_t(255));
+                continue;
+            }
+            if ((prim & ~raster::kBackFaceBit) != last) {
+                last = prim & ~raster::kBackFaceBit;
+                const uint32_t* v = &blob.indices[size_t(t) * 3];
+                n0 = blob.normals[v[0]];
+                n1 = blob.normals[v[1]];
+                n2 = blob.normals[v[2]];
+                p0 = blob.positions[v[0]];
+                p1 = blob.positions[v[1]];
+                p2 = blob.positions[v[2]];
+            }
+            const float b1 = g.b1[i], b2 = g.b2[i], b0 = 1.0f - b1 - b2;
+            row.nx[m] = n0.x * b0 + n1.x * b1 + n2.x * b2;
+            row.ny[m] = n0.y * b0 + n1.y * b1 + n2.y * b2;
+            row.nz[m] = n0.z * b0 + n1.z * b1 + n2.z * b2;
+            row.s[m] = (prim & raster::kBackFaceBit) ? -1.0f : 1.0f;
+            if (points) {
+                row.px[m] = p0.x * b0 + p1.x * b1 + p2.x * b2;
+                row.py[m] = p0.y * b0 + p1.y * b1 + p2.y * b2;
+                row.pz[m] = p0.z * b0 + p1.z * b1 + p2.z * b2;
+            } else {
+                row.px[m] = row.py[m] = row.pz[m] = 0.0f;
+            }
+            where[size_t(m++)] = x;
         }
-        const uint32_t* v = &blob.indices[size_t(t) * 3];
-        const float b1 = g.b1[i], b2 = g.b2[i], b0 = 1.0f - b1 - b2;
-        glm::vec3 nn = blob.normals[v[0]] * b0 + blob.normals[v[1]] * b1 + blob.normals[v[2]] * b2;
-        const float len = std::sqrt(nn.x * nn.x + nn.y * nn.y + nn.z * nn.z);
-        nn = len > 0.0f ? nn / len : glm::vec3(0.0f, 0.0f, 1.0f);
-        if (prim & raster::kBackFaceBit) nn = -nn;
-        const glm::vec3 p = blob.positions[v[0]] * b0 + blob.positions[v[1]] * b1 + blob.positions[v[2]] * b2;
-        float lw[3], lm[1];
-        light_terms<3>(sl, nn, p, lw);
-        light_terms<1>(bl, nn, p, lm);
-        for (int c = 0; c < 3; ++c) w[c] = raster::to_u8(colour[c] * lw[c]);
-        w[3] = 255;
-        const uint8_t a = raster::to_u8(lm[0]);
-        m[0] = m[1] = m[2] = a;
-        m[3] = 255;
+        if (m == 0) continue;
+        for (int k = m, end = (m + 15) & ~15; k < end; ++k) {
+            row.nx[k] = row.ny[k] = row.px[k] = row.py[k] = row.pz[k] = 0.0f;
+            row.nz[k] = row.s[k] = 1.0f;
+        }
+        if (scalar_reference)
+            detail::wash_row_scalar(sl, bl, colour, row, m);
+        else
+            detail::wash_row_simd(sl, bl, colour, row, m);
+        for (int k = 0; k < m; ++k) {
+            const size_t i = base + size_t(where[size_t(k)]);
+            uint8_t* w = &wash.pixels[i * 4];
+            uint8_t* a = &mask.pixels[i * 4];
+            w[0] = row.r[k];
+            w[1] = row.g[k];
+            w[2] = row.b[k];
+            w[3] = 255;
+            a[0] = a[1] = a[2] = row.a[k];
+            a[3] = 255;
+        }
     }
 }
 

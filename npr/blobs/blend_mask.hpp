@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "npr/blobs/blob_options.hpp"
 #include "raster/camera.hpp"
@@ -32,10 +33,48 @@ raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& cam
 // each light (directional, or from the pixel's position to a point light).
 // Empty pixels, and with `only` the pixels where only[i] == 0 (a width x
 // height mask, e.g. the billboard's inside), get wash = colour, mask = white.
-// Images get g's size (their buffers are reused when big enough).
+// Images get g's size (their buffers are reused when big enough). The
+// lighting runs a row of pixels at a time in SIMD lanes, or in the scalar
+// reference (the same float operations in the same order).
 void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm::vec3 colour,
                          const raster::LightSet& scene, const raster::LightSet& blend,
-                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const uint8_t* only = nullptr);
+                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const uint8_t* only = nullptr,
+                         bool scalar_reference = false);
+
+namespace detail {
+
+// A light with what does not change over the pixels worked out once.
+struct WashLight {
+    bool point = false;
+    float x = 0, y = 0, z = 0; // directional: toward the light; point: its position
+    float len = 0;             // directional: |(x, y, z)|
+    float dc[3] = {0, 0, 0};   // diffuse share times colour, per channel
+};
+struct WashLights {
+    float ambient[3] = {0, 0, 0};
+    std::vector<WashLight> lights;
+};
+WashLights prepare_wash_lights(const raster::LightSet& set);
+
+// One row of shaded pixels, structure of arrays, n used and room for n
+// rounded up to 16 (the SIMD kernel reads whole vectors; padding lanes hold
+// harmless values). In: the interpolated, not yet normalised normal (nx, ny,
+// nz), the side sign s (+1 front, -1 back face) and the position (px, py, pz;
+// read only with point lights). Out: the wash bytes r, g, b and the mask a.
+struct WashRow {
+    float *nx, *ny, *nz, *s, *px, *py, *pz;
+    uint8_t *r, *g, *b, *a;
+};
+// Per pixel: len = |n|; n = (len > 0 ? n / len : (0, 0, 1)) * s; then
+// wash_c = to_u8(colour_c * light(scene, c)), a = to_u8(light(blend, 0)),
+// light(L, c) = ambient_c + sum over lights with l_len > 0 and
+// n.l / l_len > 0 of dc_c * (n.l / l_len).
+void wash_row_scalar(const WashLights& scene, const WashLights& blend, glm::vec3 colour, const WashRow& row,
+                     int n);
+void wash_row_simd(const WashLights& scene, const WashLights& blend, glm::vec3 colour, const WashRow& row,
+                   int n);
+
+} // namespace detail
 
 // out[i] = to_u8(A*a + D*(1 - a)) per byte i, with A = abstract[i]/255,
 // D = detail[i]/255, a = 1 - amount * (1 - mask[i]/255); all channels alike

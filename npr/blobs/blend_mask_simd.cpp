@@ -1,5 +1,7 @@
 // The SIMD mix of wash and detail: bytes promoted to float lanes, the same
-// operations in the same order as combine_scalar, to_u8 by comparisons.
+// operations in the same order as combine_scalar, to_u8 by comparisons; and
+// the wash and mask lighting of a row of pixels, lanes = pixels, the same
+// operations in the same order as wash_row_scalar (IEEE sqrt and divide).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "npr/blobs/blend_mask_simd.cpp"
 #include "hwy/foreach_target.h" // IWYU pragma: keep
@@ -35,6 +37,71 @@ void CombineSimd(const uint8_t* abstract, const uint8_t* mask, const uint8_t* de
     if (i < bytes) combine_scalar(abstract + i, mask + i, detail + i, amount, out + i, bytes - i);
 }
 
+template <class D, class V>
+V ToU8Lanes(D df, V c) {
+    const hn::RebindToSigned<D> di;
+    const auto one = hn::Set(df, 1.0f);
+    auto q = hn::ConvertTo(di, hn::Add(hn::Mul(c, hn::Set(df, 255.0f)), hn::Set(df, 0.5f)));
+    q = hn::IfThenElse(hn::RebindMask(di, hn::Ge(c, one)), hn::Set(di, 255), q);
+    q = hn::IfThenElseZero(hn::RebindMask(di, hn::Gt(c, hn::Zero(df))), q);
+    return hn::BitCast(df, q);
+}
+
+// sum_c += dc_c * nl over the lights whose length is positive and n.l/len > 0,
+// in light order, as light_terms in blend_mask.cpp.
+template <int Channels, class D, class V>
+void LightLanes(D df, const detail::WashLights& ls, V nx, V ny, V nz, V px, V py, V pz, V* sum) {
+    for (int c = 0; c < Channels; ++c) sum[c] = hn::Set(df, ls.ambient[c]);
+    const auto zero = hn::Zero(df);
+    for (const detail::WashLight& l : ls.lights) {
+        V dx = hn::Set(df, l.x), dy = hn::Set(df, l.y), dz = hn::Set(df, l.z), len = hn::Set(df, l.len);
+        if (l.point) {
+            dx = hn::Sub(dx, px);
+            dy = hn::Sub(dy, py);
+            dz = hn::Sub(dz, pz);
+            len = hn::Sqrt(hn::Add(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), hn::Mul(dz, dz)));
+        } else if (!(l.len > 0.0f)) {
+            continue;
+        }
+        const auto dot = hn::Add(hn::Add(hn::Mul(nx, dx), hn::Mul(ny, dy)), hn::Mul(nz, dz));
+        const auto nl = hn::Div(dot, len);
+        const auto use = hn::And(hn::Gt(len, zero), hn::Gt(nl, zero));
+        for (int c = 0; c < Channels; ++c)
+            sum[c] = hn::IfThenElse(use, hn::Add(sum[c], hn::Mul(hn::Set(df, l.dc[c]), nl)), sum[c]);
+    }
+}
+
+void WashRowSimd(const detail::WashLights& scene, const detail::WashLights& blend, glm::vec3 colour,
+                 const detail::WashRow& row, int n) {
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const hn::Rebind<uint8_t, decltype(di)> d8;
+    const int lanes = int(hn::Lanes(df));
+    const auto zero = hn::Zero(df);
+    const auto cr = hn::Set(df, colour.r), cg = hn::Set(df, colour.g), cb = hn::Set(df, colour.b);
+    for (int i = 0; i < n; i += lanes) {
+        auto nx = hn::LoadU(df, row.nx + i), ny = hn::LoadU(df, row.ny + i), nz = hn::LoadU(df, row.nz + i);
+        const auto len = hn::Sqrt(hn::Add(hn::Add(hn::Mul(nx, nx), hn::Mul(ny, ny)), hn::Mul(nz, nz)));
+        const auto pos = hn::Gt(len, zero);
+        nx = hn::IfThenElse(pos, hn::Div(nx, len), zero);
+        ny = hn::IfThenElse(pos, hn::Div(ny, len), zero);
+        nz = hn::IfThenElse(pos, hn::Div(nz, len), hn::Set(df, 1.0f));
+        const auto s = hn::LoadU(df, row.s + i);
+        nx = hn::Mul(nx, s);
+        ny = hn::Mul(ny, s);
+        nz = hn::Mul(nz, s);
+        const auto px = hn::LoadU(df, row.px + i), py = hn::LoadU(df, row.py + i),
+                   pz = hn::LoadU(df, row.pz + i);
+        decltype(nx) w[3], m[1];
+        LightLanes<3>(df, scene, nx, ny, nz, px, py, pz, w);
+        LightLanes<1>(df, blend, nx, ny, nz, px, py, pz, m);
+        const decltype(nx) out[4] = {ToU8Lanes(df, hn::Mul(cr, w[0])), ToU8Lanes(df, hn::Mul(cg, w[1])),
+                                     ToU8Lanes(df, hn::Mul(cb, w[2])), ToU8Lanes(df, m[0])};
+        uint8_t* dst[4] = {row.r + i, row.g + i, row.b + i, row.a + i};
+        for (int c = 0; c < 4; ++c) hn::StoreU(hn::DemoteTo(d8, hn::BitCast(di, out[c])), d8, dst[c]);
+    }
+}
+
 } // namespace HWY_NAMESPACE
 } // namespace canopy::npr::blobs
 HWY_AFTER_NAMESPACE();
@@ -46,5 +113,12 @@ void combine_simd(const uint8_t* abstract, const uint8_t* mask, const uint8_t* d
                   uint8_t* out, size_t bytes) {
     HWY_DYNAMIC_DISPATCH(CombineSimd)(abstract, mask, detail, amount, out, bytes);
 }
+HWY_EXPORT(WashRowSimd);
+namespace detail {
+void wash_row_simd(const WashLights& scene, const WashLights& blend, glm::vec3 colour, const WashRow& row,
+                   int n) {
+    HWY_DYNAMIC_DISPATCH(WashRowSimd)(scene, blend, colour, row, n);
+}
+} // namespace detail
 } // namespace canopy::npr::blobs
 #endif

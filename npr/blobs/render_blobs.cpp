@@ -193,7 +193,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     so.background = glm::vec4(0.0f);
     raster::ImageRGBA8 &abstract = sc.abstract, &mask = sc.mask, &detail = sc.detail;
     shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask,
-                        all ? nullptr : inside.data());
+                        all ? nullptr : inside.data(), sh.opt.scalar_reference);
     reshape(detail, W, H);
     if (all) {
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
