@@ -1,5 +1,7 @@
 #include "npr/blobs/billboard.hpp"
 
+#include <algorithm>
+
 namespace canopy::npr::blobs {
 
 void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8_t>& inside,
@@ -19,6 +21,20 @@ void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8
             for (int ch = 0; ch < 3; ++ch) o[ch] = raster::to_u8(oc[ch]);
             o[3] = raster::to_u8(k);
         }
+    }
+}
+
+void set_spans(Billboard& b) {
+    const int W = b.image.width, H = b.image.height;
+    b.span_begin.assign(size_t(std::max(H, 0)), 0);
+    b.span_end.assign(size_t(std::max(H, 0)), 0);
+    for (int y = 0; y < H; ++y) {
+        const uint8_t* row = b.image.at(0, y);
+        int x0 = 0, x1 = W;
+        while (x0 < W && row[size_t(x0) * 4 + 3] == 0) ++x0;
+        while (x1 > x0 && row[size_t(x1 - 1) * 4 + 3] == 0) --x1;
+        b.span_begin[size_t(y)] = x0;
+        b.span_end[size_t(y)] = x1;
     }
 }
 

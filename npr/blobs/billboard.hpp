@@ -21,7 +21,14 @@ struct Billboard {
     raster::Rect region; // where the image sits in the frame
     float depth = 1.0f;  // window depth: the minimum over the group's leaves
     raster::ImageRGBA8 image;
+    // Optional, per image row: the pixels [span_begin, span_end) hold every
+    // pixel of the row with alpha > 0 (empty = look at whole rows). Set by
+    // set_spans; composite skips the rest.
+    std::vector<int32_t> span_begin, span_end;
 };
+
+// Sets the billboard's row spans from its image's alpha.
+void set_spans(Billboard& b);
 
 // combined: wash/detail mix (region size); inside: fill_polygon mask; ink:
 // outline_ink; ink_colour: the outline's colour.

@@ -24,8 +24,15 @@ void composite(std::span<const Billboard> billboards, std::span<const size_t> or
         for (size_t k : order) {
             const Billboard& b = billboards[k];
             const int by0 = std::max(y0, b.region.y), by1 = std::min(y1, b.region.y + b.region.height);
-            const int bx0 = std::max(0, b.region.x), bx1 = std::min(frame.width, b.region.x + b.region.width);
-            for (int y = by0; y < by1; ++y)
+            const bool spans =
+                b.span_begin.size() == size_t(b.image.height) && b.span_end.size() == size_t(b.image.height);
+            for (int y = by0; y < by1; ++y) {
+                int bx0 = std::max(0, b.region.x), bx1 = std::min(frame.width, b.region.x + b.region.width);
+                if (spans) { // the row's pixels with alpha > 0 lie in its span
+                    const size_t r = size_t(y - b.region.y);
+                    bx0 = std::max(bx0, b.region.x + b.span_begin[r]);
+                    bx1 = std::min(bx1, b.region.x + b.span_end[r]);
+                }
                 for (int x = bx0; x < bx1; ++x) {
                     const uint8_t* s = b.image.at(x - b.region.x, y - b.region.y);
                     if (s[3] == 0) continue;
@@ -45,6 +52,7 @@ void composite(std::span<const Billboard> billboards, std::span<const size_t> or
                         d[c] = raster::to_u8((float(s[c]) * a + float(d[c]) * (1.0f - a)) / 255.0f);
                     d[3] = raster::to_u8(a + float(d[3]) / 255.0f * (1.0f - a));
                 }
+            }
         }
     });
 }

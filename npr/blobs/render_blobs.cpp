@@ -56,6 +56,7 @@ struct Scratch {
     std::vector<uint8_t> inside;
     std::vector<uint32_t> prim;
     std::vector<float> ink;
+    std::vector<int> span_begin, span_end;
     raster::ImageRGBA8 abstract, mask, detail, combined;
 };
 
@@ -213,20 +214,38 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
         passes->detail = detail;
         flatten(passes->detail, {255, 255, 255, 255});
     }
-    // Empty detail pixels take the wash.
+    // Empty detail pixels take the wash. The mix is per byte, so it is made
+    // only over each row's span of inside pixels, the only ones
+    // clip_to_outline reads (the rest of `combined` is left as it was).
     raster::ImageRGBA8& detail_filled = detail;
-    for (size_t i = 0; i < npix; ++i)
-        if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
+    std::vector<int>&x0s = sc.span_begin, &x1s = sc.span_end;
+    x0s.assign(size_t(H), 0);
+    x1s.assign(size_t(H), 0);
+    for (int y = 0; y < H; ++y) {
+        const uint8_t* in = inside.data() + size_t(y) * size_t(W);
+        int x0 = 0, x1 = W;
+        while (x0 < W && !in[x0]) ++x0;
+        while (x1 > x0 && !in[x1 - 1]) --x1;
+        x0s[size_t(y)] = x0;
+        x1s[size_t(y)] = x1;
+        for (size_t i = size_t(y) * size_t(W) + size_t(x0), end = size_t(y) * size_t(W) + size_t(x1); i < end;
+             ++i)
+            if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
+    }
     times.shading += since(t);
 
     raster::ImageRGBA8& combined = sc.combined;
     reshape(combined, W, H);
-    if (sh.opt.scalar_reference)
-        combine_scalar(abstract.pixels.data(), mask.pixels.data(), detail_filled.pixels.data(), sh.opt.detail,
-                       combined.pixels.data(), combined.pixels.size());
-    else
-        combine_simd(abstract.pixels.data(), mask.pixels.data(), detail_filled.pixels.data(), sh.opt.detail,
-                     combined.pixels.data(), combined.pixels.size());
+    for (int y = 0; y < H; ++y) {
+        const size_t at = (size_t(y) * size_t(W) + size_t(x0s[size_t(y)])) * 4;
+        const size_t bytes = size_t(x1s[size_t(y)] - x0s[size_t(y)]) * 4;
+        if (sh.opt.scalar_reference)
+            combine_scalar(&abstract.pixels[at], &mask.pixels[at], &detail_filled.pixels[at], sh.opt.detail,
+                           &combined.pixels[at], bytes);
+        else
+            combine_simd(&abstract.pixels[at], &mask.pixels[at], &detail_filled.pixels[at], sh.opt.detail,
+                         &combined.pixels[at], bytes);
+    }
     times.combine += since(t);
 
     std::vector<float>& ink = sc.ink;
@@ -235,6 +254,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     r.billboard.region = region;
     r.billboard.depth = depth;
     clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image);
+    set_spans(r.billboard);
     times.outline += since(t);
 
     r.visible = true;
@@ -354,10 +374,18 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     sd.scalar_reference = options.scalar_reference;
     sd.region = screen_rect(tree, scene.structure_triangles, 1);
     const bool any_structure = sd.region.width > 0;
-    frame.image = raster::ImageRGBA8(camera.width, camera.height);
     const uint8_t bg[4] = {raster::to_u8(options.background.r), raster::to_u8(options.background.g),
                            raster::to_u8(options.background.b), raster::to_u8(options.background.a)};
-    for (size_t i = 0; i < frame.image.pixels.size(); i += 4) std::copy(bg, bg + 4, &frame.image.pixels[i]);
+    {
+        // One background row, then whole-row copies (no zero fill first).
+        std::vector<uint8_t> row(size_t(std::max(camera.width, 0)) * 4);
+        for (size_t i = 0; i < row.size(); i += 4) std::copy(bg, bg + 4, &row[i]);
+        frame.image.width = camera.width;
+        frame.image.height = camera.height;
+        frame.image.pixels.reserve(row.size() * size_t(std::max(camera.height, 0)));
+        for (int y = 0; y < camera.height; ++y)
+            frame.image.pixels.insert(frame.image.pixels.end(), row.begin(), row.end());
+    }
     if (any_structure) {
         if (Status s = raster::rasterize(tree, sd, sg, pool); !s) return s.error();
         raster::ShadeOptions so;
