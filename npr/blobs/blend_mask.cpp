@@ -107,17 +107,29 @@ void reshape(raster::ImageRGBA8& im, int w, int h) {
 
 void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm::vec3 colour,
                          const raster::LightSet& scene, const raster::LightSet& blend,
-                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const uint8_t* only,
-                         bool scalar_reference) {
-    const int W = g.width, H = g.height;
+                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const WashOptions& options) {
+    const raster::Rect out =
+        options.out.width > 0 ? options.out : raster::Rect{g.origin_x, g.origin_y, g.width, g.height};
+    const int W = out.width, H = out.height;
     reshape(wash, W, H);
     reshape(mask, W, H);
+    const uint8_t* only = options.only;
     const detail::WashLights sl = detail::prepare_wash_lights(scene), bl = detail::prepare_wash_lights(blend);
     bool points = false;
     for (const auto* ls : {&sl, &bl})
         for (const detail::WashLight& l : ls->lights) points = points || l.point;
     const uint8_t bg[4] = {raster::to_u8(colour.r), raster::to_u8(colour.g), raster::to_u8(colour.b), 255};
+    auto empty = [&](size_t i0, size_t i1) { // output pixels [i0, i1)
+        for (size_t i = i0; i < i1; ++i) {
+            std::copy(bg, bg + 4, &wash.pixels[i * 4]);
+            std::fill_n(&mask.pixels[i * 4], 4, uint8_t(255));
+        }
+    };
     const size_t tris = blob.triangle_count();
+    // g's pixels in the output: columns [gx0, gx1), rows [gy0, gy1).
+    const int dx = g.origin_x - out.x, dy = g.origin_y - out.y;
+    const int gx0 = std::clamp(dx, 0, W), gx1 = std::clamp(dx + g.width, 0, W);
+    const int gy0 = std::clamp(dy, 0, H), gy1 = std::clamp(dy + g.height, 0, H);
     // Row buffers: 7 float and 4 byte arrays of the row's length rounded up to 16.
     const size_t cap = (size_t(std::max(W, 0)) + 15) & ~size_t(15);
     std::vector<float> fbuf(cap * 7);
@@ -129,16 +141,22 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
                         bbuf.data() + cap * 2, bbuf.data() + cap * 3};
     for (int y = 0; y < H; ++y) {
         const size_t base = size_t(y) * size_t(W);
+        if (y < gy0 || y >= gy1 || gx0 >= gx1) {
+            empty(base, base + size_t(W));
+            continue;
+        }
+        empty(base, base + size_t(gx0));
+        empty(base + size_t(gx1), base + size_t(W));
+        const size_t gbase = size_t(y - dy) * size_t(g.width) - size_t(dx);
         int m = 0;
         uint32_t last = 0;
         glm::vec3 n0{}, n1{}, n2{}, p0{}, p1{}, p2{};
-        for (int x = 0; x < W; ++x) {
-            const size_t i = base + size_t(x);
-            const uint32_t prim = g.prim[i];
+        for (int x = gx0; x < gx1; ++x) {
+            const size_t i = base + size_t(x), gi = gbase + size_t(x);
+            const uint32_t prim = g.prim[gi];
             const uint32_t t = (prim & ~raster::kBackFaceBit) - 1u;
             if (prim == 0 || t >= tris || (only && !only[i])) {
-                std::copy(bg, bg + 4, &wash.pixels[i * 4]);
-                std::fill_n(&mask.pixels[i * 4], 4, uint8_t(255));
+                empty(i, i + 1);
                 continue;
             }
             if ((prim & ~raster::kBackFaceBit) != last) {
@@ -151,7 +169,7 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
                 p1 = blob.positions[v[1]];
                 p2 = blob.positions[v[2]];
             }
-            const float b1 = g.b1[i], b2 = g.b2[i], b0 = 1.0f - b1 - b2;
+            const float b1 = g.b1[gi], b2 = g.b2[gi], b0 = 1.0f - b1 - b2;
             row.nx[m] = n0.x * b0 + n1.x * b1 + n2.x * b2;
             row.ny[m] = n0.y * b0 + n1.y * b1 + n2.y * b2;
             row.nz[m] = n0.z * b0 + n1.z * b1 + n2.z * b2;
@@ -170,7 +188,7 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
             row.nx[k] = row.ny[k] = row.px[k] = row.py[k] = row.pz[k] = 0.0f;
             row.nz[k] = row.s[k] = 1.0f;
         }
-        if (scalar_reference)
+        if (options.scalar_reference)
             detail::wash_row_scalar(sl, bl, colour, row, m);
         else
             detail::wash_row_simd(sl, bl, colour, row, m);

@@ -18,6 +18,7 @@
 #include "raster/gbuffer.hpp"
 #include "raster/image.hpp"
 #include "raster/mesh.hpp"
+#include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
 
 namespace canopy::npr::blobs {
@@ -31,15 +32,20 @@ raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& cam
 //   mask = ambient_b + sum_b diffuse_b * colour_b.r * max(0, n . l_b)
 // with n the interpolated vertex normal (flipped on back faces), l toward
 // each light (directional, or from the pixel's position to a point light).
-// Empty pixels, and with `only` the pixels where only[i] == 0 (a width x
-// height mask, e.g. the billboard's inside), get wash = colour, mask = white.
-// Images get g's size (their buffers are reused when big enough). The
-// lighting runs a row of pixels at a time in SIMD lanes, or in the scalar
-// reference (the same float operations in the same order).
+// Empty pixels, and with `only` the pixels where only[i] == 0 (a mask of
+// the images' size, e.g. the billboard's inside), get wash = colour, mask =
+// white. The images cover the frame rectangle `out` (width 0: g's own);
+// their pixels outside g are empty too. Their buffers are reused when big
+// enough. The lighting runs a row of pixels at a time in SIMD lanes, or in
+// the scalar reference (the same float operations in the same order).
+struct WashOptions {
+    const uint8_t* only = nullptr;
+    raster::Rect out;
+    bool scalar_reference = false;
+};
 void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm::vec3 colour,
                          const raster::LightSet& scene, const raster::LightSet& blend,
-                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const uint8_t* only = nullptr,
-                         bool scalar_reference = false);
+                         raster::ImageRGBA8& wash, raster::ImageRGBA8& mask, const WashOptions& options = {});
 
 namespace detail {
 

@@ -57,6 +57,7 @@ struct Scratch {
     std::vector<uint32_t> prim;
     std::vector<float> ink;
     std::vector<int> span_begin, span_end;
+    std::vector<uint32_t> blob_tris;
     raster::ImageRGBA8 abstract, mask, detail, combined;
 };
 
@@ -77,6 +78,13 @@ void reshape(raster::ImageRGBA8& im, int w, int h) {
     im.width = w;
     im.height = h;
     im.pixels.resize(size_t(w) * size_t(h) * 4);
+}
+
+// 0 .. triangle count - 1 of the mesh, in `buf`.
+const std::vector<uint32_t>& blob_triangles(const raster::Mesh& m, std::vector<uint32_t>& buf) {
+    buf.resize(m.triangle_count());
+    for (size_t t = 0; t < buf.size(); ++t) buf[t] = uint32_t(t);
+    return buf;
 }
 
 struct BlobOut {
@@ -176,8 +184,17 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     raster::Mesh blob = blob_mesh(hf, sh.camera, vz, sh.opt.blob_height, sh.scene.leaf_colour);
     const raster::ClipMesh bcm = raster::transform(blob, sh.camera, one);
     raster::GBuffer& bg = sc.blob;
+    // The blob mesh lies over the outline's box: drawn only there (a
+    // sub-rectangle gives the pixels a whole-frame draw gives), the rest of
+    // the region is empty.
     raster::DrawOptions bd;
-    bd.region = region;
+    {
+        raster::Rect box = screen_rect(bcm, blob_triangles(blob, sc.blob_tris), 1);
+        const int x0 = std::max(box.x, region.x), y0 = std::max(box.y, region.y);
+        const int x1 = std::min(box.x + box.width, region.x + region.width);
+        const int y1 = std::min(box.y + box.height, region.y + region.height);
+        bd.region = x1 > x0 && y1 > y0 ? raster::Rect{x0, y0, x1 - x0, y1 - y0} : region;
+    }
     if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
         r.status = s;
         return r;
@@ -193,8 +210,11 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     so.scalar_reference = sh.opt.scalar_reference;
     so.background = glm::vec4(0.0f);
     raster::ImageRGBA8 &abstract = sc.abstract, &mask = sc.mask, &detail = sc.detail;
-    shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask,
-                        all ? nullptr : inside.data(), sh.opt.scalar_reference);
+    WashOptions wo;
+    wo.only = all ? nullptr : inside.data();
+    wo.out = region;
+    wo.scalar_reference = sh.opt.scalar_reference;
+    shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask, wo);
     reshape(detail, W, H);
     if (all) {
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
