@@ -55,3 +55,41 @@ TEST_CASE("composite: blobs cross in depth, a branch lies between them", "[blobs
         CHECK(px(9) == std::vector<int>{0, 0, 0});   // nothing
     }
 }
+
+TEST_CASE("composite: billboards with row spans give the bytes of whole rows", "[blobs][composite]") {
+    // Ragged, partly transparent billboards overlapping each other and a branch.
+    std::vector<Billboard> b;
+    for (uint32_t k = 0; k < 4; ++k) {
+        Billboard bb = square(k + 1, int(k) * 5 - 3, int(k) * 3 - 2, 17, 0.2f + 0.15f * float(k),
+                              uint8_t(60 * k), uint8_t(200 - 40 * k), 90);
+        for (int y = 0; y < 17; ++y)
+            for (int x = 0; x < 17; ++x) {
+                uint8_t* p = bb.image.at(x, y);
+                const int d = (x - 8) * (x - 8) + (y - 8) * (y - 8);
+                p[3] = d > 64 ? 0 : d > 49 ? uint8_t(40 * (k + 1)) : 255;
+                if (y == 5 && x > 10) p[3] = 0; // a gap inside a row
+            }
+        b.push_back(bb);
+    }
+    raster::GBuffer sg;
+    sg.resize(30, 20);
+    raster::ImageRGBA8 frame(30, 20);
+    for (int y = 0; y < 20; ++y) {
+        sg.depth[sg.index(12, y)] = 0.4f;
+        frame.at(12, y)[1] = 255;
+        frame.at(12, y)[3] = 255;
+    }
+    raster::ThreadPool pool(2);
+    raster::ImageRGBA8 whole = frame, spanned = frame;
+    composite(b, painter_order(b), &sg, whole, pool);
+    for (Billboard& bb : b) {
+        set_spans(bb);
+        REQUIRE(bb.span_begin.size() == 17);
+        CHECK(bb.span_begin[8] == 0);
+        CHECK(bb.span_end[8] == 17);
+        CHECK(bb.span_begin[0] == 8); // only the disc's top pixel
+        CHECK(bb.span_end[0] == 9);
+    }
+    composite(b, painter_order(b), &sg, spanned, pool);
+    CHECK(spanned.pixels == whole.pixels);
+}
