@@ -386,39 +386,6 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
     if (!tree.status) return tree.status.error();
 
-    // Structure branches, z-buffered into the frame (only their screen box
-    // is drawn and shaded; the rest of the frame is the background).
-    raster::GBuffer sg;
-    raster::DrawOptions sd;
-    sd.triangles = scene.structure_triangles;
-    sd.scalar_reference = options.scalar_reference;
-    sd.region = screen_rect(tree, scene.structure_triangles, 1);
-    const bool any_structure = sd.region.width > 0;
-    const uint8_t bg[4] = {raster::to_u8(options.background.r), raster::to_u8(options.background.g),
-                           raster::to_u8(options.background.b), raster::to_u8(options.background.a)};
-    {
-        // One background row, then whole-row copies (no zero fill first).
-        std::vector<uint8_t> row(size_t(std::max(camera.width, 0)) * 4);
-        for (size_t i = 0; i < row.size(); i += 4) std::copy(bg, bg + 4, &row[i]);
-        frame.image.width = camera.width;
-        frame.image.height = camera.height;
-        frame.image.pixels.reserve(row.size() * size_t(std::max(camera.height, 0)));
-        for (int y = 0; y < camera.height; ++y)
-            frame.image.pixels.insert(frame.image.pixels.end(), row.begin(), row.end());
-    }
-    if (any_structure) {
-        if (Status s = raster::rasterize(tree, sd, sg, pool); !s) return s.error();
-        raster::ShadeOptions so;
-        so.background = options.background;
-        so.scalar_reference = options.scalar_reference;
-        raster::ImageRGBA8 part;
-        raster::shade_phong(tree, sg, options.scene_lights, so, part, pool);
-        for (int y = 0; y < part.height; ++y)
-            std::copy_n(part.at(0, y), size_t(part.width) * 4, frame.image.at(sd.region.x, sd.region.y + y));
-    }
-    if (passes) passes->structure = frame.image;
-    frame.times.structure = since(t);
-
     Shared sh{scene, options, camera, tree, blend_lights(options.blend_light, camera), {}, {}};
     sh.outline.thin = options.outline_width;
     sh.outline.wide = options.outline_wide_width;
@@ -431,6 +398,51 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     // outline. The largest go first, so the last blob a worker takes is a
     // small one and the workers finish together (the bytes do not depend on
     // the order: each blob has its own output).
+    // Structure branches, z-buffered into the frame (only their screen box
+    // is drawn and shaded; the rest of the frame is the background). It needs
+    // nothing of the blobs, so it is one more job beside them (the first),
+    // drawn on one thread like a blob.
+    raster::GBuffer sg;
+    raster::DrawOptions sd;
+    sd.triangles = scene.structure_triangles;
+    sd.scalar_reference = options.scalar_reference;
+    sd.region = screen_rect(tree, scene.structure_triangles, 1);
+    const bool any_structure = sd.region.width > 0;
+    Status structure_status;
+    double structure_seconds = since(t);
+    auto render_structure = [&] {
+        auto ts = Clock::now();
+        raster::ThreadPool one(1);
+        const uint8_t bg[4] = {raster::to_u8(options.background.r), raster::to_u8(options.background.g),
+                               raster::to_u8(options.background.b), raster::to_u8(options.background.a)};
+        {
+            // One background row, then whole-row copies (no zero fill first).
+            std::vector<uint8_t> row(size_t(std::max(camera.width, 0)) * 4);
+            for (size_t i = 0; i < row.size(); i += 4) std::copy(bg, bg + 4, &row[i]);
+            frame.image.width = camera.width;
+            frame.image.height = camera.height;
+            frame.image.pixels.reserve(row.size() * size_t(std::max(camera.height, 0)));
+            for (int y = 0; y < camera.height; ++y)
+                frame.image.pixels.insert(frame.image.pixels.end(), row.begin(), row.end());
+        }
+        if (any_structure) {
+            if (Status s = raster::rasterize(tree, sd, sg, one); !s) {
+                structure_status = s;
+                return;
+            }
+            raster::ShadeOptions so;
+            so.background = options.background;
+            so.scalar_reference = options.scalar_reference;
+            raster::ImageRGBA8 part;
+            raster::shade_phong(tree, sg, options.scene_lights, so, part, one);
+            for (int y = 0; y < part.height; ++y)
+                std::copy_n(part.at(0, y), size_t(part.width) * 4,
+                            frame.image.at(sd.region.x, sd.region.y + y));
+        }
+        if (passes) passes->structure = frame.image;
+        structure_seconds += since(ts);
+    };
+
     const size_t n = scene.leafy.size();
     const int pad = int(std::ceil(sh.outline.wide)) + 3;
     std::vector<raster::Rect> regions(n);
@@ -446,11 +458,14 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     std::vector<BlobStageTimes> worker_times(size_t(pool.size()));
     std::vector<Scratch> scratch(size_t(pool.size()));
     std::vector<BlobGroupPasses> group_passes(passes ? n : 0);
-    pool.run(uint32_t(n), [&](uint32_t j, int worker) {
-        const uint32_t k = order_of_work[j];
+    pool.run(uint32_t(n + 1), [&](uint32_t j, int worker) {
+        if (j == 0) return render_structure();
+        const uint32_t k = order_of_work[j - 1];
         outs[k] = render_blob(sh, k, regions[k], scratch[size_t(worker)], worker_times[size_t(worker)],
                               passes ? &group_passes[k] : nullptr);
     });
+    if (!structure_status) return structure_status.error();
+    frame.times.structure = structure_seconds;
     std::vector<Billboard> billboards;
     std::vector<BlobInfo> infos;
     for (size_t k = 0; k < n; ++k) {
