@@ -70,10 +70,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::printf(
-        "blob frame: preset %s, %dx%d, %zu blobs, %zu triangles (%zu structure); scene build (group + "
-        "mesh, once per tree) %.2f ms\n",
+        "blob frame: preset %s, %dx%d, %zu blobs, %zu triangles (%zu structure), %zu vertices; scene build "
+        "(group + mesh, once per tree) %.2f ms\n",
         preset.c_str(), size, size, scene->leafy.size(), scene->mesh.mesh.triangle_count(),
-        scene->structure_triangles.size(), scene_s * 1e3);
+        scene->structure_triangles.size(), scene->mesh.mesh.positions.size(), scene_s * 1e3);
     std::printf(
         "medians of %d rounds, ms (stages: thread time summed over blobs; FRAME wall, CPU process time)\n",
         rounds);

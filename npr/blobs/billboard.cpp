@@ -9,13 +9,14 @@ void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8
     out = raster::ImageRGBA8(combined.width, combined.height);
     const size_t n = size_t(combined.width) * size_t(combined.height);
     const float oc[3] = {ink_colour.r, ink_colour.g, ink_colour.b};
+    float unit[256]; // float(c) / 255.0f, the same division, done once per value
+    for (int c = 0; c < 256; ++c) unit[c] = float(c) / 255.0f;
     for (size_t i = 0; i < n; ++i) {
         const float k = ink[i];
         uint8_t* o = &out.pixels[i * 4];
         if (inside[i]) {
             const uint8_t* c = &combined.pixels[i * 4];
-            for (int ch = 0; ch < 3; ++ch)
-                o[ch] = raster::to_u8(float(c[ch]) / 255.0f * (1.0f - k) + oc[ch] * k);
+            for (int ch = 0; ch < 3; ++ch) o[ch] = raster::to_u8(unit[c[ch]] * (1.0f - k) + oc[ch] * k);
             o[3] = 255;
         } else if (k > 0.0f) {
             for (int ch = 0; ch < 3; ++ch) o[ch] = raster::to_u8(oc[ch]);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "raster/image.hpp"
@@ -119,11 +120,13 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
     for (const auto* ls : {&sl, &bl})
         for (const detail::WashLight& l : ls->lights) points = points || l.point;
     const uint8_t bg[4] = {raster::to_u8(colour.r), raster::to_u8(colour.g), raster::to_u8(colour.b), 255};
+    uint32_t bg4;
+    std::memcpy(&bg4, bg, 4);
     auto empty = [&](size_t i0, size_t i1) { // output pixels [i0, i1)
-        for (size_t i = i0; i < i1; ++i) {
-            std::copy(bg, bg + 4, &wash.pixels[i * 4]);
-            std::fill_n(&mask.pixels[i * 4], 4, uint8_t(255));
-        }
+        uint8_t* w = wash.pixels.data();
+        for (size_t i = i0; i < i1; ++i) std::memcpy(w + i * 4, &bg4, 4);
+        std::fill(mask.pixels.begin() + ptrdiff_t(i0 * 4), mask.pixels.begin() + ptrdiff_t(i1 * 4),
+                  uint8_t(255));
     };
     const size_t tris = blob.triangle_count();
     // g's pixels in the output: columns [gx0, gx1), rows [gy0, gy1).

@@ -66,28 +66,81 @@ Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOpti
     return s;
 }
 
+namespace {
+
+// One vertex's frame position; false when it is at or behind the eye.
+bool project(const glm::vec4& c, int W, int H, double& sx, double& sy) {
+    if (!(c.w > 0.0f)) return false;
+    sx = (double(c.x) / double(c.w) * 0.5 + 0.5) * double(W);
+    sy = (0.5 - double(c.y) / double(c.w) * 0.5) * double(H);
+    return true;
+}
+
+struct Box {
+    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+    void add(double sx, double sy) {
+        x0 = std::min(x0, sx);
+        x1 = std::max(x1, sx);
+        y0 = std::min(y0, sy);
+        y1 = std::max(y1, sy);
+    }
+};
+
+raster::Rect clamp_box(const Box& b, int pad, int W, int H) {
+    if (b.x0 > b.x1) return {0, 0, 0, 0};
+    const int ix0 = int(std::clamp(std::floor(b.x0) - pad, 0.0, double(W)));
+    const int iy0 = int(std::clamp(std::floor(b.y0) - pad, 0.0, double(H)));
+    const int ix1 = int(std::clamp(std::ceil(b.x1) + pad, 0.0, double(W)));
+    const int iy1 = int(std::clamp(std::ceil(b.y1) + pad, 0.0, double(H)));
+    if (ix1 <= ix0 || iy1 <= iy0) return {0, 0, 0, 0};
+    return {ix0, iy0, ix1 - ix0, iy1 - iy0};
+}
+
+} // namespace
+
 raster::Rect screen_rect(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, int pad) {
     const int W = cm.camera.width, H = cm.camera.height;
-    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+    Box b;
     const auto& idx = cm.mesh->indices;
     for (uint32_t t : triangles)
         for (int k = 0; k < 3; ++k) {
-            const glm::vec4 c = cm.clip[idx[size_t(t) * 3 + size_t(k)]];
-            if (!(c.w > 0.0f)) return {0, 0, W, H};
-            const double sx = (double(c.x) / double(c.w) * 0.5 + 0.5) * double(W);
-            const double sy = (0.5 - double(c.y) / double(c.w) * 0.5) * double(H);
-            x0 = std::min(x0, sx);
-            x1 = std::max(x1, sx);
-            y0 = std::min(y0, sy);
-            y1 = std::max(y1, sy);
+            double sx, sy;
+            if (!project(cm.clip[idx[size_t(t) * 3 + size_t(k)]], W, H, sx, sy)) return {0, 0, W, H};
+            b.add(sx, sy);
         }
-    if (x0 > x1) return {0, 0, 0, 0};
-    const int ix0 = int(std::clamp(std::floor(x0) - pad, 0.0, double(W)));
-    const int iy0 = int(std::clamp(std::floor(y0) - pad, 0.0, double(H)));
-    const int ix1 = int(std::clamp(std::ceil(x1) + pad, 0.0, double(W)));
-    const int iy1 = int(std::clamp(std::ceil(y1) + pad, 0.0, double(H)));
-    if (ix1 <= ix0 || iy1 <= iy0) return {0, 0, 0, 0};
-    return {ix0, iy0, ix1 - ix0, iy1 - iy0};
+    return clamp_box(b, pad, W, H);
+}
+
+VertexScreen vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool) {
+    VertexScreen vs;
+    const size_t n = cm.clip.size();
+    vs.x.resize(n);
+    vs.y.resize(n);
+    vs.front.resize(n);
+    const uint32_t block = 8192;
+    pool.run(uint32_t((n + block - 1) / block), [&](uint32_t b, int) {
+        for (size_t i = size_t(b) * block, end = std::min(n, size_t(b + 1) * block); i < end; ++i) {
+            double sx = 0.0, sy = 0.0;
+            vs.front[i] = project(cm.clip[i], cm.camera.width, cm.camera.height, sx, sy) ? 1 : 0;
+            vs.x[i] = sx;
+            vs.y[i] = sy;
+        }
+    });
+    return vs;
+}
+
+raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
+                         const std::vector<uint32_t>& triangles, int pad) {
+    const int W = cm.camera.width, H = cm.camera.height;
+    Box b;
+    const auto& idx = cm.mesh->indices;
+    for (uint32_t t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t v = idx[size_t(t) * 3 + size_t(k)];
+            if (!vs.front[v]) return {0, 0, W, H};
+            b.add(vs.x[v], vs.y[v]);
+        }
+    return clamp_box(b, pad, W, H);
 }
 
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,

@@ -41,6 +41,17 @@ Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOpti
 // (width 0 when nothing is on screen).
 raster::Rect screen_rect(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, int pad);
 
+// Every vertex's screen position, worked out once for many screen_rect calls
+// over the same mesh (the groups of a frame share vertices' projections).
+struct VertexScreen {
+    std::vector<double> x, y;   // frame pixels, y down
+    std::vector<uint8_t> front; // 0 = at or behind the eye (w <= 0)
+};
+VertexScreen vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool);
+// The same rectangle as screen_rect(cm, triangles, pad), from vs = vertex_screen(cm).
+raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
+                         const std::vector<uint32_t>& triangles, int pad);
+
 // Draws `triangles` alone into `region`: ids and depth of that group only.
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool);

@@ -406,7 +406,8 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     raster::DrawOptions sd;
     sd.triangles = scene.structure_triangles;
     sd.scalar_reference = options.scalar_reference;
-    sd.region = screen_rect(tree, scene.structure_triangles, 1);
+    const VertexScreen vs = vertex_screen(tree, pool);
+    sd.region = screen_rect(tree, vs, scene.structure_triangles, 1);
     const bool any_structure = sd.region.width > 0;
     Status structure_status;
     double structure_seconds = since(t);
@@ -448,7 +449,7 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     std::vector<raster::Rect> regions(n);
     std::vector<uint32_t> order_of_work(n);
     for (size_t k = 0; k < n; ++k) {
-        regions[k] = screen_rect(tree, scene.triangles[k], pad);
+        regions[k] = screen_rect(tree, vs, scene.triangles[k], pad);
         order_of_work[k] = uint32_t(k);
     }
     auto area = [&](uint32_t k) { return int64_t(regions[k].width) * int64_t(regions[k].height); };
