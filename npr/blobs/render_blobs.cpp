@@ -219,13 +219,20 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     if (all) {
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
     } else {
-        // The group's ids outside the outline are dropped for the Phong pass
-        // only (silhouettes below still see every leaf's neighbours).
-        sc.prim.resize(npix);
-        for (size_t i = 0; i < npix; ++i) sc.prim[i] = inside[i] ? g.prim[i] : 0u;
-        std::swap(sc.prim, g.prim);
+        // The group's triangles outside the outline are dropped for the
+        // Phong pass (nothing reads g.prim after it but the silhouettes,
+        // which must still see every leaf's neighbours: they get a copy).
+        if (sh.opt.silhouettes) {
+            sc.prim.resize(npix);
+            for (size_t i = 0; i < npix; ++i) sc.prim[i] = inside[i] ? g.prim[i] : 0u;
+            std::swap(sc.prim, g.prim);
+        } else {
+            uint32_t* prim = g.prim.data();
+            const uint8_t* in = inside.data();
+            for (size_t i = 0; i < npix; ++i) prim[i] = in[i] ? prim[i] : 0u;
+        }
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
-        std::swap(sc.prim, g.prim);
+        if (sh.opt.silhouettes) std::swap(sc.prim, g.prim);
     }
     if (sh.opt.silhouettes)
         draw_silhouettes(g, sh.scene.mesh.triangle_element,
