@@ -53,7 +53,7 @@ struct Shared {
 struct Scratch {
     raster::GBuffer group, blob;
     CoverageMask cov;
-    std::vector<uint8_t> inside;
+    std::vector<uint8_t> inside, need;
     std::vector<uint32_t> prim;
     std::vector<float> ink;
     std::vector<int> span_begin, span_end;
@@ -201,17 +201,26 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     }
     times.geometry += since(t);
 
+    // The outline's ink first: where it is 1 the billboard is the ink alone.
+    std::vector<float>& ink = sc.ink;
+    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference);
+    std::vector<uint8_t>& need = sc.need;
+    need.resize(npix);
+    for (size_t i = 0; i < npix; ++i) need[i] = inside[i] && !(ink[i] == 1.0f);
+    times.outline += since(t);
+
     // Wash, mask, detail. The billboard shows the mix only inside the
-    // outline (clip_to_outline), so without passes to keep, the wash, the
-    // mask and the detail are shaded only there; the other pixels of these
-    // images take their empty values and never reach the billboard.
+    // outline and not under full ink (clip_to_outline: there the mix is
+    // multiplied by 1 - ink = 0), so without passes to keep, the wash, the
+    // mask and the detail are shaded only where `need`; the other pixels of
+    // these images take their empty values and never reach the billboard.
     const bool all = passes != nullptr;
     raster::ShadeOptions so;
     so.scalar_reference = sh.opt.scalar_reference;
     so.background = glm::vec4(0.0f);
     raster::ImageRGBA8 &abstract = sc.abstract, &mask = sc.mask, &detail = sc.detail;
     WashOptions wo;
-    wo.only = all ? nullptr : inside.data();
+    wo.only = all ? nullptr : need.data();
     wo.out = region;
     wo.scalar_reference = sh.opt.scalar_reference;
     shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask, wo);
@@ -224,11 +233,11 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
         // which must still see every leaf's neighbours: they get a copy).
         if (sh.opt.silhouettes) {
             sc.prim.resize(npix);
-            for (size_t i = 0; i < npix; ++i) sc.prim[i] = inside[i] ? g.prim[i] : 0u;
+            for (size_t i = 0; i < npix; ++i) sc.prim[i] = need[i] ? g.prim[i] : 0u;
             std::swap(sc.prim, g.prim);
         } else {
             uint32_t* prim = g.prim.data();
-            const uint8_t* in = inside.data();
+            const uint8_t* in = need.data();
             for (size_t i = 0; i < npix; ++i) prim[i] = in[i] ? prim[i] : 0u;
         }
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
@@ -275,8 +284,6 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     }
     times.combine += since(t);
 
-    std::vector<float>& ink = sc.ink;
-    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference);
     r.billboard.id = group.id;
     r.billboard.region = region;
     r.billboard.depth = depth;
