@@ -462,10 +462,9 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     const int pad = int(std::ceil(sh.outline.wide)) + 3;
     std::vector<raster::Rect> regions(n);
     std::vector<uint32_t> order_of_work(n);
-    for (size_t k = 0; k < n; ++k) {
-        regions[k] = screen_rect(tree, vs, scene.triangles[k], pad);
-        order_of_work[k] = uint32_t(k);
-    }
+    pool.run(uint32_t(n),
+             [&](uint32_t k, int) { regions[k] = screen_rect(tree, vs, scene.triangles[k], pad); });
+    for (size_t k = 0; k < n; ++k) order_of_work[k] = uint32_t(k);
     auto area = [&](uint32_t k) { return int64_t(regions[k].width) * int64_t(regions[k].height); };
     std::stable_sort(order_of_work.begin(), order_of_work.end(),
                      [&](uint32_t a, uint32_t b) { return area(a) > area(b); });
