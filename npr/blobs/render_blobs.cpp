@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "npr/blobs/blend_mask.hpp"
@@ -61,17 +62,27 @@ struct Scratch {
     raster::ImageRGBA8 abstract, mask, detail, combined;
 };
 
-// The smallest of n depths. The rasterizer never stores a NaN depth (empty
-// pixels hold +inf), so min is associative here and four running minima
-// give the one-by-one result.
+// The smallest of n depths, as a one-by-one std::min fold gives it. The
+// rasterizer never stores a NaN depth (empty pixels hold +inf), so the fold
+// is a minimum in float order, found here on integer keys (which order like
+// the floats and vectorise); only -0 and +0, equal as floats, tell the fold's
+// order apart: it keeps the first zero, so a zero result is looked up.
 float min_depth(const float* d, size_t n) {
-    float m[4];
-    std::fill_n(m, 4, std::numeric_limits<float>::infinity());
-    size_t i = 0;
-    for (; i + 4 <= n; i += 4)
-        for (int k = 0; k < 4; ++k) m[k] = std::min(m[k], d[i + size_t(k)]);
-    for (; i < n; ++i) m[0] = std::min(m[0], d[i]);
-    return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+    int32_t m = std::numeric_limits<int32_t>::max();
+    for (size_t i = 0; i < n; ++i) {
+        int32_t b;
+        std::memcpy(&b, d + i, 4);
+        const int32_t key = b ^ ((b >> 31) & 0x7fffffff);
+        m = key < m ? key : m;
+    }
+    if (n == 0) return std::numeric_limits<float>::infinity();
+    const int32_t bits = m ^ ((m >> 31) & 0x7fffffff);
+    float r;
+    std::memcpy(&r, &bits, 4);
+    if (r == 0.0f)
+        for (size_t i = 0; i < n; ++i)
+            if (d[i] == 0.0f) return d[i];
+    return r;
 }
 
 void reshape(raster::ImageRGBA8& im, int w, int h) {
@@ -206,7 +217,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference);
     std::vector<uint8_t>& need = sc.need;
     need.resize(npix);
-    for (size_t i = 0; i < npix; ++i) need[i] = inside[i] && !(ink[i] == 1.0f);
+    for (size_t i = 0; i < npix; ++i) need[i] = uint8_t(inside[i] & uint8_t(ink[i] != 1.0f));
     times.outline += since(t);
 
     // Wash, mask, detail. The billboard shows the mix only inside the
