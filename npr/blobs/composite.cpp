@@ -15,6 +15,36 @@ std::vector<size_t> painter_order(std::span<const Billboard> billboards) {
     return order;
 }
 
+Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
+                      const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
+                      raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool) {
+    const int W = tree.camera.width, H = tree.camera.height;
+    const uint8_t bg[4] = {raster::to_u8(background.r), raster::to_u8(background.g),
+                           raster::to_u8(background.b), raster::to_u8(background.a)};
+    // One background row, then whole-row copies (no zero fill first).
+    std::vector<uint8_t> row(size_t(std::max(W, 0)) * 4);
+    for (size_t i = 0; i < row.size(); i += 4) std::copy(bg, bg + 4, &row[i]);
+    frame.width = W;
+    frame.height = H;
+    frame.pixels.clear();
+    frame.pixels.reserve(row.size() * size_t(std::max(H, 0)));
+    for (int y = 0; y < H; ++y) frame.pixels.insert(frame.pixels.end(), row.begin(), row.end());
+    if (region.width <= 0) return {};
+    raster::DrawOptions d;
+    d.triangles = triangles;
+    d.scalar_reference = scalar_reference;
+    d.region = region;
+    if (Status s = raster::rasterize(tree, d, g, pool); !s) return s;
+    raster::ShadeOptions so;
+    so.background = background;
+    so.scalar_reference = scalar_reference;
+    raster::ImageRGBA8 part;
+    raster::shade_phong(tree, g, lights, so, part, pool);
+    for (int y = 0; y < part.height; ++y)
+        std::copy_n(part.at(0, y), size_t(part.width) * 4, frame.at(region.x, region.y + y));
+    return {};
+}
+
 void composite(std::span<const Billboard> billboards, std::span<const size_t> order,
                const raster::GBuffer* structure, raster::ImageRGBA8& frame, raster::ThreadPool& pool) {
     constexpr int kBand = 16;

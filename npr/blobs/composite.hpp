@@ -14,13 +14,23 @@
 #include <span>
 #include <vector>
 
+#include "core/status.hpp"
 #include "npr/blobs/billboard.hpp"
 #include "raster/gbuffer.hpp"
+#include "raster/rasterizer.hpp"
+#include "raster/shade.hpp"
 #include "raster/thread_pool.hpp"
 
 namespace canopy::npr::blobs {
 
 std::vector<size_t> painter_order(std::span<const Billboard> billboards);
+
+// The frame before the billboards: `background` everywhere, the structure
+// triangles z-buffered (into `g`, only their screen box `region`; width 0 =
+// none) and Phong-shaded under `lights` over it.
+Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
+                      const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
+                      raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool);
 
 // frame: the structure already shaded over the background; structure: its
 // G-buffer, anywhere in the frame (origin_x/y); pixels outside it have no

@@ -419,56 +419,30 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     sh.outline.direction = dl > 0.0f ? dir / dl : glm::vec2(0.0f);
     sh.ink_colour = scene.leaf_colour + (options.outline_color - scene.leaf_colour) * options.outline_mix;
 
-    // Each group's rectangle: its triangles' screen box plus room for the
-    // outline. The largest go first, so the last blob a worker takes is a
-    // small one and the workers finish together (the bytes do not depend on
-    // the order: each blob has its own output).
     // Structure branches, z-buffered into the frame (only their screen box
     // is drawn and shaded; the rest of the frame is the background). It needs
     // nothing of the blobs, so it is one more job beside them (the first),
     // drawn on one thread like a blob.
     raster::GBuffer sg;
-    raster::DrawOptions sd;
-    sd.triangles = scene.structure_triangles;
-    sd.scalar_reference = options.scalar_reference;
     const VertexScreen vs = vertex_screen(tree, pool);
-    sd.region = screen_rect(tree, vs, scene.structure_triangles, 1);
-    const bool any_structure = sd.region.width > 0;
+    const raster::Rect structure_region = screen_rect(tree, vs, scene.structure_triangles, 1);
+    const bool any_structure = structure_region.width > 0;
     Status structure_status;
     double structure_seconds = since(t);
     auto render_structure = [&] {
         auto ts = Clock::now();
         raster::ThreadPool one(1);
-        const uint8_t bg[4] = {raster::to_u8(options.background.r), raster::to_u8(options.background.g),
-                               raster::to_u8(options.background.b), raster::to_u8(options.background.a)};
-        {
-            // One background row, then whole-row copies (no zero fill first).
-            std::vector<uint8_t> row(size_t(std::max(camera.width, 0)) * 4);
-            for (size_t i = 0; i < row.size(); i += 4) std::copy(bg, bg + 4, &row[i]);
-            frame.image.width = camera.width;
-            frame.image.height = camera.height;
-            frame.image.pixels.reserve(row.size() * size_t(std::max(camera.height, 0)));
-            for (int y = 0; y < camera.height; ++y)
-                frame.image.pixels.insert(frame.image.pixels.end(), row.begin(), row.end());
-        }
-        if (any_structure) {
-            if (Status s = raster::rasterize(tree, sd, sg, one); !s) {
-                structure_status = s;
-                return;
-            }
-            raster::ShadeOptions so;
-            so.background = options.background;
-            so.scalar_reference = options.scalar_reference;
-            raster::ImageRGBA8 part;
-            raster::shade_phong(tree, sg, options.scene_lights, so, part, one);
-            for (int y = 0; y < part.height; ++y)
-                std::copy_n(part.at(0, y), size_t(part.width) * 4,
-                            frame.image.at(sd.region.x, sd.region.y + y));
-        }
+        structure_status =
+            draw_structure(tree, scene.structure_triangles, structure_region, options.scene_lights,
+                           options.background, options.scalar_reference, sg, frame.image, one);
         if (passes) passes->structure = frame.image;
         structure_seconds += since(ts);
     };
 
+    // Each group's rectangle: its triangles' screen box plus room for the
+    // outline. The largest go first, so the last blob a worker takes is a
+    // small one and the workers finish together (the bytes do not depend on
+    // the order: each blob has its own output).
     const size_t n = scene.leafy.size();
     const int pad = int(std::ceil(sh.outline.wide)) + 3;
     std::vector<raster::Rect> regions(n);
