@@ -5,22 +5,38 @@
 namespace canopy::npr::blobs {
 
 void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8_t>& inside,
-                     const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out) {
-    out = raster::ImageRGBA8(combined.width, combined.height);
-    const size_t n = size_t(combined.width) * size_t(combined.height);
+                     const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out,
+                     std::vector<int32_t>* span_begin, std::vector<int32_t>* span_end) {
+    const int W = combined.width, H = combined.height;
+    out = raster::ImageRGBA8(W, H);
+    if (span_begin) span_begin->assign(size_t(std::max(H, 0)), 0);
+    if (span_end) span_end->assign(size_t(std::max(H, 0)), 0);
     const float oc[3] = {ink_colour.r, ink_colour.g, ink_colour.b};
+    const uint8_t ob[3] = {raster::to_u8(oc[0]), raster::to_u8(oc[1]), raster::to_u8(oc[2])};
     float unit[256]; // float(c) / 255.0f, the same division, done once per value
     for (int c = 0; c < 256; ++c) unit[c] = float(c) / 255.0f;
-    for (size_t i = 0; i < n; ++i) {
-        const float k = ink[i];
-        uint8_t* o = &out.pixels[i * 4];
-        if (inside[i]) {
-            const uint8_t* c = &combined.pixels[i * 4];
-            for (int ch = 0; ch < 3; ++ch) o[ch] = raster::to_u8(unit[c[ch]] * (1.0f - k) + oc[ch] * k);
-            o[3] = 255;
-        } else if (k > 0.0f) {
-            for (int ch = 0; ch < 3; ++ch) o[ch] = raster::to_u8(oc[ch]);
-            o[3] = raster::to_u8(k);
+    for (int y = 0; y < H; ++y) {
+        int first = W, last = -1; // pixels drawn in this row (a superset of alpha > 0)
+        for (int x = 0; x < W; ++x) {
+            const size_t i = size_t(y) * size_t(W) + size_t(x);
+            const float k = ink[i];
+            uint8_t* o = &out.pixels[i * 4];
+            if (inside[i]) {
+                const uint8_t* c = &combined.pixels[i * 4];
+                for (int ch = 0; ch < 3; ++ch) o[ch] = raster::to_u8(unit[c[ch]] * (1.0f - k) + oc[ch] * k);
+                o[3] = 255;
+            } else if (k > 0.0f) {
+                std::copy(ob, ob + 3, o);
+                o[3] = raster::to_u8(k);
+            } else {
+                continue;
+            }
+            first = std::min(first, x);
+            last = x;
+        }
+        if (span_begin && span_end && last >= first) {
+            (*span_begin)[size_t(y)] = first;
+            (*span_end)[size_t(y)] = last + 1;
         }
     }
 }

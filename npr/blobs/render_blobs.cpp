@@ -298,8 +298,8 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     r.billboard.id = group.id;
     r.billboard.region = region;
     r.billboard.depth = depth;
-    clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image);
-    set_spans(r.billboard);
+    clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image, &r.billboard.span_begin,
+                    &r.billboard.span_end);
     times.outline += since(t);
 
     r.visible = true;

@@ -93,3 +93,34 @@ TEST_CASE("composite: billboards with row spans give the bytes of whole rows", "
     composite(b, painter_order(b), &sg, spanned, pool);
     CHECK(spanned.pixels == whole.pixels);
 }
+
+TEST_CASE("clip_to_outline: its row spans hold every pixel with alpha", "[blobs][composite]") {
+    const int W = 40, H = 30;
+    raster::ImageRGBA8 combined(W, H);
+    std::vector<uint8_t> inside(size_t(W * H), 0);
+    std::vector<float> ink(size_t(W * H), 0.0f);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const size_t i = size_t(y * W + x);
+            const int d = (x - 20) * (x - 20) + (y - 15) * (y - 15);
+            inside[i] = d < 100;
+            ink[i] = d < 100 ? (d > 80 ? 1.0f : 0.0f) : d < 130 ? 0.5f : d < 140 ? 0.001f : 0.0f;
+            combined.pixels[i * 4] = uint8_t(x * 6);
+        }
+    Billboard b;
+    std::vector<int32_t> x0, x1;
+    clip_to_outline(combined, inside, ink, glm::vec3(0.1f), b.image, &x0, &x1);
+    raster::ImageRGBA8 plain;
+    clip_to_outline(combined, inside, ink, glm::vec3(0.1f), plain);
+    CHECK(plain.pixels == b.image.pixels);
+    set_spans(b);
+    REQUIRE(x0.size() == size_t(H));
+    for (int y = 0; y < H; ++y) {
+        INFO("row " << y);
+        if (b.span_end[size_t(y)] > b.span_begin[size_t(y)]) {
+            CHECK(x0[size_t(y)] <= b.span_begin[size_t(y)]);
+            CHECK(x1[size_t(y)] >= b.span_end[size_t(y)]);
+        }
+    }
+    CHECK(b.span_begin[15] == 9); // ink 0.5 reaches d < 130: x = 20 - 11
+}
