@@ -144,12 +144,8 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
                         bbuf.data() + cap * 2, bbuf.data() + cap * 3};
     for (int y = 0; y < H; ++y) {
         const size_t base = size_t(y) * size_t(W);
-        if (y < gy0 || y >= gy1 || gx0 >= gx1) {
-            empty(base, base + size_t(W));
-            continue;
-        }
-        empty(base, base + size_t(gx0));
-        empty(base + size_t(gx1), base + size_t(W));
+        empty(base, base + size_t(W)); // then the shaded pixels over it
+        if (y < gy0 || y >= gy1 || gx0 >= gx1) continue;
         const size_t gbase = size_t(y - dy) * size_t(g.width) - size_t(dx);
         int m = 0;
         uint32_t last = 0;
@@ -158,10 +154,7 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
             const size_t i = base + size_t(x), gi = gbase + size_t(x);
             const uint32_t prim = g.prim[gi];
             const uint32_t t = (prim & ~raster::kBackFaceBit) - 1u;
-            if (prim == 0 || t >= tris || (only && !only[i])) {
-                empty(i, i + 1);
-                continue;
-            }
+            if (prim == 0 || t >= tris || (only && !only[i])) continue;
             if ((prim & ~raster::kBackFaceBit) != last) {
                 last = prim & ~raster::kBackFaceBit;
                 const uint32_t* v = &blob.indices[size_t(t) * 3];
