@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     }
     const plant::Preset* p = plant::find_preset(preset);
     if (!p || size < 16 || rounds < 1) {
-        std::fprintf(stderr, "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]\n");
+        std::fprintf(stderr,
+                     "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]\n");
         return 2;
     }
     auto grown = plant::grow_preset(*p);
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
         rounds);
     std::printf("%-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "threads", "structure", "grp-rend",
                 "shrink", "spline", "geometry", "shading", "combine", "outline", "composite", "FRAME", "CPU");
+    double best[2][2] = {{1e30, 1e30}, {1e30, 1e30}}; // per thread count: the best round's FRAME, CPU
     for (int threads : {1, 2}) {
         raster::ThreadPool pool(threads);
         std::vector<double> c[11];
@@ -93,11 +95,16 @@ int main(int argc, char** argv) {
                                   t.shading,   t.combine,      t.outline,     t.composite, t.total};
             for (int k = 0; k < 10; ++k) c[k].push_back(v[k] * 1e3);
             c[10].push_back(cpu * 1e3);
+            best[threads - 1][0] = std::min(best[threads - 1][0], t.total * 1e3);
+            best[threads - 1][1] = std::min(best[threads - 1][1], cpu * 1e3);
         }
         std::printf("%-8d", threads);
         for (int k = 0; k < 11; ++k) std::printf(" %9.2f", median(c[k]));
         std::printf("\n");
     }
+    // On a busy machine the best round is the closest to an idle one.
+    std::printf("best round, ms: 1 thread FRAME %.2f CPU %.2f; 2 threads FRAME %.2f CPU %.2f\n", best[0][0],
+                best[0][1], best[1][0], best[1][1]);
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peak resident memory: %.1f MB\n", double(ru.ru_maxrss) / 1024.0);
