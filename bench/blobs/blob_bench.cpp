@@ -139,5 +139,16 @@ int main(int argc, char** argv) {
                 h = fnv1a(im->pixels, h);
         std::printf("frame hash %-16s %016llx\n", "passes", (unsigned long long)h);
     }
+    {
+        // Closer in and off centre: the frame edges cut through groups and the trunk.
+        const glm::vec3 span = glm::vec3(b.max - b.min);
+        const raster::Camera near_cam = raster::frame_bounds(
+            glm::vec3(b.min) + span * glm::vec3(0.3f, 0.35f, 0.3f),
+            glm::vec3(b.max) - span * glm::vec3(0.25f, 0.3f, 0.3f), -glm::vec3(p->camera_direction),
+            glm::vec3(0, 1, 0), 35.0f, size, size * 3 / 4, 0.8f);
+        auto f = npr::blobs::render_blobs(scene.value(), o, near_cam, two);
+        if (!f) return 1;
+        std::printf("frame hash %-16s %016llx\n", "cut-by-edges", (unsigned long long)fnv1a(f->image.pixels));
+    }
     return 0;
 }
