@@ -1,7 +1,9 @@
 // canopy_blob_bench: one blob-style frame of the default tree, stage by
 // stage, at 1 and 2 threads; medians over rounds, and the peak resident
 // memory of the process.
-//   canopy_blob_bench [--size N] [--rounds R] [--preset NAME]
+//   canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]
+// Last, FNV-1a hashes of the frame's bytes under a few option sets (and of
+// every --passes image), so a speed-up can show it left the bytes alone.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -24,25 +26,33 @@ static double cpu_seconds() {
            1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
+static uint64_t fnv1a(const std::vector<uint8_t>& bytes, uint64_t h = 1469598103934665603ull) {
+    for (uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+    return h;
+}
+
 static double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
 }
 
 int main(int argc, char** argv) {
-    int size = 1024, rounds = 15;
+    int size = 1024, rounds = 15, hashes = 1;
     std::string preset = "broadleaf";
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--size"))
             size = std::atoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--rounds"))
             rounds = std::atoi(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--hashes"))
+            hashes = std::atoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--preset"))
             preset = argv[i + 1];
     }
     const plant::Preset* p = plant::find_preset(preset);
     if (!p || size < 16 || rounds < 1) {
-        std::fprintf(stderr, "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME]\n");
+        std::fprintf(stderr,
+                     "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]\n");
         return 2;
     }
     auto grown = plant::grow_preset(*p);
@@ -61,15 +71,16 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::printf(
-        "blob frame: preset %s, %dx%d, %zu blobs, %zu triangles (%zu structure); scene build (group + "
-        "mesh, once per tree) %.2f ms\n",
+        "blob frame: preset %s, %dx%d, %zu blobs, %zu triangles (%zu structure), %zu vertices; scene build "
+        "(group + mesh, once per tree) %.2f ms\n",
         preset.c_str(), size, size, scene->leafy.size(), scene->mesh.mesh.triangle_count(),
-        scene->structure_triangles.size(), scene_s * 1e3);
+        scene->structure_triangles.size(), scene->mesh.mesh.positions.size(), scene_s * 1e3);
     std::printf(
         "medians of %d rounds, ms (stages: thread time summed over blobs; FRAME wall, CPU process time)\n",
         rounds);
     std::printf("%-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "threads", "structure", "grp-rend",
                 "shrink", "spline", "geometry", "shading", "combine", "outline", "composite", "FRAME", "CPU");
+    double best[2][2] = {{1e30, 1e30}, {1e30, 1e30}}; // per thread count: the best round's FRAME, CPU
     for (int threads : {1, 2}) {
         raster::ThreadPool pool(threads);
         std::vector<double> c[11];
@@ -84,13 +95,60 @@ int main(int argc, char** argv) {
                                   t.shading,   t.combine,      t.outline,     t.composite, t.total};
             for (int k = 0; k < 10; ++k) c[k].push_back(v[k] * 1e3);
             c[10].push_back(cpu * 1e3);
+            best[threads - 1][0] = std::min(best[threads - 1][0], t.total * 1e3);
+            best[threads - 1][1] = std::min(best[threads - 1][1], cpu * 1e3);
         }
         std::printf("%-8d", threads);
         for (int k = 0; k < 11; ++k) std::printf(" %9.2f", median(c[k]));
         std::printf("\n");
     }
+    // On a busy machine the best round is the closest to an idle one.
+    std::printf("best round, ms: 1 thread FRAME %.2f CPU %.2f; 2 threads FRAME %.2f CPU %.2f\n", best[0][0],
+                best[0][1], best[1][0], best[1][1]);
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peak resident memory: %.1f MB\n", double(ru.ru_maxrss) / 1024.0);
+    if (!hashes) return 0;
+    struct Variant {
+        const char* name;
+        void (*set)(npr::blobs::BlobOptions&);
+    };
+    const Variant variants[] = {
+        {"default", [](npr::blobs::BlobOptions&) {}},
+        {"silhouettes", [](npr::blobs::BlobOptions& v) { v.silhouettes = true; }},
+        {"scalar-reference", [](npr::blobs::BlobOptions& v) { v.scalar_reference = true; }},
+        {"detail-0.4", [](npr::blobs::BlobOptions& v) { v.detail = 0.4f; }},
+    };
+    raster::ThreadPool two(2);
+    for (const Variant& v : variants) {
+        npr::blobs::BlobOptions vo = o;
+        v.set(vo);
+        auto f = npr::blobs::render_blobs(scene.value(), vo, cam, two);
+        if (!f) return 1;
+        std::printf("frame hash %-16s %016llx\n", v.name, (unsigned long long)fnv1a(f->image.pixels));
+    }
+    {
+        npr::blobs::BlobPasses passes;
+        auto f = npr::blobs::render_blobs(scene.value(), o, cam, two, &passes);
+        if (!f) return 1;
+        uint64_t h = fnv1a(f->image.pixels);
+        h = fnv1a(passes.structure.pixels, h);
+        for (const auto& g : passes.groups)
+            for (const raster::ImageRGBA8* im :
+                 {&g.group, &g.shrink, &g.peaks, &g.side, &g.abstract, &g.mask, &g.detail, &g.billboard})
+                h = fnv1a(im->pixels, h);
+        std::printf("frame hash %-16s %016llx\n", "passes", (unsigned long long)h);
+    }
+    {
+        // Closer in and off centre: the frame edges cut through groups and the trunk.
+        const glm::vec3 span = glm::vec3(b.max - b.min);
+        const raster::Camera near_cam = raster::frame_bounds(
+            glm::vec3(b.min) + span * glm::vec3(0.3f, 0.35f, 0.3f),
+            glm::vec3(b.max) - span * glm::vec3(0.25f, 0.3f, 0.3f), -glm::vec3(p->camera_direction),
+            glm::vec3(0, 1, 0), 35.0f, size, size * 3 / 4, 0.8f);
+        auto f = npr::blobs::render_blobs(scene.value(), o, near_cam, two);
+        if (!f) return 1;
+        std::printf("frame hash %-16s %016llx\n", "cut-by-edges", (unsigned long long)fnv1a(f->image.pixels));
+    }
     return 0;
 }

@@ -21,11 +21,21 @@ struct Billboard {
     raster::Rect region; // where the image sits in the frame
     float depth = 1.0f;  // window depth: the minimum over the group's leaves
     raster::ImageRGBA8 image;
+    // Optional, per image row: the pixels [span_begin, span_end) hold every
+    // pixel of the row with alpha > 0 (empty = look at whole rows). Set by
+    // set_spans; composite skips the rest.
+    std::vector<int32_t> span_begin, span_end;
 };
 
+// Sets the billboard's row spans from its image's alpha.
+void set_spans(Billboard& b);
+
 // combined: wash/detail mix (region size); inside: fill_polygon mask; ink:
-// outline_ink; ink_colour: the outline's colour.
+// outline_ink; ink_colour: the outline's colour. With span_begin/span_end,
+// also the row spans of the pixels drawn (as set_spans would find them, or
+// wider).
 void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8_t>& inside,
-                     const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out);
+                     const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out,
+                     std::vector<int32_t>* span_begin = nullptr, std::vector<int32_t>* span_end = nullptr);
 
 } // namespace canopy::npr::blobs

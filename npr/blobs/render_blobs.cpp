@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "npr/blobs/blend_mask.hpp"
@@ -48,6 +49,55 @@ struct Shared {
     glm::vec3 ink_colour;
 };
 
+// One worker's buffers, reused from blob to blob (they grow to the largest
+// region the worker meets), so a blob allocates only its billboard.
+struct Scratch {
+    raster::GBuffer group, blob;
+    CoverageMask cov;
+    std::vector<uint8_t> inside, need;
+    std::vector<uint32_t> prim;
+    std::vector<float> ink;
+    std::vector<int> span_begin, span_end;
+    std::vector<uint32_t> blob_tris;
+    raster::ImageRGBA8 abstract, mask, detail, combined;
+};
+
+// The smallest of n depths, as a one-by-one std::min fold gives it. The
+// rasterizer never stores a NaN depth (empty pixels hold +inf), so the fold
+// is a minimum in float order, found here on integer keys (which order like
+// the floats and vectorise); only -0 and +0, equal as floats, tell the fold's
+// order apart: it keeps the first zero, so a zero result is looked up.
+float min_depth(const float* d, size_t n) {
+    int32_t m = std::numeric_limits<int32_t>::max();
+    for (size_t i = 0; i < n; ++i) {
+        int32_t b;
+        std::memcpy(&b, d + i, 4);
+        const int32_t key = b ^ ((b >> 31) & 0x7fffffff);
+        m = key < m ? key : m;
+    }
+    if (n == 0) return std::numeric_limits<float>::infinity();
+    const int32_t bits = m ^ ((m >> 31) & 0x7fffffff);
+    float r;
+    std::memcpy(&r, &bits, 4);
+    if (r == 0.0f)
+        for (size_t i = 0; i < n; ++i)
+            if (d[i] == 0.0f) return d[i];
+    return r;
+}
+
+void reshape(raster::ImageRGBA8& im, int w, int h) {
+    im.width = w;
+    im.height = h;
+    im.pixels.resize(size_t(w) * size_t(h) * 4);
+}
+
+// 0 .. triangle count - 1 of the mesh, in `buf`.
+const std::vector<uint32_t>& blob_triangles(const raster::Mesh& m, std::vector<uint32_t>& buf) {
+    buf.resize(m.triangle_count());
+    for (size_t t = 0; t < buf.size(); ++t) buf[t] = uint32_t(t);
+    return buf;
+}
+
 struct BlobOut {
     bool visible = false;
     Billboard billboard;
@@ -84,27 +134,31 @@ void side_view(const raster::Mesh& blob, const raster::Camera& cam, int w, int h
     raster::shade_phong(cm, g, ls, so, out, one);
 }
 
-BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroupPasses* passes) {
+BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc, BlobStageTimes& times,
+                    BlobGroupPasses* passes) {
     BlobOut r;
     raster::ThreadPool one(1);
     auto t = Clock::now();
     const plant::LeafGroup& group = sh.scene.grouping.groups[sh.scene.leafy[k]];
     const std::vector<uint32_t>& tris = sh.scene.triangles[k];
-    const int pad = int(std::ceil(sh.outline.wide)) + 3;
-    const raster::Rect region = screen_rect(sh.tree, tris, pad);
     if (region.width <= 0) return r;
-    raster::GBuffer g;
+    raster::GBuffer& g = sc.group;
     if (Status s = group_render(sh.tree, tris, region, g, one); !s) {
         r.status = s;
         return r;
     }
     const int W = region.width, H = region.height;
-    CoverageMask cov{W, H, std::vector<uint8_t>(size_t(W) * size_t(H))};
-    float depth = std::numeric_limits<float>::infinity();
-    for (size_t i = 0; i < cov.covered.size(); ++i) {
-        cov.covered[i] = g.id[i] != 0;
-        depth = std::min(depth, g.depth[i]);
+    const size_t npix = size_t(W) * size_t(H);
+    CoverageMask& cov = sc.cov;
+    cov.width = W;
+    cov.height = H;
+    cov.covered.resize(npix);
+    {
+        const uint32_t* id = g.id.data();
+        uint8_t* covered = cov.covered.data();
+        for (size_t i = 0; i < npix; ++i) covered[i] = id[i] != 0;
     }
+    const float depth = min_depth(g.depth.data(), npix);
     times.group_render += since(t);
     if (!std::isfinite(depth)) return r; // nothing on screen
 
@@ -116,7 +170,7 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
     times.shrink_wrap += since(t);
     const std::vector<glm::vec2> poly =
         bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference);
-    std::vector<uint8_t> inside;
+    std::vector<uint8_t>& inside = sc.inside;
     fill_polygon(poly, W, H, inside);
     times.spline += since(t);
 
@@ -140,46 +194,112 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
     if (!(vz < 0.0f)) vz = -1e-3f;
     raster::Mesh blob = blob_mesh(hf, sh.camera, vz, sh.opt.blob_height, sh.scene.leaf_colour);
     const raster::ClipMesh bcm = raster::transform(blob, sh.camera, one);
-    raster::GBuffer bg;
+    raster::GBuffer& bg = sc.blob;
+    // The blob mesh lies over the outline's box: drawn only there (a
+    // sub-rectangle gives the pixels a whole-frame draw gives), the rest of
+    // the region is empty.
     raster::DrawOptions bd;
-    bd.region = region;
+    {
+        raster::Rect box = screen_rect(bcm, blob_triangles(blob, sc.blob_tris), 1);
+        const int x0 = std::max(box.x, region.x), y0 = std::max(box.y, region.y);
+        const int x1 = std::min(box.x + box.width, region.x + region.width);
+        const int y1 = std::min(box.y + box.height, region.y + region.height);
+        bd.region = x1 > x0 && y1 > y0 ? raster::Rect{x0, y0, x1 - x0, y1 - y0} : region;
+    }
     if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
         r.status = s;
         return r;
     }
     times.geometry += since(t);
 
-    // Wash, mask, detail.
+    // The outline's ink first: where it is 1 the billboard is the ink alone.
+    std::vector<float>& ink = sc.ink;
+    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference);
+    std::vector<uint8_t>& need = sc.need;
+    need.resize(npix);
+    for (size_t i = 0; i < npix; ++i) need[i] = uint8_t(inside[i] & uint8_t(ink[i] != 1.0f));
+    times.outline += since(t);
+
+    // Wash, mask, detail. The billboard shows the mix only inside the
+    // outline and not under full ink (clip_to_outline: there the mix is
+    // multiplied by 1 - ink = 0), so without passes to keep, the wash, the
+    // mask and the detail are shaded only where `need`; the other pixels of
+    // these images take their empty values and never reach the billboard.
+    const bool all = passes != nullptr;
     raster::ShadeOptions so;
     so.scalar_reference = sh.opt.scalar_reference;
-    so.background = glm::vec4(sh.scene.leaf_colour, 1.0f);
-    raster::ImageRGBA8 abstract, mask, detail;
-    shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask);
     so.background = glm::vec4(0.0f);
-    raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+    raster::ImageRGBA8 &abstract = sc.abstract, &mask = sc.mask, &detail = sc.detail;
+    WashOptions wo;
+    wo.only = all ? nullptr : need.data();
+    wo.out = region;
+    wo.scalar_reference = sh.opt.scalar_reference;
+    shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask, wo);
+    reshape(detail, W, H);
+    if (all) {
+        raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+    } else {
+        // The group's triangles outside the outline are dropped for the
+        // Phong pass (nothing reads g.prim after it but the silhouettes,
+        // which must still see every leaf's neighbours: they get a copy).
+        if (sh.opt.silhouettes) {
+            sc.prim.resize(npix);
+            for (size_t i = 0; i < npix; ++i) sc.prim[i] = need[i] ? g.prim[i] : 0u;
+            std::swap(sc.prim, g.prim);
+        } else {
+            uint32_t* prim = g.prim.data();
+            const uint8_t* in = need.data();
+            for (size_t i = 0; i < npix; ++i) prim[i] = in[i] ? prim[i] : 0u;
+        }
+        raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+        if (sh.opt.silhouettes) std::swap(sc.prim, g.prim);
+    }
     if (sh.opt.silhouettes)
         draw_silhouettes(g, sh.scene.mesh.triangle_element,
                          silhouette_colour(sh.scene.leaf_colour, sh.opt.silhouette_tone), detail);
-    raster::ImageRGBA8 detail_filled = detail;
-    for (size_t i = 0; i < cov.covered.size(); ++i)
-        if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
+    if (passes) {
+        passes->detail = detail;
+        flatten(passes->detail, {255, 255, 255, 255});
+    }
+    // Empty detail pixels take the wash. The mix is per byte, so it is made
+    // only over each row's span of inside pixels, the only ones
+    // clip_to_outline reads (the rest of `combined` is left as it was).
+    raster::ImageRGBA8& detail_filled = detail;
+    std::vector<int>&x0s = sc.span_begin, &x1s = sc.span_end;
+    x0s.assign(size_t(H), 0);
+    x1s.assign(size_t(H), 0);
+    for (int y = 0; y < H; ++y) {
+        const uint8_t* in = inside.data() + size_t(y) * size_t(W);
+        int x0 = 0, x1 = W;
+        while (x0 < W && !in[x0]) ++x0;
+        while (x1 > x0 && !in[x1 - 1]) --x1;
+        x0s[size_t(y)] = x0;
+        x1s[size_t(y)] = x1;
+        for (size_t i = size_t(y) * size_t(W) + size_t(x0), end = size_t(y) * size_t(W) + size_t(x1); i < end;
+             ++i)
+            if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
+    }
     times.shading += since(t);
 
-    raster::ImageRGBA8 combined(W, H);
-    if (sh.opt.scalar_reference)
-        combine_scalar(abstract.pixels.data(), mask.pixels.data(), detail_filled.pixels.data(), sh.opt.detail,
-                       combined.pixels.data(), combined.pixels.size());
-    else
-        combine_simd(abstract.pixels.data(), mask.pixels.data(), detail_filled.pixels.data(), sh.opt.detail,
-                     combined.pixels.data(), combined.pixels.size());
+    raster::ImageRGBA8& combined = sc.combined;
+    reshape(combined, W, H);
+    for (int y = 0; y < H; ++y) {
+        const size_t at = (size_t(y) * size_t(W) + size_t(x0s[size_t(y)])) * 4;
+        const size_t bytes = size_t(x1s[size_t(y)] - x0s[size_t(y)]) * 4;
+        if (sh.opt.scalar_reference)
+            combine_scalar(&abstract.pixels[at], &mask.pixels[at], &detail_filled.pixels[at], sh.opt.detail,
+                           &combined.pixels[at], bytes);
+        else
+            combine_simd(&abstract.pixels[at], &mask.pixels[at], &detail_filled.pixels[at], sh.opt.detail,
+                         &combined.pixels[at], bytes);
+    }
     times.combine += since(t);
 
-    std::vector<float> ink;
-    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference);
     r.billboard.id = group.id;
     r.billboard.region = region;
     r.billboard.depth = depth;
-    clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image);
+    clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image, &r.billboard.span_begin,
+                    &r.billboard.span_end);
     times.outline += since(t);
 
     r.visible = true;
@@ -230,8 +350,6 @@ BlobOut render_blob(const Shared& sh, size_t k, BlobStageTimes& times, BlobGroup
         side_view(blob, sh.camera, W, H, passes->side);
         passes->abstract = abstract;
         passes->mask = mask;
-        passes->detail = detail;
-        flatten(passes->detail, {255, 255, 255, 255});
         passes->billboard = r.billboard.image;
         flatten(passes->billboard, {255, 255, 255, 255});
     }
@@ -293,31 +411,6 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
     if (!tree.status) return tree.status.error();
 
-    // Structure branches, z-buffered into the frame (only their screen box
-    // is drawn and shaded; the rest of the frame is the background).
-    raster::GBuffer sg;
-    raster::DrawOptions sd;
-    sd.triangles = scene.structure_triangles;
-    sd.scalar_reference = options.scalar_reference;
-    sd.region = screen_rect(tree, scene.structure_triangles, 1);
-    const bool any_structure = sd.region.width > 0;
-    frame.image = raster::ImageRGBA8(camera.width, camera.height);
-    const uint8_t bg[4] = {raster::to_u8(options.background.r), raster::to_u8(options.background.g),
-                           raster::to_u8(options.background.b), raster::to_u8(options.background.a)};
-    for (size_t i = 0; i < frame.image.pixels.size(); i += 4) std::copy(bg, bg + 4, &frame.image.pixels[i]);
-    if (any_structure) {
-        if (Status s = raster::rasterize(tree, sd, sg, pool); !s) return s.error();
-        raster::ShadeOptions so;
-        so.background = options.background;
-        so.scalar_reference = options.scalar_reference;
-        raster::ImageRGBA8 part;
-        raster::shade_phong(tree, sg, options.scene_lights, so, part, pool);
-        for (int y = 0; y < part.height; ++y)
-            std::copy_n(part.at(0, y), size_t(part.width) * 4, frame.image.at(sd.region.x, sd.region.y + y));
-    }
-    if (passes) passes->structure = frame.image;
-    frame.times.structure = since(t);
-
     Shared sh{scene, options, camera, tree, blend_lights(options.blend_light, camera), {}, {}};
     sh.outline.thin = options.outline_width;
     sh.outline.wide = options.outline_wide_width;
@@ -326,13 +419,52 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     sh.outline.direction = dl > 0.0f ? dir / dl : glm::vec2(0.0f);
     sh.ink_colour = scene.leaf_colour + (options.outline_color - scene.leaf_colour) * options.outline_mix;
 
+    // Structure branches, z-buffered into the frame (only their screen box
+    // is drawn and shaded; the rest of the frame is the background). It needs
+    // nothing of the blobs, so it is one more job beside them (the first),
+    // drawn on one thread like a blob.
+    raster::GBuffer sg;
+    const VertexScreen vs = vertex_screen(tree, pool);
+    const raster::Rect structure_region = screen_rect(tree, vs, scene.structure_triangles, 1);
+    const bool any_structure = structure_region.width > 0;
+    Status structure_status;
+    double structure_seconds = since(t);
+    auto render_structure = [&] {
+        auto ts = Clock::now();
+        raster::ThreadPool one(1);
+        structure_status =
+            draw_structure(tree, scene.structure_triangles, structure_region, options.scene_lights,
+                           options.background, options.scalar_reference, sg, frame.image, one);
+        if (passes) passes->structure = frame.image;
+        structure_seconds += since(ts);
+    };
+
+    // Each group's rectangle: its triangles' screen box plus room for the
+    // outline. The largest go first, so the last blob a worker takes is a
+    // small one and the workers finish together (the bytes do not depend on
+    // the order: each blob has its own output).
     const size_t n = scene.leafy.size();
+    const int pad = int(std::ceil(sh.outline.wide)) + 3;
+    std::vector<raster::Rect> regions(n);
+    std::vector<uint32_t> order_of_work(n);
+    pool.run(uint32_t(n),
+             [&](uint32_t k, int) { regions[k] = screen_rect(tree, vs, scene.triangles[k], pad); });
+    for (size_t k = 0; k < n; ++k) order_of_work[k] = uint32_t(k);
+    auto area = [&](uint32_t k) { return int64_t(regions[k].width) * int64_t(regions[k].height); };
+    std::stable_sort(order_of_work.begin(), order_of_work.end(),
+                     [&](uint32_t a, uint32_t b) { return area(a) > area(b); });
     std::vector<BlobOut> outs(n);
     std::vector<BlobStageTimes> worker_times(size_t(pool.size()));
+    std::vector<Scratch> scratch(size_t(pool.size()));
     std::vector<BlobGroupPasses> group_passes(passes ? n : 0);
-    pool.run(uint32_t(n), [&](uint32_t k, int worker) {
-        outs[k] = render_blob(sh, k, worker_times[size_t(worker)], passes ? &group_passes[k] : nullptr);
+    pool.run(uint32_t(n + 1), [&](uint32_t j, int worker) {
+        if (j == 0) return render_structure();
+        const uint32_t k = order_of_work[j - 1];
+        outs[k] = render_blob(sh, k, regions[k], scratch[size_t(worker)], worker_times[size_t(worker)],
+                              passes ? &group_passes[k] : nullptr);
     });
+    if (!structure_status) return structure_status.error();
+    frame.times.structure = structure_seconds;
     std::vector<Billboard> billboards;
     std::vector<BlobInfo> infos;
     for (size_t k = 0; k < n; ++k) {
