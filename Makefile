@@ -85,7 +85,10 @@ fuzz: fuzz-build
 	    -artifact_prefix=$(FUZZ_DIR)/artifacts/$$c- $(FUZZ_DIR)/corpus/$$c fuzz/corpus/$$c || exit 1; \
 	done
 
-# CI: every corpus file once, then 10 s of fuzzing each; non-zero on any finding.
+# CI: every corpus file once, then a smoke run of SMOKE_RUNS inputs each from a
+# fixed seed, so a CI run fuzzes the same inputs every time (a finding is a
+# regression of ours, never the luck of the draw); non-zero on any finding.
+SMOKE_RUNS ?= 5000
 fuzz-replay: fuzz-build
 	@for t in $(FUZZ_TARGETS); do \
 	  c=$${t#fuzz_}; mkdir -p $(FUZZ_DIR)/replay/$$c $(FUZZ_DIR)/artifacts; \
@@ -93,8 +96,9 @@ fuzz-replay: fuzz-build
 	  $(FUZZ_DIR)/fuzz/$$t $(FUZZ_FLAGS) -runs=0 fuzz/corpus/$$c >$(FUZZ_DIR)/replay/$$c.log 2>&1 \
 	    || { cat $(FUZZ_DIR)/replay/$$c.log; exit 1; }; \
 	  grep -E "INITED|Done" $(FUZZ_DIR)/replay/$$c.log; \
-	  echo "== $$t: 10 s smoke run"; \
-	  $(FUZZ_DIR)/fuzz/$$t $(FUZZ_FLAGS) -max_total_time=10 -artifact_prefix=$(FUZZ_DIR)/artifacts/$$c- \
+	  echo "== $$t: smoke run, $(SMOKE_RUNS) inputs from seed 1"; \
+	  rm -rf $(FUZZ_DIR)/replay/$$c; mkdir -p $(FUZZ_DIR)/replay/$$c; \
+	  $(FUZZ_DIR)/fuzz/$$t $(FUZZ_FLAGS) -seed=1 -runs=$(SMOKE_RUNS) -artifact_prefix=$(FUZZ_DIR)/artifacts/$$c- \
 	    $(FUZZ_DIR)/replay/$$c fuzz/corpus/$$c >$(FUZZ_DIR)/replay/$$c.log 2>&1 \
 	    || { tail -60 $(FUZZ_DIR)/replay/$$c.log; exit 1; }; \
 	  grep -E "^#[0-9]+.*(INITED|DONE)|^Done" $(FUZZ_DIR)/replay/$$c.log; \

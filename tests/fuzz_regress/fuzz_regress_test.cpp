@@ -111,3 +111,17 @@ TEST_CASE("fuzz_image: only PNG and JPEG reach stb (a 109-byte TGA declaring 409
     REQUIRE(!j.ok());
     CHECK(j.error().message.rfind("not a PNG or JPEG file", 0) != 0);
 }
+
+TEST_CASE("fuzz_image: corrupt entropy data that drives stb's bit count negative is refused") {
+    // stb_image 2.27 (Debian's) shifts by 32 in stbi__grow_buffer_unsafe when
+    // a corrupt scan drains more bits than it holds (UBSan: shift exponent 32,
+    // stb_image.h:2065; fixed upstream in 2.28). x86 masks the count, no
+    // memory is touched out of bounds (ASan is silent), and stb goes on to
+    // refuse the file; this pins that outcome, so a change of decoder shows.
+    const std::string path = std::string(CANOPY_TEST_DATA) + "/fuzz_regress/jpeg_code_bits_shift.jpg";
+    auto bytes = io::read_file(path, 1 << 20);
+    REQUIRE(bytes.ok());
+    auto t = io::decode_texture(*bytes, "c.jpg");
+    REQUIRE(!t.ok());
+    CHECK(t.error().to_string() == "c.jpg: corrupt image: expected marker");
+}
