@@ -14,11 +14,13 @@ foreach(src ${fuzz_srcs})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE canopy_io)
   if(name STREQUAL "fuzz_image")
-    # stb_image 2.27 (Debian 12's) shifts by 32 in its JPEG bit reader when a
-    # corrupt scan drains more bits than it has (fixed upstream in 2.28):
-    # known, x86 masks the count, ASan sees no bad access, and the file is
-    # refused. Only this check is off, only in the TU holding stb's code, so
-    # the fuzzer looks past it for real bugs. docs/fuzzing.md, finding 6.
-    target_compile_options(${name} PRIVATE -fno-sanitize=shift-exponent)
+    # stb_image 2.27 (Debian 12's) has two known arithmetic faults on corrupt
+    # JPEG scans, both fixed upstream in 2.28: a shift by 32 when the bit
+    # reader drains more bits than it has, and DC predictions added without
+    # an overflow check. Neither reaches memory (ASan sees nothing) and
+    # regression tests pin what the files give. Only these two checks are off,
+    # only in the TU holding stb's code, so the fuzzer looks past them for real
+    # bugs. docs/fuzzing.md, findings 6 and 7.
+    target_compile_options(${name} PRIVATE -fno-sanitize=shift-exponent,signed-integer-overflow)
   endif()
 endforeach()

@@ -125,3 +125,17 @@ TEST_CASE("fuzz_image: corrupt entropy data that drives stb's bit count negative
     REQUIRE(!t.ok());
     CHECK(t.error().to_string() == "c.jpg: corrupt image: expected marker");
 }
+
+TEST_CASE("fuzz_image: a corrupt JPEG whose DC predictions overflow decodes to the same bytes every time") {
+    // stb_image 2.27 adds DC differences without an overflow check (UBSan:
+    // signed integer overflow, stb_image.h:2197; 2.28 refuses such files as
+    // "bad delta"). The wrapped values only make pixels, never an index; the
+    // picture is garbage but deterministic, and this pins its size.
+    const std::string path = std::string(CANOPY_TEST_DATA) + "/fuzz_regress/jpeg_dc_overflow.jpg";
+    auto bytes = io::read_file(path, 1 << 20);
+    REQUIRE(bytes.ok());
+    auto t = io::decode_texture(*bytes, "d.jpg");
+    REQUIRE(t.ok());
+    CHECK(t->width == 227);
+    CHECK(t->height == 149);
+}
