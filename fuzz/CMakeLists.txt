@@ -20,7 +20,7 @@ foreach(src ${fuzz_srcs})
     # an overflow check. Neither reaches memory (ASan sees nothing) and
     # regression tests pin what the files give. Only these two checks are off,
     # only in the TU holding stb's code, so the fuzzer looks past them for real
-    # bugs. docs/fuzzing.md, findings 6 and 7.
+    # bugs. docs/fuzzing.md, findings 7 and 8.
     target_compile_options(${name} PRIVATE -fno-sanitize=shift-exponent,signed-integer-overflow)
   endif()
 endforeach()
