@@ -5,7 +5,8 @@
 
 namespace canopy::plant::preset_sources {
 
-const char* const broadleaf = R"cpfg(/* Canopy's default tree: a leafy broadleaf that reads well as blobs and as
+const char* const broadleaf =
+    R"cpfg(/* Canopy's default tree: a leafy broadleaf that reads well as blobs and as
    colour regions. A leader with two laterals at each of N levels (the
    divergence angle keeps the crown round), then at every branch tip a clump
    of three twigs, each carrying four leaves in pairs and a tip leaf. The clumps
@@ -47,7 +48,8 @@ C(l,w) : * --> !(w)F(l)[+(a2)@vB(l*r2,w*wr)]B(l*r1,w*wr)
 endlsystem
 )cpfg";
 
-const char* const aono_kunii_sympodial = R"cpfg(/* ABOP Fig. 2.7a: sympodial tree (Aono and Kunii's model). n = 10.
+const char* const aono_kunii_sympodial =
+    R"cpfg(/* ABOP Fig. 2.7a: sympodial tree (Aono and Kunii's model). n = 10.
    ABOP's $ is written @v as cpfg reads it. */
 #define r1 0.9   /* contraction ratio 1 */
 #define r2 0.7   /* contraction ratio 2 */
@@ -78,7 +80,8 @@ F(l) : * --> F(l*lr)
 endlsystem
 )cpfg";
 
-const char* const bush = R"cpfg(/* ABOP Fig. 1.25: a three-dimensional bush-like structure with polygon leaves.
+const char* const bush =
+    R"cpfg(/* ABOP Fig. 1.25: a three-dimensional bush-like structure with polygon leaves.
    n = 7, delta = 22.5 degrees. ABOP's colour symbol ' is written ; as cpfg reads it. */
 #define D 22.5
 Lsystem: 1

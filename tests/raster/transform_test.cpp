@@ -59,7 +59,8 @@ TEST_CASE("transform_simd matches transform_scalar bit for bit on every target",
     }
 }
 
-TEST_CASE("transform names the first bad index of a big mesh, whatever the thread count", "[raster][transform]") {
+TEST_CASE("transform names the first bad index of a big mesh, whatever the thread count",
+          "[raster][transform]") {
     Mesh m;
     m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     m.indices.assign(3 * 400000, 1);
