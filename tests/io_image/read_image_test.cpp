@@ -1,25 +1,41 @@
-// io::read_image refuses the JPEGs that overflow stb_image's Huffman tables
-// (found by fuzz_image) instead of decoding them, and reads good images.
+// io::read_image goes through the same checks as decode_texture (the files
+// fuzz_image found are refused or decoded alike), and reads good images.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 
 #include "io/image_io.hpp"
+#include "io/texture_bind.hpp"
 
 using namespace canopy;
 
-TEST_CASE("read_image refuses every JPEG the image fuzzer found", "[io][image]") {
-    int files = 0;
+TEST_CASE("read_image gives decode_texture's outcome on every file the image fuzzer found", "[io][image]") {
+    // The checks in front of stb (JPEG tables, PNG chunks, PNG/JPEG only)
+    // guard both ways in: each file is refused by both with one message, or
+    // decoded by both to the same pixels.
+    int files = 0, refused = 0;
     for (const auto& e :
          std::filesystem::directory_iterator(std::string(CANOPY_TEST_DATA) + "/fuzz_regress")) {
-        if (e.path().extension() != ".jpg") continue;
+        if (e.path().extension() == ".md") continue;
         ++files;
-        auto r = io::read_image(e.path().string());
-        INFO(e.path().string());
-        REQUIRE_FALSE(r.ok());
-        CHECK(r.error().to_string().rfind(e.path().string() + ":", 0) == 0);
+        const std::string path = e.path().string();
+        INFO(path);
+        auto r = io::read_image(path);
+        auto bytes = io::read_file(path, 1 << 20);
+        REQUIRE(bytes.ok());
+        auto t = io::decode_texture(*bytes, path);
+        REQUIRE(r.ok() == t.ok());
+        if (r.ok()) {
+            CHECK(r->width == t->width);
+            CHECK(r->pixels == t->rgba);
+        } else {
+            ++refused;
+            CHECK(r.error().to_string() == t.error().to_string());
+            CHECK(r.error().to_string().rfind(path + ":", 0) == 0);
+        }
     }
-    CHECK(files >= 2);
+    CHECK(files == 8);
+    CHECK(refused == 7);
 }
 
 TEST_CASE("read_image reads a PNG and a JPEG", "[io][image]") {
