@@ -85,7 +85,11 @@ HWY_INLINE void StoreRgba(D d, V r, V g, V b, uint32_t* out) {
     const auto zero = hn::Zero(d);
     const auto u = [&](V c) {
         // to_u8: 0 unless c > 0 (NaN too), 255 from 1 on, else c * 255 + 0.5 truncated.
-        const auto t = hn::ConvertTo(di, hn::Add(hn::Mul(c, hn::Set(d, 255.0f)), hn::Set(d, 0.5f)));
+        // The lanes are clamped to [0, 1] before the conversion (the masks
+        // below pick the same results), so no lane converts NaN or a value
+        // out of int range: undefined in C++, hence in Highway's EMU128 target.
+        const auto cc = hn::Min(hn::IfThenElseZero(hn::Gt(c, zero), c), hn::Set(d, 1.0f));
+        const auto t = hn::ConvertTo(di, hn::Add(hn::Mul(cc, hn::Set(d, 255.0f)), hn::Set(d, 0.5f)));
         const auto v = hn::IfThenElse(hn::RebindMask(di, hn::Ge(c, hn::Set(d, 1.0f))), hn::Set(di, 255), t);
         return hn::IfThenElseZero(hn::RebindMask(di, hn::Gt(c, zero)), v);
     };

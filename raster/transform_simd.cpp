@@ -81,8 +81,10 @@ size_t TransformSimd(const TransformParams& tp, const glm::vec3* pos, size_t n, 
         auto oc = hn::IfThenElse(fin, code, nonfinite);
         oc = hn::IfThenElse(hn::AndNot(clipped, hn::AndNot(ok, fin)), hn::Or(code, nonfinite), oc);
         const auto keepi = hn::RebindMask(di, keep);
-        const auto ix = hn::IfThenElseZero(keepi, hn::DemoteTo(di, fx));
-        const auto iy = hn::IfThenElseZero(keepi, hn::DemoteTo(di, fy));
+        // Lanes outside `okd` are zeroed before the demotion (keep is a subset
+        // of ok), so no NaN is converted to int: undefined in Highway's EMU128.
+        const auto ix = hn::IfThenElseZero(keepi, hn::DemoteTo(di, hn::IfThenElseZero(okd, fx)));
+        const auto iy = hn::IfThenElseZero(keepi, hn::DemoteTo(di, hn::IfThenElseZero(okd, fy)));
         const auto zf = hn::DemoteTo(df, hn::Add(hn::Mul(hn::Mul(z, inv), half), half));
         const auto wf = hn::DemoteTo(df, inv);
         const auto keepf = hn::RebindMask(df, keep);

@@ -41,7 +41,10 @@ template <class D, class V>
 V ToU8Lanes(D df, V c) {
     const hn::RebindToSigned<D> di;
     const auto one = hn::Set(df, 1.0f);
-    auto q = hn::ConvertTo(di, hn::Add(hn::Mul(c, hn::Set(df, 255.0f)), hn::Set(df, 0.5f)));
+    // Clamped to [0, 1] first (the masks below give the same bytes), so no
+    // lane converts NaN or an out-of-range value (undefined in EMU128).
+    const auto cc = hn::Min(hn::IfThenElseZero(hn::Gt(c, hn::Zero(df)), c), one);
+    auto q = hn::ConvertTo(di, hn::Add(hn::Mul(cc, hn::Set(df, 255.0f)), hn::Set(df, 0.5f)));
     q = hn::IfThenElse(hn::RebindMask(di, hn::Ge(c, one)), hn::Set(di, 255), q);
     q = hn::IfThenElseZero(hn::RebindMask(di, hn::Gt(c, hn::Zero(df))), q);
     return hn::BitCast(df, q);
