@@ -86,8 +86,9 @@ fuzz: fuzz-build
 	done
 
 # CI: every corpus file once, then a smoke run of SMOKE_RUNS inputs each from a
-# fixed seed, so a CI run fuzzes the same inputs every time (a finding is a
-# regression of ours, never the luck of the draw); non-zero on any finding.
+# fixed seed, so every CI run does the same bounded work and mutates from the
+# same start (targets whose code uses threads may still take slightly
+# different paths); non-zero on any finding.
 SMOKE_RUNS ?= 5000
 fuzz-replay: fuzz-build
 	@for t in $(FUZZ_TARGETS); do \
