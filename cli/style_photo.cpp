@@ -1,8 +1,10 @@
 // The photoreal style: the tree's mesh under Phong lights, textured.
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "cli/exit_codes.hpp"
+#include "cli/options.hpp"
 #include "cli/styles.hpp"
 #include "io/image_io.hpp"
 #include "plant/mesher.hpp"
@@ -15,7 +17,21 @@ namespace {
 struct PhotoArgs {
     int sides = 0;
     double leaf_thickness = 0.02;
+    std::string key_light; // "X,Y,Z" toward the key light, "" = the default
+    std::optional<float> ambient;
 };
+
+// "x,y,z" (already checked by number_list(3)) to a vector.
+glm::vec3 vec3_of(const std::string& s) {
+    glm::vec3 v(0.0f);
+    size_t start = 0;
+    for (int i = 0; i < 3; ++i) {
+        const size_t end = s.find(',', start);
+        v[i] = std::stof(s.substr(start, end - start));
+        start = end + 1;
+    }
+    return v;
+}
 
 // A key light from up-right-front and a cool fill from the left, over a soft
 // ambient: reads as daylight without a sky.
@@ -47,6 +63,12 @@ Style photo_style() {
         app.add_option("--sides", args->sides, "photo: sides of each branch cylinder (0 = the view file's)")
             ->check(CLI::Range(0, 64))
             ->capture_default_str();
+        app.add_option("--key-light", args->key_light,
+                       "photo: direction X,Y,Z toward the key light, world space (default 0.6,0.9,0.7)")
+            ->check(number_list(3));
+        app.add_option("--ambient", args->ambient,
+                       "photo: ambient light, a grey level (default a cool grey, 0.22 to 0.26)")
+            ->check(CLI::Range(0.0, 1.0));
         app.add_option("--leaf-thickness", args->leaf_thickness,
                        "photo: leaf thickness as a fraction of leaf size (0 = single sheet)")
             ->check(CLI::Range(0.0, 0.5))
@@ -70,7 +92,10 @@ Style photo_style() {
         raster::ImageRGBA8 img;
         raster::ShadeOptions so;
         so.background = ctx.background_set ? ctx.background : glm::vec4(0.86f, 0.89f, 0.92f, 1.0f);
-        raster::shade_phong(cm, g, photo_lights(), so, img, *ctx.pool);
+        raster::LightSet lights = photo_lights();
+        if (!args->key_light.empty()) lights.lights[0].vector = vec3_of(args->key_light);
+        if (args->ambient) lights.ambient = glm::vec3(*args->ambient);
+        raster::shade_phong(cm, g, lights, so, img, *ctx.pool);
         if (Status st = io::write_png(ctx.output, img); !st) return report(st.error());
         return int(kExitOk);
     };

@@ -213,3 +213,18 @@ TEST_CASE("every scene in examples/ renders", "[cli][scene]") {
         fs::remove(out);
     }
 }
+
+TEST_CASE("the photo style's lights have keys too", "[cli][scene]") {
+    const std::string s =
+        scene("photo", "size = \"64x64\"\n[tree]\npreset = \"bush\"\n[photo]\nkey_light = [-1, 0.5, "
+                       "0.5]\nambient = 0.1\n[output]\nfile = \"p.png\"\n");
+    REQUIRE(run_canopy("render " + s) == 0);
+    const std::string ref = tmp("photo-ref.png"), plain = tmp("photo-plain.png");
+    REQUIRE(run_canopy("render --size 64x64 --preset bush --key-light=-1,0.5,0.5 --ambient 0.1 -o " + ref) ==
+            0);
+    REQUIRE(run_canopy("render --size 64x64 --preset bush -o " + plain) == 0);
+    CHECK(slurp(folder(s) + "/p.png") == slurp(ref));
+    CHECK(slurp(ref) != slurp(plain));
+    fs::remove(ref);
+    fs::remove(plain);
+}
