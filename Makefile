@@ -86,9 +86,9 @@ fuzz: fuzz-build
 	done
 
 # CI: every corpus file once, then a smoke run of SMOKE_RUNS inputs each from a
-# fixed seed, so every CI run does the same bounded work and mutates from the
-# same start (targets whose code uses threads may still take slightly
-# different paths); non-zero on any finding.
+# fixed seed, so every CI run does the same bounded work from the same start
+# (coverage feedback still varies a little between runs); non-zero on any
+# finding.
 SMOKE_RUNS ?= 5000
 fuzz-replay: fuzz-build
 	@for t in $(FUZZ_TARGETS); do \
