@@ -2,60 +2,28 @@
 
 #include <string>
 
+#include "io/toml_values.hpp"
+
 namespace canopy::io {
 namespace {
 
 using npr::blobs::BlobOptions;
 
-Error at(const toml::source_region& src, const std::string& message) {
-    return make_error(ErrorKind::InvalidInput, message, src.path ? *src.path : std::string(),
-                      int(src.begin.line), int(src.begin.column));
-}
+using toml_values::at;
+using toml_values::string;
 
-Error at(const toml::node& n, const std::string& message) {
-    return at(n.source(), message);
-}
-
+// The readers' messages name the key as "blobs.KEY".
 Status number(const toml::node& n, const std::string& key, double& out) {
-    if (auto v = n.value<double>(); v && (n.is_floating_point() || n.is_integer())) {
-        out = *v;
-        return {};
-    }
-    return at(n, "blobs." + key + ": expected a number");
+    return toml_values::number(n, "blobs." + key, out);
 }
 
 Status integer(const toml::node& n, const std::string& key, int& out) {
-    if (!n.is_integer()) return at(n, "blobs." + key + ": expected an integer");
-    const int64_t v = *n.value<int64_t>();
-    if (v < -1000000 || v > 1000000) return at(n, "blobs." + key + ": integer out of range");
-    out = int(v);
-    return {};
+    return toml_values::integer(n, "blobs." + key, out, 1000000);
 }
 
 template <int N>
 Status vec(const toml::node& n, const std::string& key, float* out) {
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != size_t(N))
-        return at(n, "blobs." + key + ": expected an array of " + std::to_string(N) + " numbers");
-    for (int i = 0; i < N; ++i) {
-        double d = 0;
-        if (Status s = number((*a)[size_t(i)], key, d); !s) return s;
-        out[i] = float(d);
-    }
-    return {};
-}
-
-Status string(const toml::node& n, const std::string& key, std::string& out) {
-    if (!n.is_string()) return at(n, "blobs." + key + ": expected a string");
-    out = *n.value<std::string>();
-    return {};
-}
-
-int hex(char c) {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    return -1;
+    return toml_values::numbers<N>(n, "blobs." + key, out);
 }
 
 } // namespace
@@ -99,17 +67,12 @@ Status read_blob_options(const toml::table& t, BlobOptions& o) {
             if (s) o.scene_lights.ambient = glm::vec3(a);
         } else if (key == "outline_color") {
             std::string c;
-            s = string(node, key, c);
-            if (s) {
-                bool ok = c.size() == 7 && c[0] == '#';
-                for (size_t i = 1; ok && i < 7; ++i) ok = hex(c[i]) >= 0;
-                if (!ok)
-                    s = at(node, "blobs.outline_color: expected \"#rrggbb\", got \"" + c + "\"");
-                else
-                    for (int i = 0; i < 3; ++i)
-                        o.outline_color[i] =
-                            float(hex(c[size_t(1 + 2 * i)]) * 16 + hex(c[size_t(2 + 2 * i)])) / 255.0f;
-            }
+            s = string(node, "blobs." + key, c);
+            uint8_t rgb[3];
+            if (s && !toml_values::hex_rgb(c, rgb))
+                s = at(node, "blobs.outline_color: expected \"#rrggbb\", got \"" + c + "\"");
+            else if (s)
+                for (int i = 0; i < 3; ++i) o.outline_color[i] = float(rgb[i]) / 255.0f;
         } else if (key == "outline_mix")
             num(o.outline_mix);
         else if (key == "outline_width")
@@ -129,7 +92,7 @@ Status read_blob_options(const toml::table& t, BlobOptions& o) {
             num(o.detail);
         else if (key == "texture") {
             std::string v;
-            s = string(node, key, v);
+            s = string(node, "blobs." + key, v);
             if (s) {
                 if (v == "both")
                     o.texture_target = npr::blobs::TextureTarget::Both;
@@ -146,7 +109,7 @@ Status read_blob_options(const toml::table& t, BlobOptions& o) {
             }
         } else if (key == "texture_mapping") {
             std::string v;
-            s = string(node, key, v);
+            s = string(node, "blobs." + key, v);
             if (s) {
                 if (v == "leaf")
                     o.texture_mapping = npr::blobs::TextureMapping::PerLeaf;

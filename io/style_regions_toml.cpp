@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "io/toml_values.hpp"
+
 #include "npr/regions/palette.hpp"
 
 namespace canopy::io {
@@ -12,67 +14,21 @@ using npr::regions::RegionOptions;
 using npr::regions::Rgb8;
 using npr::regions::Slf;
 
-Error at(const toml::source_region& src, const std::string& message) {
-    return make_error(ErrorKind::InvalidInput, message, src.path ? *src.path : std::string(),
-                      int(src.begin.line), int(src.begin.column));
-}
-
-Error at(const toml::node& n, const std::string& message) {
-    return at(n.source(), message);
-}
-
-Status number(const toml::node& n, const std::string& key, double& out) {
-    if (n.is_floating_point() || n.is_integer()) {
-        out = *n.value<double>();
-        return {};
-    }
-    return at(n, key + ": expected a number");
-}
-
-Status number(const toml::node& n, const std::string& key, float& out) {
-    double d = 0;
-    Status s = number(n, key, d);
-    if (s) out = float(d);
-    return s;
-}
+using toml_values::at;
+using toml_values::number;
+using toml_values::numbers;
+using toml_values::string;
 
 Status integer(const toml::node& n, const std::string& key, int& out) {
-    if (!n.is_integer()) return at(n, key + ": expected an integer");
-    const int64_t v = *n.value<int64_t>();
-    if (v < -1000000000 || v > 1000000000) return at(n, key + ": integer out of range");
-    out = int(v);
-    return {};
-}
-
-Status string(const toml::node& n, const std::string& key, std::string& out) {
-    if (!n.is_string()) return at(n, key + ": expected a string");
-    out = *n.value<std::string>();
-    return {};
-}
-
-int hex(char c) {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    return -1;
+    return toml_values::integer(n, key, out, 1000000000);
 }
 
 Status colour(const toml::node& n, const std::string& key, Rgb8& out) {
     std::string c;
     if (Status s = string(n, key, c); !s) return at(n, key + ": expected \"#rrggbb\"");
-    bool ok = c.size() == 7 && c[0] == '#';
-    for (size_t i = 1; ok && i < 7; ++i) ok = hex(c[i]) >= 0;
-    if (!ok) return at(n, key + ": expected \"#rrggbb\", got \"" + c + "\"");
-    for (size_t i = 0; i < 3; ++i) out[i] = uint8_t(hex(c[1 + 2 * i]) * 16 + hex(c[2 + 2 * i]));
-    return {};
-}
-
-template <size_t N>
-Status numbers(const toml::node& n, const std::string& key, float* out) {
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != N) return at(n, key + ": expected an array of " + std::to_string(N) + " numbers");
-    for (size_t i = 0; i < N; ++i)
-        if (Status s = number((*a)[i], key, out[i]); !s) return s;
+    uint8_t rgb[3];
+    if (!toml_values::hex_rgb(c, rgb)) return at(n, key + ": expected \"#rrggbb\", got \"" + c + "\"");
+    for (size_t i = 0; i < 3; ++i) out[i] = rgb[i];
     return {};
 }
 
