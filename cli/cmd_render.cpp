@@ -13,6 +13,7 @@
 #include "cli/styles.hpp"
 #include "cli/test_scene.hpp"
 #include "cli/tree_source.hpp"
+#include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "raster/dmath.hpp"
 #include "raster/limits.hpp"
@@ -43,10 +44,7 @@ struct RenderArgs {
 bool ends_with(const std::string& s, const char* suffix) {
     const std::string x(suffix);
     if (s.size() < x.size()) return false;
-    std::string tail = s.substr(s.size() - x.size());
-    for (char& c : tail)
-        if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-    return tail == x;
+    return ascii_lower(s.substr(s.size() - x.size())) == x;
 }
 
 int render_test_scene(const RenderArgs& a, Size size, raster::ThreadPool& pool) {

@@ -1,6 +1,8 @@
 #include "cli/options.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <vector>
 
 namespace canopy::cli {
 
@@ -38,27 +40,31 @@ std::optional<glm::vec4> parse_color(const std::string& text) {
 
 namespace canopy::cli {
 
+bool parse_numbers(const std::string& text, int n, float* out) {
+    int count = 0;
+    size_t start = 0;
+    while (start <= text.size()) {
+        size_t end = text.find(',', start);
+        if (end == std::string::npos) end = text.size();
+        size_t b = start, e = end;
+        while (b < e && text[b] == ' ') ++b;
+        while (e > b && text[e - 1] == ' ') --e;
+        float f = 0;
+        auto r = std::from_chars(text.data() + b, text.data() + e, f);
+        if (b == e || r.ec != std::errc() || r.ptr != text.data() + e || !(f - f == 0.0f) || count == n)
+            return false;
+        out[count++] = f;
+        start = end + 1;
+    }
+    return count == n;
+}
+
 CLI::Validator number_list(int n) {
     return CLI::Validator(
         [n](std::string& text) -> std::string {
-            int count = 0;
-            size_t start = 0;
-            while (start <= text.size()) {
-                size_t end = text.find(',', start);
-                if (end == std::string::npos) end = text.size();
-                size_t b = start, e = end;
-                while (b < e && text[b] == ' ') ++b;
-                while (e > b && text[e - 1] == ' ') --e;
-                double d = 0;
-                auto r = std::from_chars(text.data() + b, text.data() + e, d);
-                if (b == e || r.ec != std::errc() || r.ptr != text.data() + e || !(d - d == 0.0))
-                    return "expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'";
-                ++count;
-                start = end + 1;
-            }
-            if (count != n)
-                return "expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'";
-            return {};
+            std::vector<float> v(size_t(std::max(n, 0)));
+            if (parse_numbers(text, n, v.data())) return {};
+            return "expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'";
         },
         std::to_string(n) + " NUMBERS");
 }

@@ -24,6 +24,11 @@ namespace canopy::cli {
 // (and, from a scene file, its key and line): `n` comma-separated numbers
 // ("0.7,0.7,1"), and a colour parse_color accepts.
 CLI::Validator number_list(int n);
+
+// Exactly `n` comma-separated numbers (spaces around each allowed) into
+// `out`, each correctly rounded to float; false otherwise. What
+// number_list accepts.
+bool parse_numbers(const std::string& text, int n, float* out);
 CLI::Validator color_check();
 
 // "#rrggbb", "#rrggbbaa" or "transparent" to RGBA in [0, 1].

@@ -1,5 +1,7 @@
 #include "cli/scene_file.hpp"
 
+#include "core/text.hpp"
+
 #include <filesystem>
 #include <map>
 #include <set>
@@ -11,20 +13,14 @@ Error at(const io::SceneFile& f, const io::SceneValue& v, const std::string& mes
     return make_error(ErrorKind::InvalidInput, v.name() + ": " + message, f.path, v.line, v.column);
 }
 
-std::string lower(std::string s) {
-    for (char& c : s)
-        if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-    return s;
-}
-
 // "Blobs style" -> "blobs"; "Render" -> "" (top level); "" for others.
 std::optional<std::string> table_of_group(const std::string& group) {
     if (group == kGroupRender) return std::string();
-    if (group == kGroupTree || group == kGroupCamera || group == kGroupOutput) return lower(group);
+    if (group == kGroupTree || group == kGroupCamera || group == kGroupOutput) return ascii_lower(group);
     const std::string suffix = " style";
     if (group.size() > suffix.size() &&
         group.compare(group.size() - suffix.size(), suffix.size(), suffix) == 0)
-        return lower(group.substr(0, group.size() - suffix.size()));
+        return ascii_lower(group.substr(0, group.size() - suffix.size()));
     return std::nullopt;
 }
 

@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,36 +28,17 @@ struct BlobArgs {
     std::optional<float> scene_ambient;
 };
 
-// "x,y,z" -> n floats.
-bool parse_floats(const std::string& s, int n, float* out) {
-    std::stringstream ss(s);
-    std::string item;
-    int i = 0;
-    while (std::getline(ss, item, ',')) {
-        if (i == n) return false;
-        try {
-            size_t used = 0;
-            out[i] = std::stof(item, &used);
-            if (used != item.size()) return false;
-        } catch (...) {
-            return false;
-        }
-        ++i;
-    }
-    return i == n;
-}
-
 Error usage(const std::string& m) {
     return make_error(ErrorKind::InvalidInput, m);
 }
 
 // Applies the string flags to the options; an error names the flag.
 Status finish(const BlobArgs& a, BlobOptions& o) {
-    if (!a.blend_light.empty() && !parse_floats(a.blend_light, 3, &o.blend_light.direction.x))
+    if (!a.blend_light.empty() && !parse_numbers(a.blend_light, 3, &o.blend_light.direction.x))
         return usage("--blend-light: expected X,Y,Z, got '" + a.blend_light + "'");
     if (!a.scene_light.empty()) {
         glm::vec3 v;
-        if (!parse_floats(a.scene_light, 3, &v.x))
+        if (!parse_numbers(a.scene_light, 3, &v.x))
             return usage("--scene-light: expected X,Y,Z, got '" + a.scene_light + "'");
         o.scene_lights.lights[0].vector = v;
     }
@@ -68,7 +48,7 @@ Status finish(const BlobArgs& a, BlobOptions& o) {
         if (!c) return usage("--outline-color: expected #rrggbb, got '" + a.outline_color + "'");
         o.outline_color = glm::vec3(*c);
     }
-    if (!a.outline_direction.empty() && !parse_floats(a.outline_direction, 2, &o.outline_direction.x))
+    if (!a.outline_direction.empty() && !parse_numbers(a.outline_direction, 2, &o.outline_direction.x))
         return usage("--outline-direction: expected X,Y, got '" + a.outline_direction + "'");
     if (a.texture == "both")
         o.texture_target = npr::blobs::TextureTarget::Both;

@@ -21,18 +21,6 @@ struct PhotoArgs {
     std::optional<float> ambient;
 };
 
-// "x,y,z" (already checked by number_list(3)) to a vector.
-glm::vec3 vec3_of(const std::string& s) {
-    glm::vec3 v(0.0f);
-    size_t start = 0;
-    for (int i = 0; i < 3; ++i) {
-        const size_t end = s.find(',', start);
-        v[i] = std::stof(s.substr(start, end - start));
-        start = end + 1;
-    }
-    return v;
-}
-
 // A key light from up-right-front and a cool fill from the left, over a soft
 // ambient: reads as daylight without a sky.
 raster::LightSet photo_lights() {
@@ -93,7 +81,8 @@ Style photo_style() {
         raster::ShadeOptions so;
         so.background = ctx.background_set ? ctx.background : glm::vec4(0.86f, 0.89f, 0.92f, 1.0f);
         raster::LightSet lights = photo_lights();
-        if (!args->key_light.empty()) lights.lights[0].vector = vec3_of(args->key_light);
+        if (!args->key_light.empty()) // checked by number_list(3) while parsing
+            parse_numbers(args->key_light, 3, &lights.lights[0].vector.x);
         if (args->ambient) lights.ambient = glm::vec3(*args->ambient);
         raster::shade_phong(cm, g, lights, so, img, *ctx.pool);
         if (Status st = io::write_png(ctx.output, img); !st) return report(st.error());

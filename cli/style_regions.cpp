@@ -15,6 +15,7 @@
 
 #include "cli/exit_codes.hpp"
 #include "cli/styles.hpp"
+#include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "io/style_regions_toml.hpp"
 #include "npr/regions/clusters.hpp"
@@ -99,12 +100,6 @@ bool parse_floats(const std::string& s, size_t n, float* out) {
     return true;
 }
 
-std::string lower(std::string s) {
-    for (char& c : s)
-        if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-    return s;
-}
-
 constexpr const char* kLayerHelp =
     "regions: edit a layer, LAYER:KEY=VALUE[;KEY=VALUE...], repeatable. LAYER is a layer's name "
     "(any case) or 1-based number; a new name appends a layer. KEYs: color=RRGGBB, "
@@ -127,7 +122,7 @@ Status edit_layer(const std::string& spec, RegionOptions& o) {
         layer = &o.layers[k - 1];
     } else {
         for (auto& l : o.layers)
-            if (lower(l.name) == lower(who)) layer = &l;
+            if (ascii_lower(l.name) == ascii_lower(who)) layer = &l;
         if (!layer) {
             RegionLayer l;
             l.name = who;

@@ -1,5 +1,7 @@
 #include "io/mesh_tree.hpp"
 
+#include "core/text.hpp"
+
 #include "io/limits.hpp"
 
 #include <algorithm>
@@ -35,13 +37,6 @@ struct UnionFind {
 
 glm::dvec3 dv(glm::vec3 v) {
     return glm::dvec3(v);
-}
-
-std::string lower(const std::string& s) {
-    std::string r = s;
-    for (char& c : r)
-        if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-    return r;
 }
 
 double point_segment(const glm::dvec3& p, const plant::Segment& s, glm::dvec3* closest, double* along) {
@@ -93,7 +88,7 @@ int leaf_word_vote(const std::string& name) {
                                              "canopy", "crown",  "blossom", "flower", "petal", "conifer"};
     static const char* const bark_words[] = {"bark", "wood", "trunk", "branch",
                                              "stem", "twig", "limb",  "root"};
-    std::string n = lower(name);
+    std::string n = ascii_lower(name);
     bool leaf = false, bark = false;
     for (const char* w : leaf_words) leaf = leaf || n.find(w) != std::string::npos;
     for (const char* w : bark_words) bark = bark || n.find(w) != std::string::npos;

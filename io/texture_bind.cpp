@@ -1,5 +1,7 @@
 #include "io/texture_bind.hpp"
 
+#include "core/text.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
@@ -48,12 +50,6 @@ std::string find_file(const std::string& name, const TextureOptions& options) {
     return {};
 }
 
-std::string lower(std::string s) {
-    for (char& c : s)
-        if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
-    return s;
-}
-
 // Exports often name no texture but call the material after its image
 // (Quaternius: material Tree_Leaves, file Tree_Leaves.png). The image named
 // `material` (any case, .png/.jpg/.jpeg) in the first folder searched that
@@ -63,7 +59,7 @@ std::string lower(std::string s) {
 std::string find_by_material_name(const std::string& material, const TextureOptions& options) {
     namespace fs = std::filesystem;
     constexpr size_t kMaxListed = 10000;
-    const std::string want = lower(material);
+    const std::string want = ascii_lower(material);
     if (want.empty()) return {};
     std::vector<fs::path> dirs{fs::path(options.obj_folder.empty() ? "." : options.obj_folder)};
     for (const auto& d : options.texture_dirs) {
@@ -77,14 +73,14 @@ std::string find_by_material_name(const std::string& material, const TextureOpti
         std::vector<fs::path> files;
         for (fs::directory_iterator it(dir, ec), end; !ec && it != end && files.size() < kMaxListed;
              it.increment(ec)) {
-            const std::string ext = lower(it->path().extension().string());
+            const std::string ext = ascii_lower(it->path().extension().string());
             if ((ext == ".png" || ext == ".jpg" || ext == ".jpeg") && it->is_regular_file(ec))
                 files.push_back(it->path());
         }
         std::sort(files.begin(), files.end());
         std::vector<fs::path> prefixed;
         for (const auto& f : files) {
-            const std::string stem = lower(f.stem().string());
+            const std::string stem = ascii_lower(f.stem().string());
             if (stem == want) return f.lexically_normal().string();
             if (stem.size() > want.size() + 1 && stem.compare(0, want.size() + 1, want + "_") == 0)
                 prefixed.push_back(f);
