@@ -40,11 +40,14 @@ void hash_one(const char* name, const raster::Mesh& mesh, const raster::Camera& 
         return;
     }
     raster::shade_phong(clip, g, raster::default_lights(), {}, image, pool);
+    raster::ImageRGBA8 fused;
+    const bool same = raster::render_phong(clip, draw, raster::default_lights(), {}, fused, pool) &&
+                      fused.pixels == image.pixels;
     std::printf("%-12s thr %d cull %d: depth %016llx id %016llx prim %016llx b1 %016llx b2 %016llx image "
-                "%016llx\n",
+                "%016llx%s\n",
                 name, threads, int(cull), (unsigned long long)fnv(g.depth), (unsigned long long)fnv(g.id),
                 (unsigned long long)fnv(g.prim), (unsigned long long)fnv(g.b1), (unsigned long long)fnv(g.b2),
-                (unsigned long long)fnv(image.pixels));
+                (unsigned long long)fnv(image.pixels), same ? "" : " render_phong DIFFERS");
 }
 
 } // namespace

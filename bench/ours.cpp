@@ -24,20 +24,22 @@ Result<OursRun> ours_draw(const raster::Mesh& mesh, const raster::Camera& camera
         auto t0 = Clock::now();
         raster::transform(mesh, camera, pool, clip);
         auto t1 = Clock::now();
-        Status st = raster::rasterize(clip, draw, g, pool);
+        Status st = shade ? raster::render_phong(clip, draw, lights, shading, image, pool)
+                          : raster::rasterize(clip, draw, g, pool);
         auto t2 = Clock::now();
         if (!st) return st.error();
-        if (shade) raster::shade_phong(clip, g, lights, shading, image, pool);
-        auto t3 = Clock::now();
         double c1 = process_cpu_ms();
         if (f < 0) continue;
         run.transform_ms.push_back(ms_between(t0, t1));
-        run.raster_ms.push_back(ms_between(t1, t2));
-        run.shade_ms.push_back(ms_between(t2, t3));
-        run.total_ms.push_back(ms_between(t0, t3));
+        run.draw_ms.push_back(ms_between(t1, t2));
+        run.total_ms.push_back(ms_between(t0, t2));
         run.cpu_ms.push_back(c1 - c0);
     }
-    for (uint32_t p : g.prim) run.covered += p != 0;
+    // The background is transparent: a pixel is covered iff it is opaque.
+    if (shade)
+        for (size_t i = 3; i < image.pixels.size(); i += 4) run.covered += image.pixels[i] != 0;
+    else
+        for (uint32_t p : g.prim) run.covered += p != 0;
     if (rgba && shade) *rgba = image.pixels;
     return run;
 }

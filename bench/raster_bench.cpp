@@ -245,8 +245,7 @@ void merge(Result<OursRun>& into, Result<OursRun> next) {
     }
     for (auto [a, b] : {std::pair{&into->total_ms, &next->total_ms},
                         {&into->transform_ms, &next->transform_ms},
-                        {&into->raster_ms, &next->raster_ms},
-                        {&into->shade_ms, &next->shade_ms},
+                        {&into->draw_ms, &next->draw_ms},
                         {&into->cpu_ms, &next->cpu_ms}})
         a->insert(a->end(), b->begin(), b->end());
     into->covered = next->covered;
@@ -283,9 +282,9 @@ Pair measure_pair(const Options& o, int threads, OursFn ours_round, ArgsFn peer_
 
 void sphere_table(const Options& o, Failures* fail, std::string* renderer) {
     std::printf("\n== Phong-lit UV sphere, %dx%d, per frame (medians) ==\n", o.width, o.height);
-    std::printf("%9s %3s %6s | %8s %8s %6s | %8s %8s %6s | %7s %7s %7s | %8s %8s %6s\n", "triangles", "thr",
-                "frames", "ours ms", "llvmp ms", "ratio", "ours cpu", "llvm cpu", "ratio", "xform", "raster",
-                "shade", "cov ours", "cov llvm", "diff%");
+    std::printf("%9s %3s %6s | %8s %8s %6s | %8s %8s %6s | %7s %7s | %8s %8s %6s\n", "triangles", "thr",
+                "frames", "ours ms", "llvmp ms", "ratio", "ours cpu", "llvm cpu", "ratio", "xform", "draw",
+                "cov ours", "cov llvm", "diff%");
     std::vector<std::string> image_notes;
     for (uint64_t size : o.sizes) {
         raster::Mesh mesh = make_uv_sphere(size);
@@ -315,14 +314,13 @@ void sphere_table(const Options& o, Failures* fail, std::string* renderer) {
             if (!ours) fail->note("canopy_bench: ours: %s\n", ours.error().to_string());
             if (!peer && o.peer) fail->note("canopy_bench: llvmpipe: %s\n", peer.error().to_string());
             char c_ours[16] = "-", c_peer[16] = "-", c_ratio[16] = "-", cpu_o[16] = "-", cpu_p[16] = "-",
-                 cpu_r[16] = "-", c_x[16] = "-", c_r[16] = "-", c_s[16] = "-", cov_o[16] = "-",
-                 cov_p[16] = "-", c_diff[16] = "-";
+                 cpu_r[16] = "-", c_x[16] = "-", c_r[16] = "-", cov_o[16] = "-", cov_p[16] = "-",
+                 c_diff[16] = "-";
             if (ours) {
                 std::snprintf(c_ours, 16, "%.2f", median(ours->total_ms));
                 std::snprintf(cpu_o, 16, "%.2f", median(ours->cpu_ms));
                 std::snprintf(c_x, 16, "%.2f", median(ours->transform_ms));
-                std::snprintf(c_r, 16, "%.2f", median(ours->raster_ms));
-                std::snprintf(c_s, 16, "%.2f", median(ours->shade_ms));
+                std::snprintf(c_r, 16, "%.2f", median(ours->draw_ms));
                 std::snprintf(cov_o, 16, "%llu", static_cast<unsigned long long>(ours->covered));
             }
             if (peer) {
@@ -342,16 +340,16 @@ void sphere_table(const Options& o, Failures* fail, std::string* renderer) {
             }
             if (ours && peer && dump)
                 image_notes.push_back(compare_frames(base + "_llvmpipe.ppm", o.width, o.height, rgba));
-            std::printf("%9s %3d %6d | %8s %8s %6s | %8s %8s %6s | %7s %7s %7s | %8s %8s %6s\n",
+            std::printf("%9s %3d %6d | %8s %8s %6s | %8s %8s %6s | %7s %7s | %8s %8s %6s\n",
                         human(tris).c_str(), t, frames * o.rounds, c_ours, c_peer, c_ratio, cpu_o, cpu_p,
-                        cpu_r, c_x, c_r, c_s, cov_o, cov_p, c_diff);
+                        cpu_r, c_x, c_r, cov_o, cov_p, c_diff);
             std::fflush(stdout);
         }
     }
-    std::printf(
-        "(wall-clock ms, then process CPU ms (all threads) per frame; ratio = llvmpipe / ours;\n"
-        " xform, raster, shade: our frame call by call; cov: covered pixels, a perfect sphere covers %.0f)\n",
-        expected_sphere_pixels(sphere_camera(o.width, o.height)));
+    std::printf("(wall-clock ms, then process CPU ms (all threads) per frame; ratio = llvmpipe / ours;\n"
+                " xform, draw: our frame call by call, draw = render_phong (rasterize + shade per tile);\n"
+                " cov: covered pixels, a perfect sphere covers %.0f)\n",
+                expected_sphere_pixels(sphere_camera(o.width, o.height)));
     for (const std::string& note : image_notes) std::printf("%s\n", note.c_str());
 }
 
@@ -433,7 +431,7 @@ int main(int argc, char** argv) {
         o.peer = false;
     }
     std::printf(
-        "canopy_bench: ours = transform + rasterize + shade_phong on a ThreadPool; peer = Mesa llvmpipe via "
+        "canopy_bench: ours = transform + render_phong on a ThreadPool; peer = Mesa llvmpipe via "
         "OSMesa,\nLP_NUM_THREADS=0 against our 1 thread, =N against our N; ratio = llvmpipe ms / ours ms "
         "(> 1: ours faster)%s\n",
         o.quick ? "\n--quick: too few frames to quote" : "");

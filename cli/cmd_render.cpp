@@ -51,12 +51,11 @@ int render_test_scene(const RenderArgs& a, Size size, raster::ThreadPool& pool) 
     raster::Mesh mesh = test_scene_mesh();
     raster::Camera cam = test_scene_camera(size.width, size.height);
     raster::ClipMesh cm = raster::transform(mesh, cam, pool);
-    raster::GBuffer g;
-    if (Status s = raster::rasterize(cm, {}, g, pool); !s) return report(s.error());
     raster::ImageRGBA8 img;
     raster::ShadeOptions so;
     so.background = glm::vec4(0.78f, 0.84f, 0.9f, 1.0f);
-    raster::shade_phong(cm, g, raster::default_lights(), so, img, pool);
+    if (Status s = raster::render_phong(cm, {}, raster::default_lights(), so, img, pool); !s)
+        return report(s.error());
     if (Status s = io::write_png(a.output, img); !s) return report(s.error());
     return kExitOk;
 }

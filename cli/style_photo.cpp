@@ -75,8 +75,6 @@ Style photo_style() {
             tm = std::move(*m);
         }
         raster::ClipMesh cm = raster::transform(ctx.mesh ? *ctx.mesh : tm->mesh, ctx.camera, *ctx.pool);
-        raster::GBuffer g;
-        if (Status st = raster::rasterize(cm, {}, g, *ctx.pool); !st) return report(st.error());
         raster::ImageRGBA8 img;
         raster::ShadeOptions so;
         so.background = ctx.background_set ? ctx.background : glm::vec4(0.86f, 0.89f, 0.92f, 1.0f);
@@ -84,7 +82,8 @@ Style photo_style() {
         if (!args->key_light.empty()) // checked by number_list(3) while parsing
             parse_numbers(args->key_light, 3, &lights.lights[0].vector.x);
         if (args->ambient) lights.ambient = glm::vec3(*args->ambient);
-        raster::shade_phong(cm, g, lights, so, img, *ctx.pool);
+        if (Status st = raster::render_phong(cm, {}, lights, so, img, *ctx.pool); !st)
+            return report(st.error());
         if (Status st = io::write_png(ctx.output, img); !st) return report(st.error());
         return int(kExitOk);
     };

@@ -26,7 +26,7 @@ inline constexpr int kTileSize = 64;
 // Triangles set up and binned at once. Bounds the setup memory (~100 bytes a
 // triangle) whatever the mesh size; a fixed number, so the order in which
 // tiles see triangles never depends on the thread count.
-inline constexpr uint32_t kBatchTriangles = 1u << 18;
+inline constexpr uint32_t kBatchTriangles = 1u << 20;
 inline constexpr uint32_t kChunkTriangles = 4096; // work unit of the setup stage
 
 // Triangle indices are stored with one bit for facing: at most 2^31 - 2.

@@ -242,6 +242,21 @@ inline Bin bin_triangle(const DrawContext& dc, uint32_t tri, std::vector<TriSetu
 bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
                      TriSetup& t);
 
+// Where a draw without a G-buffer sends each tile of its region (tile
+// origin and size in region pixels), from the worker that covered it.
+struct TileSink {
+    virtual ~TileSink() = default;
+    // Every triangle is covered: `tile` holds the tile's G-buffer. Its depth
+    // and prim are exact everywhere; id, b1 and b2 only where prim != 0.
+    virtual void covered(const TileBuffer& tile, int x, int y, int w, int h) const = 0;
+    // No triangle touches the tile: every pixel is empty.
+    virtual void empty(int x, int y, int w, int h) const = 0;
+};
+// A cleared draw of all of opt's triangles, tile by tile into `sink`, which
+// sees every tile of the region once. Needs the triangles to fit one batch
+// (limits::kBatchTriangles): tiles are not kept between batches.
+Status draw_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileSink& sink, ThreadPool& pool);
+
 // Texture alpha at uv, bilinear, as the shading pass samples it.
 float sample_alpha(const Texture& tex, float u, float v);
 

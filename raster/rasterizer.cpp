@@ -241,27 +241,42 @@ void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, bool 
 
 } // namespace
 
-static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, ThreadPool& pool, bool clear) {
+// Checks what every draw needs and works out its region (width 0 = the frame).
+static Status check_draw(const ClipMesh& cm, const DrawOptions& opt, Rect& region) {
     if (!cm.status.ok()) return cm.status;
     if (cm.mesh == nullptr)
         return make_error(ErrorKind::Internal, "rasterize: no mesh (call transform first)");
-    Rect region = opt.region;
+    region = opt.region;
     if (region.width == 0) region = {0, 0, cm.camera.width, cm.camera.height};
-    if (region.width < 0 || region.height <= 0 || region.width > limits::kMaxTargetSize ||
+    if (region.width <= 0 || region.height <= 0 || region.width > limits::kMaxTargetSize ||
         region.height > limits::kMaxTargetSize)
         return make_error(ErrorKind::LimitExceeded, "rasterize: region must be 1 to " +
                                                         std::to_string(limits::kMaxTargetSize) +
                                                         " pixels a side");
-    if (out.width != region.width || out.height != region.height)
-        return make_error(ErrorKind::Internal, "rasterize_into: G-buffer size differs from the region");
-    out.origin_x = region.x;
-    out.origin_y = region.y;
-    const Mesh& mesh = *cm.mesh;
-    const uint64_t total = opt.triangles.empty() ? mesh.triangle_count() : opt.triangles.size();
     for (uint32_t t : opt.triangles)
-        if (t >= mesh.triangle_count())
+        if (t >= cm.mesh->triangle_count())
             return make_error(ErrorKind::InvalidInput,
                               "rasterize: triangle " + std::to_string(t) + " out of range");
+    return {};
+}
+
+// Draws into `out` (cleared first if `clear`), or, when `sink` is given, into
+// no G-buffer at all: each tile goes to the sink once covered (a cleared draw
+// of a single batch only).
+static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, ThreadPool& pool, bool clear,
+                   const detail::TileSink* sink) {
+    Rect region;
+    if (Status s = check_draw(cm, opt, region); !s) return s;
+    if (out && (out->width != region.width || out->height != region.height))
+        return make_error(ErrorKind::Internal, "rasterize_into: G-buffer size differs from the region");
+    if (out) {
+        out->origin_x = region.x;
+        out->origin_y = region.y;
+    }
+    const Mesh& mesh = *cm.mesh;
+    const uint64_t total = opt.triangles.empty() ? mesh.triangle_count() : opt.triangles.size();
+    if (sink && total > limits::kBatchTriangles)
+        return make_error(ErrorKind::Internal, "draw_tiles: more triangles than one batch");
 
     const int tiles_x = (region.width + limits::kTileSize - 1) / limits::kTileSize;
     const int tiles_y = (region.height + limits::kTileSize - 1) / limits::kTileSize;
@@ -272,11 +287,12 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
     const uint32_t* const indices = mesh.indices.data();
     const ClipMesh::Screen* const screen = cm.screen.data();
 
-    if (clear && total == 0) {
-        out.clear();
+    if (clear && total == 0 && out) {
+        out->clear();
         return {};
     }
-    for (uint64_t base = 0; base < total; base += limits::kBatchTriangles) {
+    // The loop runs once for an empty draw too, so a sink sees every tile.
+    for (uint64_t base = 0; base < total || (base == 0 && sink); base += limits::kBatchTriangles) {
         const bool first = base == 0;
         const uint64_t count = std::min<uint64_t>(limits::kBatchTriangles, total - base);
         const uint32_t nchunks = uint32_t((count + limits::kChunkTriangles - 1) / limits::kChunkTriangles);
@@ -342,8 +358,12 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
             if (!any) { // cleared and nothing to draw: straight into the G-buffer
                 const int tx = int(t % uint32_t(tiles_x)) * limits::kTileSize;
                 const int ty = int(t / uint32_t(tiles_x)) * limits::kTileSize;
-                clear_gbuffer_tile(out, tx, ty, std::min(limits::kTileSize, region.width - tx),
-                                   std::min(limits::kTileSize, region.height - ty));
+                const int w = std::min(limits::kTileSize, region.width - tx);
+                const int h = std::min(limits::kTileSize, region.height - ty);
+                if (sink)
+                    sink->empty(tx, ty, w, h);
+                else
+                    clear_gbuffer_tile(*out, tx, ty, w, h);
                 return;
             }
             auto& buf = buffers[size_t(worker)];
@@ -357,7 +377,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
             if (clear && first)
                 clear_tile(ctx.height, *buf);
             else
-                load_tile(out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, *buf);
+                load_tile(*out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, *buf);
             for (uint32_t c = 0; c < nchunks; ++c) {
                 const Chunk& ch = chunks[c];
                 const uint32_t kend = ch.offset[t + 1];
@@ -384,26 +404,32 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, Thr
                         detail::cover_simd(s, ctx, *buf);
                 }
             }
-            store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, out);
+            if (sink)
+                sink->covered(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height);
+            else
+                store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, *out);
         });
     }
     return {};
 }
 
 Status rasterize(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, ThreadPool& pool) {
-    Rect region = opt.region;
-    if (region.width == 0) region = {0, 0, cm.camera.width, cm.camera.height};
-    if (region.width <= 0 || region.height <= 0 || region.width > limits::kMaxTargetSize ||
-        region.height > limits::kMaxTargetSize)
-        return make_error(ErrorKind::LimitExceeded, "rasterize: region must be 1 to " +
-                                                        std::to_string(limits::kMaxTargetSize) +
-                                                        " pixels a side");
+    Rect region;
+    if (Status s = check_draw(cm, opt, region); !s) return s;
     out.reshape(region.width, region.height);
-    return draw(cm, opt, out, pool, true);
+    return draw(cm, opt, &out, pool, true, nullptr);
 }
 
 Status rasterize_into(const ClipMesh& cm, const DrawOptions& opt, GBuffer& out, ThreadPool& pool) {
-    return draw(cm, opt, out, pool, false);
+    return draw(cm, opt, &out, pool, false, nullptr);
 }
+
+namespace detail {
+
+Status draw_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileSink& sink, ThreadPool& pool) {
+    return draw(cm, opt, nullptr, pool, true, &sink);
+}
+
+} // namespace detail
 
 } // namespace canopy::raster

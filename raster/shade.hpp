@@ -44,6 +44,13 @@ struct ShadeOptions {
 void shade_phong(const ClipMesh& mesh, const GBuffer& g, const LightSet& lights, const ShadeOptions& opt,
                  ImageRGBA8& out, ThreadPool& pool);
 
+// rasterize followed by shade_phong, in one pass: each tile is shaded while
+// its G-buffer is still in cache, and no frame-sized G-buffer is written or
+// read back. The same bytes as the two calls; `out` gets the region's size.
+// (Draws of more than limits::kBatchTriangles triangles take the two calls.)
+Status render_phong(const ClipMesh& mesh, const DrawOptions& draw, const LightSet& lights,
+                    const ShadeOptions& opt, ImageRGBA8& out, ThreadPool& pool);
+
 // Every covered pixel in one colour (for masks and silhouettes).
 void shade_flat(const GBuffer& g, glm::vec4 color, const ShadeOptions& opt, ImageRGBA8& out);
 

@@ -142,17 +142,13 @@ void fetch(const Mesh& mesh, uint32_t prim, TriangleData& d) {
         for (int k = 0; k < 3; ++k) d.t[k] = mesh.uvs[idx[k]];
 }
 
-// Fills the row's inputs for the covered pixels of G-buffer row y from x0,
-// compacted: slot k is pixel x0 + where[k].
-// Empty pixels get the background as they pass.
+// Fills the row's inputs for the covered pixels among n (at most 64) G-buffer
+// entries, compacted: slot k is pixel where[k]. Empty pixels get the
+// background as they pass.
 // `uniform`: the one untextured material every triangle has, if so (its
 // colours are then filled once per run, not per pixel).
-int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_t background,
-               const Material* uniform, uint8_t* out_row, ShadeRow& row, int* where) {
-    const size_t base = g.index(x0, y);
-    const uint32_t* const prims = g.prim.data() + base;
-    const float* const b1s = g.b1.data() + base;
-    const float* const b2s = g.b2.data() + base;
+int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const float* b2s, int n,
+               uint32_t background, const Material* uniform, uint8_t* out_row, ShadeRow& row, int* where) {
     // Background everywhere first (covered pixels are overwritten once lit),
     // then the covered pixels listed, so the loop below never branches on
     // empty ones.
@@ -225,47 +221,65 @@ int gather_row(const Mesh& mesh, const GBuffer& g, int y, int x0, int n, uint32_
 } // namespace
 } // namespace detail
 
+namespace detail {
+
+PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeOptions& opt) {
+    PhongPass p;
+    p.mesh = cm.mesh;
+    p.ls = prepare(cm.camera, lights);
+    const uint8_t bg[4] = {to_u8(opt.background.r), to_u8(opt.background.g), to_u8(opt.background.b),
+                           to_u8(opt.background.a)};
+    std::memcpy(&p.background, bg, 4);
+    static const Material kDefault{};
+    const Mesh& mesh = *cm.mesh;
+    p.uniform = mesh.materials.empty() ? &kDefault : &mesh.materials[0];
+    if (mesh.materials.size() > 1 || (p.uniform->texture >= 0 && !mesh.uvs.empty())) p.uniform = nullptr;
+    p.scalar_reference = opt.scalar_reference;
+    return p;
+}
+
+void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int n,
+                uint8_t* out_row) {
+    ShadeRow row;
+    int where[kShadeRow];
+    for (int x0 = 0; x0 < n; x0 += 64) {
+        const int w = std::min(64, n - x0);
+        uint8_t* out = out_row + size_t(x0) * 4;
+        const int m = gather_row(*pass.mesh, prim + x0, b1 + x0, b2 + x0, w, pass.background, pass.uniform,
+                                 out, row, where);
+        if (m == 0) continue;
+        if (pass.scalar_reference) {
+            light_row_scalar(pass.ls, row, m);
+            for (int k = 0; k < m; ++k) {
+                uint8_t* p = out + size_t(where[k]) * 4;
+                p[0] = to_u8(row.r[k]);
+                p[1] = to_u8(row.g[k]);
+                p[2] = to_u8(row.b[k]);
+                p[3] = 255;
+            }
+        } else {
+            light_row_simd_rgba(pass.ls, row, m);
+            for (int k = 0; k < m; ++k) std::memcpy(out + size_t(where[k]) * 4, &row.rgba[k], 4);
+        }
+    }
+}
+
+} // namespace detail
+
 void shade_phong(const ClipMesh& cm, const GBuffer& g, const LightSet& lights, const ShadeOptions& opt,
                  ImageRGBA8& out, ThreadPool& pool) {
     if (out.width != g.width || out.height != g.height) out = ImageRGBA8(g.width, g.height);
     if (cm.mesh == nullptr || !cm.status.ok()) return;
-    const detail::LightingSetup ls = detail::prepare(cm.camera, lights);
-    const uint8_t bg[4] = {to_u8(opt.background.r), to_u8(opt.background.g), to_u8(opt.background.b),
-                           to_u8(opt.background.a)};
-    uint32_t background;
-    std::memcpy(&background, bg, 4);
+    const detail::PhongPass pass = detail::prepare_phong(cm, lights, opt);
     // Jobs are bands of whole rows, so the G-buffer and the image are read and
-    // written front to back; each row is lit in runs of 64 pixels.
+    // written front to back.
     constexpr int kBand = 8;
     const uint32_t jobs = uint32_t((g.height + kBand - 1) / kBand);
-    static const Material kDefault{};
-    const Mesh& mesh = *cm.mesh;
-    const Material* uniform = mesh.materials.empty() ? &kDefault : &mesh.materials[0];
-    if (mesh.materials.size() > 1 || (uniform->texture >= 0 && !mesh.uvs.empty())) uniform = nullptr;
     pool.run(jobs, [&](uint32_t job, int) {
         const int y0 = int(job) * kBand, y1 = std::min(g.height, y0 + kBand);
-        detail::ShadeRow row;
-        int where[detail::kShadeRow];
         for (int y = y0; y < y1; ++y) {
-            for (int x0 = 0; x0 < g.width; x0 += 64) {
-                const int w = std::min(64, g.width - x0);
-                uint8_t* out_row = out.at(x0, y);
-                int m = detail::gather_row(*cm.mesh, g, y, x0, w, background, uniform, out_row, row, where);
-                if (m == 0) continue;
-                if (opt.scalar_reference) {
-                    detail::light_row_scalar(ls, row, m);
-                    for (int k = 0; k < m; ++k) {
-                        uint8_t* p = out_row + size_t(where[k]) * 4;
-                        p[0] = to_u8(row.r[k]);
-                        p[1] = to_u8(row.g[k]);
-                        p[2] = to_u8(row.b[k]);
-                        p[3] = 255;
-                    }
-                } else {
-                    detail::light_row_simd_rgba(ls, row, m);
-                    for (int k = 0; k < m; ++k) std::memcpy(out_row + size_t(where[k]) * 4, &row.rgba[k], 4);
-                }
-            }
+            const size_t i = g.index(0, y);
+            detail::shade_span(pass, &g.prim[i], &g.b1[i], &g.b2[i], g.width, out.at(0, y));
         }
     });
 }

@@ -39,6 +39,24 @@ struct LightingSetup {
     PreparedLight lights[limits::kMaxLights];
 };
 
+// One Phong pass's inputs, prepared once: lights, background bytes, and the
+// one untextured material every triangle has, if so (its colours are then
+// filled once per run of pixels, not per pixel).
+struct PhongPass {
+    const Mesh* mesh = nullptr;
+    LightingSetup ls{};
+    uint32_t background = 0; // RGBA bytes of empty pixels
+    const Material* uniform = nullptr;
+    bool scalar_reference = false;
+};
+PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeOptions& opt);
+
+// Shades n pixels of one row from their G-buffer entries (prim, b1, b2) into
+// out_row (RGBA): shade_phong's per-pixel work, for the G-buffer's rows and
+// for a tile's rows alike (render_phong), so both give the same bytes.
+void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int n,
+                uint8_t* out_row);
+
 // Lights pixels [0, n) of the row: fills r, g, b.
 void light_row_scalar(const LightingSetup& ls, ShadeRow& row, int n);
 void light_row_simd(const LightingSetup& ls, ShadeRow& row, int n);

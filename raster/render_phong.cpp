@@ -1,0 +1,55 @@
+// rasterize + shade_phong fused tile by tile (see shade.hpp).
+#include <algorithm>
+#include <cstring>
+
+#include "raster/pipeline.hpp"
+#include "raster/shade.hpp"
+#include "raster/shade_phong.hpp"
+
+namespace canopy::raster {
+namespace {
+
+// Shades each covered tile from its tile buffer into the image with
+// shade_phong's own row function; empty tiles get the background.
+struct PhongSink final : detail::TileSink {
+    const detail::PhongPass* pass;
+    ImageRGBA8* out;
+
+    void covered(const detail::TileBuffer& t, int x, int y, int w, int h) const override {
+        for (int r = 0; r < h; ++r) {
+            const size_t i = size_t(r) * detail::kTileStride;
+            detail::shade_span(*pass, t.prim + i, t.b1 + i, t.b2 + i, w, out->at(x, y + r));
+        }
+    }
+    void empty(int x, int y, int w, int h) const override {
+        for (int r = 0; r < h; ++r) {
+            uint8_t* p = out->at(x, y + r);
+            for (int j = 0; j < w; ++j) std::memcpy(p + size_t(j) * 4, &pass->background, 4);
+        }
+    }
+};
+
+} // namespace
+
+Status render_phong(const ClipMesh& cm, const DrawOptions& draw, const LightSet& lights,
+                    const ShadeOptions& opt, ImageRGBA8& out, ThreadPool& pool) {
+    const uint64_t total =
+        draw.triangles.empty() && cm.mesh ? cm.mesh->triangle_count() : draw.triangles.size();
+    if (total > limits::kBatchTriangles || !cm.status.ok() || cm.mesh == nullptr) {
+        GBuffer g;
+        if (Status s = rasterize(cm, draw, g, pool); !s) return s;
+        shade_phong(cm, g, lights, opt, out, pool);
+        return {};
+    }
+    const Rect region = draw.region.width == 0 ? Rect{0, 0, cm.camera.width, cm.camera.height} : draw.region;
+    if (region.width > 0 && region.height > 0 && region.width <= limits::kMaxTargetSize &&
+        region.height <= limits::kMaxTargetSize && (out.width != region.width || out.height != region.height))
+        out = ImageRGBA8(region.width, region.height);
+    const detail::PhongPass pass = detail::prepare_phong(cm, lights, opt);
+    PhongSink sink;
+    sink.pass = &pass;
+    sink.out = &out;
+    return detail::draw_tiles(cm, draw, sink, pool);
+}
+
+} // namespace canopy::raster
