@@ -23,9 +23,14 @@ inline constexpr int kSubpixel = 1 << kSubpixelBits;
 // Tile edge in pixels: a tile's G-buffer (64*64*20 bytes = 80 KiB) fits in L2.
 inline constexpr int kTileSize = 64;
 
-// Triangles set up and binned at once. Bounds the setup memory (~100 bytes a
-// triangle) whatever the mesh size; a fixed number, so the order in which
-// tiles see triangles never depends on the thread count.
+// Triangles binned at once. Bounds the binning memory whatever the mesh size:
+// about 12 bytes a triangle (its entry, its tile range, one list item per
+// tile it touches) plus 4 bytes a tile per chunk below, so 13 MiB for a full
+// batch into a 1024x1024 frame and at most 64 MiB of chunk lists at the
+// largest target. Big enough that a mesh of a million triangles is one batch:
+// render_phong shades each tile as soon as its only batch is covered, and
+// needs no frame-sized G-buffer then. (The bytes do not depend on it: every
+// tile sees its triangles in submission order whatever the batches.)
 inline constexpr uint32_t kBatchTriangles = 1u << 20;
 inline constexpr uint32_t kChunkTriangles = 4096; // work unit of the setup stage
 
