@@ -5,7 +5,10 @@
 
 #include <vector>
 
+#include "raster/limits.hpp"
+#include "raster/primitives.hpp"
 #include "scenes.hpp"
+#include "support/raster_fixtures.hpp"
 
 using namespace canopy;
 using namespace canopy::test;
@@ -96,4 +99,48 @@ TEST_CASE("render_phong of nothing is the background, and errors are rasterize's
     bad = raster::render_phong(cm, d, s.lights, so, img, pool);
     REQUIRE_FALSE(bad);
     CHECK(bad.error().message == "rasterize: triangle " + std::to_string(out_of_range) + " out of range");
+}
+
+TEST_CASE("draws of more than one batch keep what earlier batches drew", "[raster][render_phong][batch]") {
+    // 1 051 250 triangles of a fine grid at depth 0.5 fill the frame (more
+    // than limits::kBatchTriangles, so two batches); after them a quad in
+    // front (batch 2) must show, and a quad behind must not.
+    const int W = 128, H = 128, n = 725;
+    raster::Mesh m = raster::grid(n, n, 0, 0, float(W), float(H));
+    const uint32_t big = uint32_t(m.triangle_count());
+    REQUIRE(big > raster::limits::kBatchTriangles);
+    raster::Mesh front = raster::grid(1, 1, 10, 20, 50, 90), back = raster::grid(1, 1, 60, 0, 120, 128);
+    for (auto& p : front.positions) p.z = 0.2f;
+    for (auto& p : back.positions) p.z = -0.2f;
+    raster::append(m, front);
+    raster::append(m, back);
+    m.material_ids.clear(); // one default material for all
+    m.materials.clear();
+    raster::ThreadPool pool(2);
+    const raster::ClipMesh cm = raster::transform(m, pixel_camera(W, H), pool);
+    raster::GBuffer g;
+    const Status st = raster::rasterize(cm, {}, g, pool);
+    INFO((st ? std::string() : st.error().message));
+    REQUIRE(st);
+    size_t in_front = 0, grid_pixels = 0, wrong = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const uint32_t tri = (g.prim[g.index(x, y)] & ~raster::kBackFaceBit) - 1;
+            const bool f = x >= 10 && x < 50 && y >= 20 && y < 90; // centres strictly inside
+            if (f) {
+                in_front += tri == big || tri == big + 1;
+                wrong += tri != big && tri != big + 1;
+            } else {
+                grid_pixels += tri < big;
+                wrong += tri >= big;
+            }
+        }
+    CHECK(in_front == 40 * 70);
+    CHECK(grid_pixels == size_t(W * H - 40 * 70));
+    CHECK(wrong == 0);
+    // render_phong takes rasterize + shade_phong for a draw this big: the same bytes.
+    const Scene s{m, pixel_camera(W, H), raster::default_lights()};
+    raster::ImageRGBA8 fused;
+    REQUIRE(raster::render_phong(cm, {}, s.lights, {}, fused, pool));
+    CHECK(differing(two_calls(cm, {}, s, {}, pool), fused) == 0);
 }
