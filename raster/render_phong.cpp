@@ -22,10 +22,9 @@ struct PhongSink final : detail::TileSink {
         }
     }
     void empty(int x, int y, int w, int h) const override {
-        for (int r = 0; r < h; ++r) {
-            uint8_t* p = out->at(x, y + r);
-            for (int j = 0; j < w; ++j) std::memcpy(p + size_t(j) * 4, &pass->background, 4);
-        }
+        uint8_t row[limits::kTileSize * 4];
+        for (int j = 0; j < w; ++j) std::memcpy(row + size_t(j) * 4, &pass->background, 4);
+        for (int r = 0; r < h; ++r) std::memcpy(out->at(x, y + r), row, size_t(w) * 4);
     }
 };
 

@@ -148,11 +148,12 @@ void fetch(const Mesh& mesh, uint32_t prim, TriangleData& d) {
 // `uniform`: the one untextured material every triangle has, if so (its
 // colours are then filled once per run, not per pixel).
 int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const float* b2s, int n,
-               uint32_t background, const Material* uniform, uint8_t* out_row, ShadeRow& row, int* where) {
+               const uint8_t* background_row, const Material* uniform, uint8_t* out_row, ShadeRow& row,
+               int* where) {
     // Background everywhere first (covered pixels are overwritten once lit),
     // then the covered pixels listed, so the loop below never branches on
     // empty ones.
-    for (int j = 0; j < n; ++j) std::memcpy(out_row + size_t(j) * 4, &background, 4);
+    std::memcpy(out_row, background_row, size_t(n) * 4);
     int m = 0;
     for (int j = 0; j < n; ++j) {
         where[m] = j;
@@ -230,6 +231,7 @@ PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeO
     const uint8_t bg[4] = {to_u8(opt.background.r), to_u8(opt.background.g), to_u8(opt.background.b),
                            to_u8(opt.background.a)};
     std::memcpy(&p.background, bg, 4);
+    for (int j = 0; j < 64; ++j) std::memcpy(p.background_row + j * 4, bg, 4);
     static const Material kDefault{};
     const Mesh& mesh = *cm.mesh;
     p.uniform = mesh.materials.empty() ? &kDefault : &mesh.materials[0];
@@ -245,8 +247,8 @@ void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, co
     for (int x0 = 0; x0 < n; x0 += 64) {
         const int w = std::min(64, n - x0);
         uint8_t* out = out_row + size_t(x0) * 4;
-        const int m = gather_row(*pass.mesh, prim + x0, b1 + x0, b2 + x0, w, pass.background, pass.uniform,
-                                 out, row, where);
+        const int m = gather_row(*pass.mesh, prim + x0, b1 + x0, b2 + x0, w, pass.background_row,
+                                 pass.uniform, out, row, where);
         if (m == 0) continue;
         if (pass.scalar_reference) {
             light_row_scalar(pass.ls, row, m);

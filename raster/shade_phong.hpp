@@ -45,7 +45,8 @@ struct LightingSetup {
 struct PhongPass {
     const Mesh* mesh = nullptr;
     LightingSetup ls{};
-    uint32_t background = 0; // RGBA bytes of empty pixels
+    uint32_t background = 0;        // RGBA bytes of empty pixels
+    uint8_t background_row[64 * 4]; // 64 of them, for copying a run at once
     const Material* uniform = nullptr;
     bool scalar_reference = false;
 };
