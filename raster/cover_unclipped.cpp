@@ -61,10 +61,10 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
     if (xa > xb || ya > yb) return;
 
     bool cutout = false;
-    uint16_t material = mesh.material_of(tri);
-    if (!mesh.materials.empty()) {
+    const uint16_t material = mesh.material_of(tri);
+    if (dc.cutouts) {
         const Material& m = mesh.materials[material];
-        cutout = m.alpha_cutoff > 0.0f && m.texture >= 0 && !mesh.uvs.empty();
+        cutout = m.alpha_cutoff > 0.0f && m.texture >= 0;
     }
     if (cutout) { // the reference path, texture and all
         TriSetup t;

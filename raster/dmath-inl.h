@@ -133,6 +133,72 @@ HWY_INLINE hn::Vec<D> NaNF(D d) {
     return hn::Set(d, std::numeric_limits<float>::quiet_NaN());
 }
 
+// float(r), as a C++ conversion rounds it: some targets' DemoteTo clamps
+// to the largest float instead of giving infinity, so the lanes from
+// FLT_MAX + half an ulp on (ties go to the even infinity) are set apart.
+template <class DF, class DD>
+HWY_INLINE hn::Vec<DF> DemoteF(DF df, DD dd, hn::Vec<DD> r) {
+    const auto over = hn::IfThenElseZero(hn::Ge(r, hn::Set(dd, 0x1.ffffffp127)), hn::Set(dd, 1.0));
+    return hn::IfThenElse(hn::Gt(hn::DemoteTo(df, over), hn::Set(df, 0.5f)), hn::Inf(df),
+                          hn::DemoteTo(df, r));
+}
+
+// x^n for the whole n = y of the `whole` lanes (others: anything), as the
+// scalar powf: in double, r *= p for each set bit of n from the lowest, p
+// squared after each, then rounded to float. One exponent for every lane
+// (the usual case: one material) needs no per-lane selects; the products are
+// the same either way.
+template <class D>
+HWY_INLINE hn::Vec<D> PowWholeF(D d, hn::Vec<D> x, hn::Vec<D> y, hn::Mask<D> whole) {
+#if HWY_TARGET == HWY_SCALAR
+    const hn::Rebind<double, D> dd;
+    const hn::Rebind<int64_t, D> di64;
+    const hn::RebindToSigned<D> di;
+    const auto n = hn::PromoteTo(di64, hn::ConvertTo(di, hn::IfThenElseZero(whole, y)));
+    auto p = hn::PromoteTo(dd, x);
+    auto r = hn::Set(dd, 1.0);
+    for (int k = 0; k < 9; ++k) {
+        const auto bit = hn::RebindMask(dd, hn::TestBit(n, hn::Set(di64, int64_t(1) << k)));
+        r = hn::IfThenElse(bit, hn::Mul(r, p), r);
+        p = hn::Mul(p, p);
+    }
+    return DemoteF(d, dd, r);
+#else
+    const hn::Half<D> dh;
+    const hn::Rebind<double, decltype(dh)> dd;
+    const hn::Rebind<int64_t, decltype(dh)> di64;
+    const hn::RebindToSigned<decltype(dh)> dih;
+    const hn::RebindToSigned<D> di;
+    auto plo = hn::PromoteTo(dd, hn::LowerHalf(dh, x));
+    auto phi = hn::PromoteTo(dd, hn::UpperHalf(dh, x));
+    auto rlo = hn::Set(dd, 1.0), rhi = hn::Set(dd, 1.0);
+    const float y0 = hn::GetLane(y);
+    if (hn::AllTrue(d, hn::Eq(y, hn::Set(d, y0)))) {
+        const int n = int(y0); // in [1, 256]: the caller's lanes are all whole
+        for (int k = 0; (n >> k) != 0; ++k) {
+            if ((n >> k) & 1) {
+                rlo = hn::Mul(rlo, plo);
+                rhi = hn::Mul(rhi, phi);
+            }
+            plo = hn::Mul(plo, plo);
+            phi = hn::Mul(phi, phi);
+        }
+    } else {
+        const auto n = hn::ConvertTo(di, hn::IfThenElseZero(whole, y)); // 0 in the other lanes
+        const auto nlo = hn::PromoteTo(di64, hn::LowerHalf(dih, n));
+        const auto nhi = hn::PromoteTo(di64, hn::UpperHalf(dih, n));
+        for (int k = 0; k < 9; ++k) {
+            const auto b = hn::Set(di64, int64_t(1) << k);
+            rlo = hn::IfThenElse(hn::RebindMask(dd, hn::TestBit(nlo, b)), hn::Mul(rlo, plo), rlo);
+            rhi = hn::IfThenElse(hn::RebindMask(dd, hn::TestBit(nhi, b)), hn::Mul(rhi, phi), rhi);
+            plo = hn::Mul(plo, plo);
+            phi = hn::Mul(phi, phi);
+        }
+    }
+    return hn::Combine(d, DemoteF(dh, dd, rhi), DemoteF(dh, dd, rlo));
+#endif
+}
+
 } // namespace detail
 
 // 2^x, lane by lane equal to canopy::dmath::exp2f.
@@ -178,19 +244,27 @@ HWY_INLINE hn::Vec<D> PowF(D d, hn::Vec<D> x, hn::Vec<D> y) {
     const auto zero = hn::Zero(d);
     const auto one = hn::Set(d, 1.0f);
     const auto inf = hn::Inf(d);
-    const auto ok = hn::And(hn::Gt(x, zero), hn::Lt(x, inf));
-    const auto xs = hn::IfThenElse(ok, x, one);
-    const detail::FFv<D> l = detail::Log2FF(d, xs);
-    const auto ph = hn::Mul(y, l.hi);
     const auto lim = hn::Set(d, 256.0f);
-    const auto in_range = hn::And(hn::Le(ph, lim), hn::Ge(ph, hn::Neg(lim)));
-    // Lanes out of range (or NaN) go through the product with y = 0.
-    const auto ys = hn::IfThenElseZero(in_range, y);
-    const detail::FFv<D> p = detail::TwoProdF(d, ys, l.hi);
-    const auto lo = hn::Add(p.lo, hn::Mul(ys, l.lo));
-    auto r = detail::Exp2FF(d, p.hi, lo);
-    r = hn::IfThenElse(hn::Lt(ph, hn::Neg(lim)), zero, r);
-    r = hn::IfThenElse(hn::Gt(ph, lim), inf, r);
+    // Whole exponents in [1, 256] square and multiply (the scalar powf's rule).
+    const auto whole = hn::And(hn::And(hn::Ge(y, one), hn::Le(y, lim)), hn::Eq(y, hn::Round(y)));
+    hn::Vec<D> r;
+    if (hn::AllTrue(d, whole)) {
+        r = detail::PowWholeF(d, x, y, whole);
+    } else {
+        const auto ok = hn::And(hn::Gt(x, zero), hn::Lt(x, inf));
+        const auto xs = hn::IfThenElse(ok, x, one);
+        const detail::FFv<D> l = detail::Log2FF(d, xs);
+        const auto ph = hn::Mul(y, l.hi);
+        const auto in_range = hn::And(hn::Le(ph, lim), hn::Ge(ph, hn::Neg(lim)));
+        // Lanes out of range (or NaN) go through the product with y = 0.
+        const auto ys = hn::IfThenElseZero(in_range, y);
+        const detail::FFv<D> p = detail::TwoProdF(d, ys, l.hi);
+        const auto lo = hn::Add(p.lo, hn::Mul(ys, l.lo));
+        r = detail::Exp2FF(d, p.hi, lo);
+        r = hn::IfThenElse(hn::Lt(ph, hn::Neg(lim)), zero, r);
+        r = hn::IfThenElse(hn::Gt(ph, lim), inf, r);
+        if (!hn::AllFalse(d, whole)) r = hn::IfThenElse(whole, detail::PowWholeF(d, x, y, whole), r);
+    }
     const auto ypos = hn::Gt(y, zero);
     r = hn::IfThenElse(hn::Eq(x, inf), hn::IfThenElse(ypos, inf, zero), r);
     r = hn::IfThenElse(hn::Eq(x, zero), hn::IfThenElse(ypos, zero, inf), r);

@@ -665,6 +665,19 @@ float powf(float x, float y) {
     if (y == 0.0f || x == 1.0f) return 1.0f;
     if (x == 0.0f) return y > 0.0f ? 0.0f : kInfF;
     if (x == kInfF) return y > 0.0f ? kInfF : 0.0f;
+    if (y >= 1.0f && y <= 256.0f && float(int(y)) == y) {
+        // A whole exponent (Phong's usual ones): square and multiply in
+        // double, rounded to float once. Faster than log and exp, and as
+        // good as correctly rounded (16 double roundings at most). The SIMD
+        // twin does these multiplications in this order.
+        const int n = int(y);
+        double p = double(x), r = 1.0;
+        for (int k = 0; (n >> k) != 0; ++k) {
+            if ((n >> k) & 1) r = r * p;
+            p = p * p;
+        }
+        return float(r);
+    }
     FF l = log2_ff(x);
     float ph = y * l.hi;
     if (ph > 256.0f) return kInfF;

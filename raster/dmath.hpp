@@ -8,7 +8,8 @@
 // libm in tests/raster_dmath/: the double functions within 1 ulp (acos 2,
 // atan2 1.5), every finite argument of sin/cos/tan reduced exactly; expf and
 // exp2f within 1.5 ulp, log2f within 1 ulp, powf relative error < 1e-6 on
-// (0,1] x [1,256]. NaN in gives NaN out (the float ones return the canonical
+// (0,1] x [1,256], and for whole exponents 1..256 (square and multiply in
+// double, rounded once) within half an ulp. NaN in gives NaN out (the float ones return the canonical
 // quiet NaN). They are not for speed records; the Highway twins in
 // raster/dmath-inl.h (ExpF, Exp2F, Log2F, PowF) give the same bits lane by
 // lane on every target.

@@ -109,6 +109,7 @@ struct DrawContext {
     Rect region;
     int64_t ox = 0, oy = 0; // region origin in sub-pixels
     PixelBox wbox{};        // the writable pixels (writable_box)
+    bool cutouts = false;   // some material has an alpha cutout (else no triangle needs its texture)
 };
 inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt, const Rect& region) {
     DrawContext dc;
@@ -118,6 +119,8 @@ inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt,
     dc.ox = int64_t(region.x) * limits::kSubpixel;
     dc.oy = int64_t(region.y) * limits::kSubpixel;
     dc.wbox = writable_box(opt, region);
+    if (!cm.mesh->uvs.empty())
+        for (const Material& m : cm.mesh->materials) dc.cutouts |= m.alpha_cutoff > 0.0f && m.texture >= 0;
     return dc;
 }
 

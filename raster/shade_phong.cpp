@@ -208,13 +208,16 @@ int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const 
         std::fill_n(row.sb, m, uniform->specular.b);
         std::fill_n(row.shin, m, uniform->shininess);
     }
-    // Pad lanes up to the widest vector with harmless values so SIMD never sees garbage.
+    // Pad lanes up to the widest vector with harmless values so SIMD never
+    // sees garbage; the last exponent again, so a vector of one material
+    // keeps one exponent (powf's fast case).
+    const float pad_shin = m > 0 ? row.shin[m - 1] : 1.0f;
     for (int k = m, end = (m + 15) & ~15; k < end; ++k) {
         row.nx[k] = row.ny[k] = 0.0f;
         row.nz[k] = 1.0f;
         row.px[k] = row.py[k] = row.pz[k] = 0.0f;
         row.kr[k] = row.kg[k] = row.kb[k] = row.sr[k] = row.sg[k] = row.sb[k] = 0.0f;
-        row.shin[k] = 1.0f;
+        row.shin[k] = pad_shin;
     }
     return m;
 }

@@ -204,6 +204,25 @@ TEST_CASE("dmath float functions", "[dmath]") {
         worst = std::max(worst, std::fabs(double(dm::powf(x, y)) - ref) / ref);
     }
     CHECK(worst < 1e-6);
+    // Whole exponents 1..256 square and multiply in double, rounded once:
+    // within half an ulp (plus the double products' 1e-15) of the exact power.
+    double worst_whole = 0;
+    int inexact = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const float x = float(rng.uniform(0.0, 1.5));
+        const int n = 1 + int(rng.next_u32() % 256u);
+        const double ref = std::pow(double(x), double(n));
+        if (ref < 1e-37 || ref > 1e38) continue;
+        const double u = ulps_f(dm::powf(x, float(n)), ref);
+        worst_whole = std::max(worst_whole, u);
+        inexact += u != 0.0 && u > 0.5;
+    }
+    CHECK(worst_whole <= 0.5000001);
+    CHECK(inexact == 0);
+    CHECK(dm::powf(0.5f, 256.0f) == 0.0f); // 2^-256: below the smallest float
+    CHECK(dm::powf(2.0f, 127.0f) == 0x1p127f);
+    CHECK(dm::powf(2.0f, 128.0f) == kInfF);
+    CHECK(dm::powf(3.0f, 5.0f) == 243.0f);
     CHECK(dm::powf(0.0f, 1.0f) == 0.0f);
     CHECK(dm::powf(0.0f, 256.0f) == 0.0f);
     CHECK(dm::powf(0.0f, 0.5f) == 0.0f);

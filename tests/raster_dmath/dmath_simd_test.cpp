@@ -177,6 +177,16 @@ TEST_CASE("dmath SIMD twins match the scalar float functions bit for bit on ever
             py.push_back(std::bit_cast<float>(rng.next_u32()));
     for (int i = 0; i < 20000; ++i)
         px.push_back(float(rng.uniform(0.0, 3.0))), py.push_back(float(rng.uniform(-300.0, 300.0)));
+    // Whole exponents: lanes of different ones, then vectors of one each
+    // (powf's two square-and-multiply paths), x up to overflow.
+    for (int i = 0; i < 20000; ++i)
+        px.push_back(float(rng.uniform(0.0, 1.5))), py.push_back(float(1 + rng.next_u32() % 256u));
+    while (px.size() % 16 != 0) px.push_back(1.0f), py.push_back(1.0f);
+    for (int v = 0; v < 2000; ++v) {
+        const float n = float(1 + rng.next_u32() % 256u);
+        for (int j = 0; j < 16; ++j)
+            px.push_back(j == 0 ? sp[size_t(v) % sp.size()] : float(rng.uniform(0.0, 3.0))), py.push_back(n);
+    }
     while (px.size() % 16 != 0) px.push_back(1.0f), py.push_back(1.0f);
 
     const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
