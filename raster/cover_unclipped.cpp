@@ -85,26 +85,50 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
         ec[k] = dy * a.x - dx * a.y;
         et[k] = ((dy == 0 && dx > 0) || dy < 0) ? 0 : 1;
     }
-    // emit()'s planes; the unclipped vertex i carries u = 1/w for i = 1, v = 1/w for i = 2.
+    PlaneInputs pin;
+    pin.z[0] = p0.z;
+    pin.z[1] = p1.z;
+    pin.z[2] = p2.z;
+    pin.inv_w[0] = p0.inv_w;
+    pin.inv_w[1] = p1.inv_w;
+    pin.inv_w[2] = p2.inv_w;
+    pin.o1 = o1;
+    pin.o2 = o2;
+    pin.area = area;
     const auto planes = [&](float& inv_area, float(&z)[3], float(&w)[3], float(&u)[3], float(&q)[3]) {
-        const float pu0 = 0.0f, pq0 = 0.0f;
-        const float pu1 = o1 == 1 ? p1.inv_w : 0.0f, pq1 = o1 == 2 ? p1.inv_w : 0.0f;
-        const float pu2 = o2 == 1 ? p2.inv_w : 0.0f, pq2 = o2 == 2 ? p2.inv_w : 0.0f;
-        inv_area = 1.0f / float(area);
-        z[0] = p0.z;
-        z[1] = p1.z - p0.z;
-        z[2] = p2.z - p0.z;
-        w[0] = p0.inv_w;
-        w[1] = p1.inv_w - p0.inv_w;
-        w[2] = p2.inv_w - p0.inv_w;
-        u[0] = pu0;
-        u[1] = pu1 - pu0;
-        u[2] = pu2 - pu0;
-        q[0] = pq0;
-        q[1] = pq1 - pq0;
-        q[2] = pq2 - pq0;
+        const Planes pl = make_planes(pin);
+        inv_area = pl.inv_area;
+        for (int k = 0; k < 3; ++k) {
+            z[k] = pl.z[k];
+            w[k] = pl.w[k];
+            u[k] = pl.u[k];
+            q[k] = pl.v[k];
+        }
     };
     const uint32_t prim = (tri + 1) | (front ? 0u : kBackFaceBit);
+    // Within 64 pixels a side every edge value fits int32 lanes (|E| <
+    // 2^30 with the vector overrun, see fits_int32).
+    const int64_t span = int64_t(64) * limits::kSubpixel;
+    const bool small_span = maxx - minx <= span && maxy - miny <= span;
+    if (!scalar_reference && small_span && xb - xa < 4) {
+        StampSetup st;
+        const int64_t X = int64_t(xa) * limits::kSubpixel + limits::kSubpixel / 2;
+        const int64_t Y = int64_t(ya) * limits::kSubpixel + limits::kSubpixel / 2;
+        for (int k = 0; k < 3; ++k) {
+            st.e[k] = int32_t(ea[k] * X + eb[k] * Y + ec[k]);
+            st.ax[k] = int32_t(ea[k] * limits::kSubpixel);
+            st.by[k] = int32_t(eb[k] * limits::kSubpixel);
+            st.t[k] = int32_t(et[k]);
+        }
+        st.x = xa - ctx.tile_x;
+        st.y = ya - ctx.tile_y;
+        st.w = xb - xa + 1;
+        st.h = yb - ya + 1;
+        st.prim = prim;
+        st.object = mesh.object_of(tri);
+        st.tri = pin;
+        if (cover_stamp(st, tile)) return;
+    }
     if ((xb - xa + 1) * (yb - ya + 1) > kSmallBox) {
         TriSetup t;
         for (int k = 0; k < 3; ++k) {
@@ -122,10 +146,7 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
         t.prim = prim;
         t.object = mesh.object_of(tri);
         t.material = material;
-        // Within 64 pixels a side every edge value fits int32 lanes (|E| <
-        // 2^30 with the vector overrun, see fits_int32); else ask it.
-        const int64_t span = int64_t(64) * limits::kSubpixel;
-        t.simd = (maxx - minx <= span && maxy - miny <= span) || fits_int32(t) ? 1 : 0;
+        t.simd = small_span || fits_int32(t) ? 1 : 0;
         if (scalar_reference)
             cover_scalar(t, ctx, tile);
         else

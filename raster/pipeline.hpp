@@ -132,6 +132,53 @@ inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt,
 void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
                      bool scalar_reference);
 
+// What emit()'s affine planes need of an unclipped triangle, in emit's
+// vertex order (after the swap that makes the area positive).
+struct PlaneInputs {
+    float z[3], inv_w[3]; // window depth and 1/w of emit's vertices 0, 1, 2
+    int o1, o2;           // which original vertex emit's 1 and 2 are (1, 2 or 2, 1)
+    int64_t area;         // twice the area in sub-pixel^2, > 0
+};
+struct Planes {
+    float inv_area, z[3], w[3], u[3], v[3];
+};
+// emit()'s planes with its operations; the unclipped original vertex i
+// carries u = 1/w for i = 1, v = 1/w for i = 2.
+inline Planes make_planes(const PlaneInputs& p) {
+    Planes q;
+    const float pu0 = 0.0f, pq0 = 0.0f;
+    const float pu1 = p.o1 == 1 ? p.inv_w[1] : 0.0f, pq1 = p.o1 == 2 ? p.inv_w[1] : 0.0f;
+    const float pu2 = p.o2 == 1 ? p.inv_w[2] : 0.0f, pq2 = p.o2 == 2 ? p.inv_w[2] : 0.0f;
+    q.inv_area = 1.0f / float(p.area);
+    q.z[0] = p.z[0];
+    q.z[1] = p.z[1] - p.z[0];
+    q.z[2] = p.z[2] - p.z[0];
+    q.w[0] = p.inv_w[0];
+    q.w[1] = p.inv_w[1] - p.inv_w[0];
+    q.w[2] = p.inv_w[2] - p.inv_w[0];
+    q.u[0] = pu0;
+    q.u[1] = pu1 - pu0;
+    q.u[2] = pu2 - pu0;
+    q.v[0] = pq0;
+    q.v[1] = pq1 - pq0;
+    q.v[2] = pq2 - pq0;
+    return q;
+}
+
+// A triangle for the stamp kernel: its box in the tile at most 4 pixels
+// wide, every edge value over the box (and 3 pixels beyond) exact in int32.
+struct StampSetup {
+    int32_t e[3];         // edge values at the centre of the box's first pixel
+    int32_t ax[3], by[3]; // their steps one pixel right and one down
+    int32_t t[3];         // inside where e >= t (the top-left rule)
+    int x, y, w, h;       // the box in tile pixels, w <= 4
+    uint32_t prim, object;
+    PlaneInputs tri; // the planes, made once a pixel centre is inside
+};
+// Covers the stamp's pixels with cover_scalar's bytes; false on a target
+// without the kernel for this width (nothing was drawn: the caller covers it).
+bool cover_stamp(const StampSetup& s, TileBuffer& tile);
+
 // Where a triangle goes. Most need no clipping: they are binned by index
 // (`direct`, with their pixel box) and set up by the tile that covers them, so
 // setup records never travel through memory. The few that are clipped are set

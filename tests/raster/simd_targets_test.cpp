@@ -4,9 +4,12 @@
 #include <hwy/highway.h>
 #include <hwy/targets.h>
 
+#include "core/rng.hpp"
 #include "scenes.hpp"
+#include "support/raster_fixtures.hpp"
 #include "support/sha256.hpp"
 
+using namespace canopy;
 using namespace canopy::test;
 
 TEST_CASE("each SIMD target matches the scalar reference bit for bit", "[raster][simd]") {
@@ -30,4 +33,46 @@ TEST_CASE("each SIMD target matches the scalar reference bit for bit", "[raster]
     }
     hwy::SetSupportedTargetsForTest(0);
     CHECK(targets.size() >= 2); // this x86-64 machine runs at least SSSE3/SSE4 and AVX2
+}
+
+TEST_CASE("small overlapping triangles give the scalar reference's bytes on every target",
+          "[raster][simd][stamp]") {
+    // 20 000 triangles of 1 to 7 pixels a side at random depths and windings,
+    // over a 150x130 frame (partial tiles at the right and bottom), some
+    // hanging over the frame's edges: the stamp kernel's boxes of 1 to 4
+    // columns, tall and short, with depth fights between neighbours.
+    canopy::Rng rng(11);
+    raster::Mesh m;
+    for (int i = 0; i < 20000; ++i) {
+        const float x = float(rng.uniform(-4.0, 154.0)), y = float(rng.uniform(-4.0, 134.0));
+        const float z = float(rng.uniform(-0.4, 0.4));
+        for (int k = 0; k < 3; ++k)
+            m.positions.push_back({x + float(rng.uniform(0.0, 7.0)), y + float(rng.uniform(0.0, 7.0)),
+                                   z + float(rng.uniform(-0.05, 0.05))});
+        const uint32_t b = uint32_t(i) * 3;
+        m.indices.insert(m.indices.end(), {b, b + 1, b + 2});
+        m.object_ids.push_back(uint32_t(i % 7) + 1);
+    }
+    raster::ThreadPool pool(2);
+    const raster::ClipMesh cm = raster::transform(m, pixel_camera(150, 130), pool);
+    for (int variant = 0; variant < 2; ++variant) {
+        raster::DrawOptions opt;
+        if (variant == 1) {
+            opt.region = {3, 61, 140, 66}; // tiles not aligned with the frame's
+            opt.scissor = {10, 64, 100, 50};
+        }
+        const auto hashes = [&](bool scalar) {
+            opt.scalar_reference = scalar;
+            raster::GBuffer g;
+            REQUIRE(raster::rasterize(cm, opt, g, pool));
+            return sha256(g.depth) + sha256(g.prim) + sha256(g.b1) + sha256(g.b2) + sha256(g.id);
+        };
+        const std::string ref = hashes(true);
+        for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+            hwy::SetSupportedTargetsForTest(target);
+            INFO("target " << hwy::TargetName(target) << ", variant " << variant);
+            CHECK(hashes(false) == ref);
+        }
+        hwy::SetSupportedTargetsForTest(0);
+    }
 }
