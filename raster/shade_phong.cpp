@@ -142,23 +142,9 @@ void fetch(const Mesh& mesh, uint32_t prim, TriangleData& d) {
         for (int k = 0; k < 3; ++k) d.t[k] = mesh.uvs[idx[k]];
 }
 
-// Fills the row's inputs for the covered pixels among n (at most 64) G-buffer
-// entries, compacted: slot k is pixel where[k]. Empty pixels get the
-// background as they pass.
-// `uniform`: the one untextured material every triangle has, if so (its
-// colours are then filled once per run, not per pixel).
-int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const float* b2s, int n,
-               const uint8_t* background_row, const Material* uniform, uint8_t* out_row, ShadeRow& row,
-               int* where) {
-    // Background everywhere first (covered pixels are overwritten once lit),
-    // then the covered pixels listed, so the loop below never branches on
-    // empty ones.
-    std::memcpy(out_row, background_row, size_t(n) * 4);
-    int m = 0;
-    for (int j = 0; j < n; ++j) {
-        where[m] = j;
-        m += prims[j] != 0;
-    }
+// gather_row's reference: slot by slot, the triangle fetched whenever it changes.
+void gather_scalar(const Mesh& mesh, const uint32_t* prims, const float* b1s, const float* b2s, int m,
+                   const Material* uniform, ShadeRow& row, const int* where) {
     TriangleData d;
     for (int k = 0; k < m; ++k) {
         const int j = where[k];
@@ -198,6 +184,67 @@ int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const 
         row.sg[k] = mat.specular.g;
         row.sb[k] = mat.specular.b;
         row.shin[k] = mat.shininess;
+    }
+}
+
+// Fills the row's inputs for the covered pixels among n (at most 64) G-buffer
+// entries, compacted: slot k is pixel where[k]. Empty pixels get the
+// background as they pass.
+// `uniform`: the one untextured material every triangle has, if so (its
+// colours are then filled once per run, not per pixel).
+int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const float* b2s, int n,
+               const uint8_t* background_row, const Material* uniform, int lanes, uint8_t* out_row,
+               ShadeRow& row, InterpTable* table, int* where) {
+    // Background everywhere first (covered pixels are overwritten once lit),
+    // then the covered pixels listed, so the loop below never branches on
+    // empty ones.
+    std::memcpy(out_row, background_row, size_t(n) * 4);
+    int m = 0;
+    for (int j = 0; j < n; ++j) {
+        where[m] = j;
+        m += prims[j] != 0;
+    }
+    if (table && uniform && !mesh.normals.empty()) {
+        // The common case (one untextured material, vertex normals): each
+        // group of `lanes` pixels lists its triangles in a table, and the
+        // interpolation runs in SIMD (interpolate_simd), table lookups for
+        // the per-triangle values.
+        const bool two_sided = uniform->two_sided;
+        InterpTable& t = *table;
+        uint32_t cur = 0;
+        int at = -1;
+        for (int k = 0; k < m; ++k) {
+            const int j = where[k];
+            const uint32_t prim = prims[j];
+            const int group = k & ~(lanes - 1);
+            if (k == group || prim != cur) {
+                at = k == group ? k : at + 1;
+                cur = prim;
+                const uint32_t tri = (prim & ~kBackFaceBit) - 1;
+                const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
+                for (int v = 0; v < 3; ++v) {
+                    const glm::vec3& p = mesh.positions[idx[v]];
+                    const glm::vec3& q = mesh.normals[idx[v]];
+                    t.f[InterpTable::P0x + 3 * v][at] = p.x;
+                    t.f[InterpTable::P0y + 3 * v][at] = p.y;
+                    t.f[InterpTable::P0z + 3 * v][at] = p.z;
+                    t.f[InterpTable::N0x + 3 * v][at] = q.x;
+                    t.f[InterpTable::N0y + 3 * v][at] = q.y;
+                    t.f[InterpTable::N0z + 3 * v][at] = q.z;
+                }
+                t.f[InterpTable::Flip][at] = (prim & kBackFaceBit) != 0 && two_sided ? 1.0f : 0.0f;
+            }
+            t.tix[k] = at - group;
+            t.b1[k] = b1s[j];
+            t.b2[k] = b2s[j];
+        }
+        for (int k = m, end = (m + lanes - 1) & ~(lanes - 1); k < end; ++k) {
+            t.tix[k] = 0;
+            t.b1[k] = t.b2[k] = 0.0f;
+        }
+        interpolate_simd(t, row, m);
+    } else {
+        gather_scalar(mesh, prims, b1s, b2s, m, uniform, row, where);
     }
     if (uniform) {
         std::fill_n(row.kr, m, uniform->diffuse.r);
@@ -240,18 +287,22 @@ PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeO
     p.uniform = mesh.materials.empty() ? &kDefault : &mesh.materials[0];
     if (mesh.materials.size() > 1 || (p.uniform->texture >= 0 && !mesh.uvs.empty())) p.uniform = nullptr;
     p.scalar_reference = opt.scalar_reference;
+    p.lanes = interpolate_lanes();
+    if (p.lanes > 16 || (p.lanes & (p.lanes - 1)) != 0) p.scalar_reference = true; // no such target yet
     return p;
 }
 
 void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int n,
                 uint8_t* out_row) {
     ShadeRow row;
+    InterpTable table;
     int where[kShadeRow];
     for (int x0 = 0; x0 < n; x0 += 64) {
         const int w = std::min(64, n - x0);
         uint8_t* out = out_row + size_t(x0) * 4;
-        const int m = gather_row(*pass.mesh, prim + x0, b1 + x0, b2 + x0, w, pass.background_row,
-                                 pass.uniform, out, row, where);
+        const int m =
+            gather_row(*pass.mesh, prim + x0, b1 + x0, b2 + x0, w, pass.background_row, pass.uniform,
+                       pass.lanes, out, row, pass.scalar_reference ? nullptr : &table, where);
         if (m == 0) continue;
         if (pass.scalar_reference) {
             light_row_scalar(pass.ls, row, m);

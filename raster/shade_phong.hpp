@@ -23,6 +23,27 @@ struct ShadeRow {
     alignas(64) uint32_t rgba[kShadeRow];                          // result as to_u8 bytes, alpha 255
 };
 
+// The triangles of one row of covered pixels, for the SIMD interpolation
+// (interpolate_simd): pixels in groups of L (the vector's lanes); slot k's
+// triangle is table entry `tix[k]` of its group, stored at position
+// group start + tix[k] of the field arrays.
+struct InterpTable {
+    // Flip: 1 where the normal is negated (a two-sided material's back face), else 0.
+    // clang-format off
+    enum Field { P0x, P0y, P0z, P1x, P1y, P1z, P2x, P2y, P2z,
+                 N0x, N0y, N0z, N1x, N1y, N1z, N2x, N2y, N2z, Flip, kFields };
+    // clang-format on
+    alignas(64) float f[kFields][kShadeRow];
+    alignas(64) int32_t tix[kShadeRow];
+    alignas(64) float b1[kShadeRow], b2[kShadeRow]; // each slot's barycentrics
+};
+
+// The lanes of the vectors interpolate_simd uses (the group size of InterpTable).
+int interpolate_lanes();
+// Slots [0, n) of the row: the normal and position of each pixel, with
+// gather_row's operations in its order.
+void interpolate_simd(const InterpTable& t, ShadeRow& row, int n);
+
 // A light prepared once per pass: directional vectors normalised.
 struct PreparedLight {
     bool point;
@@ -49,6 +70,7 @@ struct PhongPass {
     uint8_t background_row[64 * 4]; // 64 of them, for copying a run at once
     const Material* uniform = nullptr;
     bool scalar_reference = false;
+    int lanes = 1; // interpolate_lanes()
 };
 PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeOptions& opt);
 

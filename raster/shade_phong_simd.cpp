@@ -118,6 +118,37 @@ HWY_INLINE void LightRow(const LightingSetup& ls, ShadeRow& row, int n, bool rgb
     }
 }
 
+int InterpolateLanes() {
+    return int(hn::Lanes(hn::ScalableTag<float>()));
+}
+
+void InterpolateSimd(const InterpTable& t, ShadeRow& row, int n) {
+    const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
+    const int lanes = int(hn::Lanes(d));
+    const auto one = hn::Set(d, 1.0f);
+    for (int g = 0; g < n; g += lanes) {
+        const auto ix = hn::IndicesFromVec(d, hn::Load(di, t.tix + g));
+        const auto f = [&](int field) { return hn::TableLookupLanes(hn::Load(d, t.f[field] + g), ix); };
+        const auto b1 = hn::Load(d, t.b1 + g), b2 = hn::Load(d, t.b2 + g);
+        const auto b0 = hn::Sub(hn::Sub(one, b1), b2);
+        const auto lerp = [&](int f0, int f1, int f2) {
+            return hn::Add(hn::Add(hn::Mul(f(f0), b0), hn::Mul(f(f1), b1)), hn::Mul(f(f2), b2));
+        };
+        const auto flip = hn::Gt(f(InterpTable::Flip), hn::Zero(d));
+        using T = InterpTable;
+        const auto nx = lerp(T::N0x, T::N1x, T::N2x);
+        const auto ny = lerp(T::N0y, T::N1y, T::N2y);
+        const auto nz = lerp(T::N0z, T::N1z, T::N2z);
+        hn::Store(hn::IfThenElse(flip, hn::Neg(nx), nx), d, row.nx + g);
+        hn::Store(hn::IfThenElse(flip, hn::Neg(ny), ny), d, row.ny + g);
+        hn::Store(hn::IfThenElse(flip, hn::Neg(nz), nz), d, row.nz + g);
+        hn::Store(lerp(T::P0x, T::P1x, T::P2x), d, row.px + g);
+        hn::Store(lerp(T::P0y, T::P1y, T::P2y), d, row.py + g);
+        hn::Store(lerp(T::P0z, T::P1z, T::P2z), d, row.pz + g);
+    }
+}
+
 void LightRowSimd(const LightingSetup& ls, ShadeRow& row, int n) {
     LightRow(ls, row, n, false);
 }
@@ -132,6 +163,14 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace canopy::raster::detail {
+HWY_EXPORT(InterpolateLanes);
+int interpolate_lanes() {
+    return HWY_DYNAMIC_DISPATCH(InterpolateLanes)();
+}
+HWY_EXPORT(InterpolateSimd);
+void interpolate_simd(const InterpTable& t, ShadeRow& row, int n) {
+    HWY_DYNAMIC_DISPATCH(InterpolateSimd)(t, row, n);
+}
 HWY_EXPORT(LightRowSimd);
 void light_row_simd(const LightingSetup& ls, ShadeRow& row, int n) {
     HWY_DYNAMIC_DISPATCH(LightRowSimd)(ls, row, n);
