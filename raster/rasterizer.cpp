@@ -178,6 +178,7 @@ struct Chunk {
     std::vector<uint32_t> entry, range; // per binned item: its entry, its tile box (4 x 8 bits)
     std::vector<uint32_t> offset;
     std::vector<uint32_t> items;
+    std::vector<uint32_t> fill; // scratch: where each tile's next item goes
 };
 
 uint32_t tile_box(int x0, int y0, int x1, int y1) {
@@ -334,19 +335,32 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                     }
                 }
             }
+            // Most triangles touch one tile: its index straight away.
+            const auto one_tile = [&](uint32_t r) {
+                return (r & 0xFFFFu) == (r >> 16) ? (r >> 8 & 255) * uint32_t(tiles_x) + (r & 255) : ~0u;
+            };
             ch.offset.assign(ntiles + 1, 0);
-            for (uint32_t r : ch.range)
+            for (uint32_t r : ch.range) {
+                if (const uint32_t t = one_tile(r); t != ~0u) {
+                    ++ch.offset[t + 1];
+                    continue;
+                }
                 for (uint32_t ty = (r >> 8) & 255; ty <= r >> 24; ++ty)
                     for (uint32_t tx = r & 255; tx <= ((r >> 16) & 255); ++tx)
                         ++ch.offset[ty * uint32_t(tiles_x) + tx + 1];
+            }
             for (uint32_t t = 0; t < ntiles; ++t) ch.offset[t + 1] += ch.offset[t];
             ch.items.resize(ch.offset[ntiles]);
-            std::vector<uint32_t> fill(ch.offset.begin(), ch.offset.end() - 1);
+            ch.fill.assign(ch.offset.begin(), ch.offset.end() - 1);
             for (size_t k = 0; k < ch.range.size(); ++k) {
                 const uint32_t r = ch.range[k];
+                if (const uint32_t t = one_tile(r); t != ~0u) {
+                    ch.items[ch.fill[t]++] = ch.entry[k];
+                    continue;
+                }
                 for (uint32_t ty = (r >> 8) & 255; ty <= r >> 24; ++ty)
                     for (uint32_t tx = r & 255; tx <= ((r >> 16) & 255); ++tx)
-                        ch.items[fill[ty * uint32_t(tiles_x) + tx]++] = ch.entry[k];
+                        ch.items[ch.fill[ty * uint32_t(tiles_x) + tx]++] = ch.entry[k];
             }
         });
         pool.run(ntiles, [&](uint32_t t, int worker) {
