@@ -4,12 +4,24 @@
 // set-up (1/area, the planes) is done only when a pixel centre is inside.
 // Every value is computed with the operations of emit() and cover_scalar()
 // in their order, so the bytes are theirs.
+//
+// Compiled once per SIMD target (the loop over a tile's triangles is
+// dispatched once per tile and chunk), so the stamp kernel is inlined into
+// the set-up of each triangle instead of called through a dispatch table.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "raster/cover_unclipped.cpp"
+#include "hwy/foreach_target.h" // IWYU pragma: keep
+#include "hwy/highway.h"
+
 #include <algorithm>
 #include <utility>
 
+#include "raster/cover_stamp-inl.h"
 #include "raster/pipeline.hpp"
 
+HWY_BEFORE_NAMESPACE();
 namespace canopy::raster::detail {
+namespace HWY_NAMESPACE {
 namespace {
 
 // Boxes (in the tile) of at most this many pixels take the scalar walk.
@@ -20,10 +32,8 @@ struct Vert {
     float z, inv_w;
 };
 
-} // namespace
-
-void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
-                     bool scalar_reference) {
+HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
+                               bool scalar_reference) {
     const ClipMesh& cm = *dc.cm;
     const Mesh& mesh = *cm.mesh;
     const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
@@ -127,7 +137,7 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
         st.prim = prim;
         st.object = mesh.object_of(tri);
         st.tri = pin;
-        if (cover_stamp(st, tile)) return;
+        if (CoverStamp(st, tile)) return;
     }
     if ((xb - xa + 1) * (yb - ya + 1) > kSmallBox) {
         TriSetup t;
@@ -190,4 +200,46 @@ void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ct
     }
 }
 
+} // namespace
+
+void CoverItems(const DrawContext& dc, const uint32_t* items, size_t n, const TriSetup* clipped,
+                const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
+    const uint32_t* const indices = dc.cm->mesh->indices.data();
+    const ClipMesh::Screen* const screen = dc.cm->screen.data();
+    for (size_t k = 0; k < n; ++k) {
+        const uint32_t e = items[k];
+        // The tile's triangles are scattered over the mesh: fetch the
+        // indices 8 entries ahead and the vertices 4 ahead.
+        if (k + 8 < n && !(items[k + 8] & kClippedEntry))
+            __builtin_prefetch(&indices[size_t(items[k + 8]) * 3]);
+        if (k + 4 < n && !(items[k + 4] & kClippedEntry)) {
+            const uint32_t* ahead = &indices[size_t(items[k + 4]) * 3];
+            __builtin_prefetch(&screen[ahead[0]]);
+            __builtin_prefetch(&screen[ahead[1]]);
+            __builtin_prefetch(&screen[ahead[2]]);
+        }
+        if (!(e & kClippedEntry)) {
+            CoverUnclipped(dc, e, ctx, tile, scalar_reference);
+            continue;
+        }
+        const TriSetup& s = clipped[e & ~kClippedEntry];
+        if (scalar_reference)
+            cover_scalar(s, ctx, tile);
+        else
+            cover_simd(s, ctx, tile);
+    }
+}
+
+} // namespace HWY_NAMESPACE
 } // namespace canopy::raster::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace canopy::raster::detail {
+HWY_EXPORT(CoverItems);
+void cover_items(const DrawContext& dc, const uint32_t* items, size_t n, const TriSetup* clipped,
+                 const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
+    HWY_DYNAMIC_DISPATCH(CoverItems)(dc, items, n, clipped, ctx, tile, scalar_reference);
+}
+} // namespace canopy::raster::detail
+#endif

@@ -124,13 +124,18 @@ inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt,
     return dc;
 }
 
-// Sets up triangle `tri` (which needs no clipping) and covers its pixels in
-// one tile, with the same bytes as setup_unclipped followed by cover_scalar.
-// Small boxes take a scalar path that does the float setup only once a pixel
-// centre is found inside; larger ones the SIMD kernel (unless
-// `scalar_reference`).
-void cover_unclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
-                     bool scalar_reference);
+// A tile's list entry: a triangle index, or kClippedEntry | an index into
+// the chunk's clipped set-ups.
+inline constexpr uint32_t kClippedEntry = 0x80000000u;
+
+// Covers a tile's entries in order. An unclipped triangle is set up there
+// and then, with the same bytes as setup_unclipped followed by cover_scalar:
+// a box at most 4 pixels wide in the tile through the stamp kernel, other
+// small boxes by a scalar walk that does the float set-up only once a pixel
+// centre is found inside, larger ones through the SIMD kernel (all scalar
+// with `scalar_reference`).
+void cover_items(const DrawContext& dc, const uint32_t* items, size_t n, const TriSetup* clipped,
+                 const CoverContext& ctx, TileBuffer& tile, bool scalar_reference);
 
 // What emit()'s affine planes need of an unclipped triangle, in emit's
 // vertex order (after the swap that makes the area positive).
@@ -175,9 +180,6 @@ struct StampSetup {
     uint32_t prim, object;
     PlaneInputs tri; // the planes, made once a pixel centre is inside
 };
-// Covers the stamp's pixels with cover_scalar's bytes; false on a target
-// without the kernel for this width (nothing was drawn: the caller covers it).
-bool cover_stamp(const StampSetup& s, TileBuffer& tile);
 
 // Where a triangle goes. Most need no clipping: they are binned by index
 // (`direct`, with their pixel box) and set up by the tile that covers them, so

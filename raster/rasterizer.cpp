@@ -172,7 +172,7 @@ namespace {
 // One chunk's triangles, binned by tile (CSR: the entries of tile t are
 // items[offset[t] .. offset[t+1])). An entry is a triangle index, or
 // kClippedEntry | an index into `clipped` for a triangle set up already.
-constexpr uint32_t kClippedEntry = 0x80000000u;
+using detail::kClippedEntry;
 struct Chunk {
     std::vector<detail::TriSetup> clipped;
     std::vector<uint32_t> entry, range; // per binned item: its entry, its tile box (4 x 8 bits)
@@ -285,8 +285,6 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
     std::vector<std::unique_ptr<detail::TileBuffer>> buffers(size_t(pool.size()));
     std::vector<Chunk> chunks;
     const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
-    const uint32_t* const indices = mesh.indices.data();
-    const ClipMesh::Screen* const screen = cm.screen.data();
 
     if (clear && total == 0 && out) {
         out->clear();
@@ -394,29 +392,10 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                 load_tile(*out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, *buf);
             for (uint32_t c = 0; c < nchunks; ++c) {
                 const Chunk& ch = chunks[c];
-                const uint32_t kend = ch.offset[t + 1];
-                for (uint32_t k = ch.offset[t]; k < kend; ++k) {
-                    const uint32_t e = ch.items[k];
-                    // The tile's triangles are scattered over the mesh: fetch the
-                    // indices 8 entries ahead and the vertices 4 ahead.
-                    if (k + 8 < kend && !(ch.items[k + 8] & kClippedEntry))
-                        __builtin_prefetch(&indices[size_t(ch.items[k + 8]) * 3]);
-                    if (k + 4 < kend && !(ch.items[k + 4] & kClippedEntry)) {
-                        const uint32_t* ahead = &indices[size_t(ch.items[k + 4]) * 3];
-                        __builtin_prefetch(&screen[ahead[0]]);
-                        __builtin_prefetch(&screen[ahead[1]]);
-                        __builtin_prefetch(&screen[ahead[2]]);
-                    }
-                    if (!(e & kClippedEntry)) {
-                        detail::cover_unclipped(dc, e, ctx, *buf, opt.scalar_reference);
-                        continue;
-                    }
-                    const detail::TriSetup& s = ch.clipped[e & ~kClippedEntry];
-                    if (opt.scalar_reference)
-                        detail::cover_scalar(s, ctx, *buf);
-                    else
-                        detail::cover_simd(s, ctx, *buf);
-                }
+                const uint32_t k0 = ch.offset[t], k1 = ch.offset[t + 1];
+                if (k1 > k0)
+                    detail::cover_items(dc, ch.items.data() + k0, k1 - k0, ch.clipped.data(), ctx, *buf,
+                                        opt.scalar_reference);
             }
             if (sink)
                 sink->covered(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height);

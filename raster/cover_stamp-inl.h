@@ -1,14 +1,24 @@
-// The stamp kernel: a triangle at most 4 pixels wide in the tile, covered
-// 4 columns x (lanes / 4) rows per vector (4x4 with AVX-512), so a small
-// triangle takes one or two vectors instead of a branch per pixel or a
-// half-empty row vector. (8 columns x 2 rows for boxes 5 to 8 wide measured
-// no faster than the two-row kernel and the scalar walk: not used.) The same pixels, depths and barycentrics
-// as cover_scalar: exact int32 edge values, then its float operations in its order, lane by lane.
-#undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "raster/cover_stamp.cpp"
-#include "hwy/foreach_target.h" // IWYU pragma: keep
-#include "hwy/highway.h"
+// raster/cover_stamp-inl.h: the stamp kernel, a triangle at most 4 pixels
+// wide in the tile covered 4 columns x (lanes / 4) rows per vector (4x4
+// with AVX-512), so a small triangle takes one or two vectors instead of a
+// branch per pixel or a half-empty row vector. (8 columns x 2 rows for boxes
+// 5 to 8 wide measured no faster than the two-row kernel and the scalar
+// walk: not used.) The same pixels, depths and barycentrics as cover_scalar:
+// exact int32 edge values, then its float operations in its order, lane by
+// lane.
+//
+// An "-inl.h" header: included by cover_unclipped.cpp, compiled once per
+// target, so the per-triangle set-up calls the kernel without a dispatch.
 
+// Per-target include guard (see dmath-inl.h).
+#if defined(CANOPY_COVER_STAMP_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef CANOPY_COVER_STAMP_INL_H_
+#undef CANOPY_COVER_STAMP_INL_H_
+#else
+#define CANOPY_COVER_STAMP_INL_H_
+#endif
+
+#include "hwy/highway.h"
 #include "raster/pipeline.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -155,7 +165,7 @@ HWY_INLINE bool CoverStampC(const StampSetup& s, TileBuffer& tile) {
 }
 #endif
 
-bool CoverStamp(const StampSetup& s, TileBuffer& tile) {
+HWY_INLINE bool CoverStamp(const StampSetup& s, TileBuffer& tile) {
 #if HWY_TARGET == HWY_SCALAR
     (void)s;
     (void)tile;
@@ -169,11 +179,4 @@ bool CoverStamp(const StampSetup& s, TileBuffer& tile) {
 } // namespace canopy::raster::detail
 HWY_AFTER_NAMESPACE();
 
-#if HWY_ONCE
-namespace canopy::raster::detail {
-HWY_EXPORT(CoverStamp);
-bool cover_stamp(const StampSetup& s, TileBuffer& tile) {
-    return HWY_DYNAMIC_DISPATCH(CoverStamp)(s, tile);
-}
-} // namespace canopy::raster::detail
-#endif
+#endif // CANOPY_COVER_STAMP_INL_H_
