@@ -196,8 +196,11 @@ struct BinLanes {
     static constexpr size_t kMax = 32;    // more double lanes than any target has
     bool plain[kBlock];                   // all three vertices have outcode 0 (else: ignore the rest)
     bool keep[kBlock];                    // bin_triangle would bin it directly ...
-    int32_t box[kBlock][4];               // ... with this pixel box (x0, y0, x1, y1), set when kept
+    uint32_t range[kBlock];               // ... with this range of tiles (tile_range), set when kept
 };
+// Tiles are 2^kTileShift pixels a side.
+inline constexpr int kTileShift = 6;
+static_assert(1 << kTileShift == limits::kTileSize);
 // bin_triangle's decisions for tris[0, k), k = the count returned (a multiple
 // of the lane count, <= n <= kBlock), for the triangles that are plain; the
 // caller bins the others and the rest with bin_triangle.

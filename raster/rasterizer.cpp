@@ -315,9 +315,8 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                     const uint32_t tri = ids[j];
                     if (j < done && lanes.plain[j]) {
                         if (lanes.keep[j]) {
-                            const int32_t* bx = lanes.box[j];
                             ch.entry.push_back(tri);
-                            ch.range.push_back(tile_box(bx[0], bx[1], bx[2], bx[3]));
+                            ch.range.push_back(lanes.range[j]);
                         }
                         continue;
                     }
