@@ -191,7 +191,7 @@ void gather_scalar(const Mesh& mesh, const uint32_t* prims, const float* b1s, co
 // entries, compacted: slot k is pixel where[k]. Empty pixels get the
 // background as they pass.
 // `uniform`: the one untextured material every triangle has, if so (its
-// colours are then filled once per run, not per pixel).
+// colours are then in the row already, filled once per pass).
 int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const float* b2s, int n,
                const uint8_t* background_row, const Material* uniform, int lanes, uint8_t* out_row,
                ShadeRow& row, InterpTable* table, int* where) {
@@ -246,23 +246,16 @@ int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const 
     } else {
         gather_scalar(mesh, prims, b1s, b2s, m, uniform, row, where);
     }
-    if (uniform) {
-        std::fill_n(row.kr, m, uniform->diffuse.r);
-        std::fill_n(row.kg, m, uniform->diffuse.g);
-        std::fill_n(row.kb, m, uniform->diffuse.b);
-        std::fill_n(row.sr, m, uniform->specular.r);
-        std::fill_n(row.sg, m, uniform->specular.g);
-        std::fill_n(row.sb, m, uniform->specular.b);
-        std::fill_n(row.shin, m, uniform->shininess);
-    }
     // Pad lanes up to the widest vector with harmless values so SIMD never
-    // sees garbage; the last exponent again, so a vector of one material
-    // keeps one exponent (powf's fast case).
+    // sees garbage (a uniform material's colours are in every lane already);
+    // the last exponent again, so a vector of one material keeps one
+    // exponent (powf's fast case).
     const float pad_shin = m > 0 ? row.shin[m - 1] : 1.0f;
     for (int k = m, end = (m + 15) & ~15; k < end; ++k) {
         row.nx[k] = row.ny[k] = 0.0f;
         row.nz[k] = 1.0f;
         row.px[k] = row.py[k] = row.pz[k] = 0.0f;
+        if (uniform) continue;
         row.kr[k] = row.kg[k] = row.kb[k] = row.sr[k] = row.sg[k] = row.sb[k] = 0.0f;
         row.shin[k] = pad_shin;
     }
@@ -297,6 +290,15 @@ void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, co
     ShadeRow row;
     InterpTable table;
     int where[kShadeRow];
+    if (const Material* u = pass.uniform) { // the same colours for every pixel: filled once
+        std::fill_n(row.kr, kShadeRow, u->diffuse.r);
+        std::fill_n(row.kg, kShadeRow, u->diffuse.g);
+        std::fill_n(row.kb, kShadeRow, u->diffuse.b);
+        std::fill_n(row.sr, kShadeRow, u->specular.r);
+        std::fill_n(row.sg, kShadeRow, u->specular.g);
+        std::fill_n(row.sb, kShadeRow, u->specular.b);
+        std::fill_n(row.shin, kShadeRow, u->shininess);
+    }
     for (int x0 = 0; x0 < n; x0 += 64) {
         const int w = std::min(64, n - x0);
         uint8_t* out = out_row + size_t(x0) * 4;
