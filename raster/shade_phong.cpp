@@ -211,32 +211,42 @@ int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const 
         // the per-triangle values.
         const bool two_sided = uniform->two_sided;
         InterpTable& t = *table;
+        // First which slots start a new entry, without a branch (neighbours
+        // change triangles every few pixels, unpredictably) ...
         uint32_t cur = 0;
-        int at = -1;
+        int loc = 0, entries = 0;
         for (int k = 0; k < m; ++k) {
             const int j = where[k];
             const uint32_t prim = prims[j];
             const int group = k & ~(lanes - 1);
-            if (k == group || prim != cur) {
-                at = k == group ? k : at + 1;
-                cur = prim;
-                const uint32_t tri = (prim & ~kBackFaceBit) - 1;
-                const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
-                for (int v = 0; v < 3; ++v) {
-                    const glm::vec3& p = mesh.positions[idx[v]];
-                    const glm::vec3& q = mesh.normals[idx[v]];
-                    t.f[InterpTable::P0x + 3 * v][at] = p.x;
-                    t.f[InterpTable::P0y + 3 * v][at] = p.y;
-                    t.f[InterpTable::P0z + 3 * v][at] = p.z;
-                    t.f[InterpTable::N0x + 3 * v][at] = q.x;
-                    t.f[InterpTable::N0y + 3 * v][at] = q.y;
-                    t.f[InterpTable::N0z + 3 * v][at] = q.z;
-                }
-                t.f[InterpTable::Flip][at] = (prim & kBackFaceBit) != 0 && two_sided ? 1.0f : 0.0f;
-            }
-            t.tix[k] = at - group;
+            const bool first = k == group;
+            const int fresh = first || prim != cur;
+            loc = first ? 0 : loc + fresh;
+            cur = prim;
+            t.entry_at[entries] = group + loc;
+            t.entry_prim[entries] = prim;
+            entries += fresh;
+            t.tix[k] = loc;
             t.b1[k] = b1s[j];
             t.b2[k] = b2s[j];
+        }
+        // ... then each entry's triangle.
+        for (int e = 0; e < entries; ++e) {
+            const int at = t.entry_at[e];
+            const uint32_t prim = t.entry_prim[e];
+            const uint32_t tri = (prim & ~kBackFaceBit) - 1;
+            const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
+            for (int v = 0; v < 3; ++v) {
+                const glm::vec3& p = mesh.positions[idx[v]];
+                const glm::vec3& q = mesh.normals[idx[v]];
+                t.f[InterpTable::P0x + 3 * v][at] = p.x;
+                t.f[InterpTable::P0y + 3 * v][at] = p.y;
+                t.f[InterpTable::P0z + 3 * v][at] = p.z;
+                t.f[InterpTable::N0x + 3 * v][at] = q.x;
+                t.f[InterpTable::N0y + 3 * v][at] = q.y;
+                t.f[InterpTable::N0z + 3 * v][at] = q.z;
+            }
+            t.f[InterpTable::Flip][at] = (prim & kBackFaceBit) != 0 && two_sided ? 1.0f : 0.0f;
         }
         for (int k = m, end = (m + lanes - 1) & ~(lanes - 1); k < end; ++k) {
             t.tix[k] = 0;

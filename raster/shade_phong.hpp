@@ -35,6 +35,8 @@ struct InterpTable {
     // clang-format on
     alignas(64) float f[kFields][kShadeRow];
     alignas(64) int32_t tix[kShadeRow];
+    int32_t entry_at[kShadeRow];                    // where each entry goes in the field arrays ...
+    uint32_t entry_prim[kShadeRow];                 // ... and its G-buffer prim
     alignas(64) float b1[kShadeRow], b2[kShadeRow]; // each slot's barycentrics
 };
 
