@@ -93,7 +93,6 @@ HWY_INLINE void StoreStampRow(DF df, V pv, V z, V b1, V b2, uint32_t object, uin
         const auto dr = RowTag<R>(df);
         const hn::RebindToUnsigned<decltype(dr)> dur;
         const auto m = hn::MaskFromVec(StampRow<R, r>(df, pv));
-        if (hn::AllFalse(dr, m)) return;
         const size_t at = i + size_t(r) * kTileStride;
         hn::BlendedStore(StampRow<R, r>(df, z), m, dr, tile.depth + at);
         hn::BlendedStore(StampRow<R, r>(df, b1), m, dr, tile.b1 + at);
