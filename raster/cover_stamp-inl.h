@@ -88,8 +88,14 @@ HWY_INLINE auto StampRow(D d, hn::Vec<D> v) {
 // vector, all-ones lanes) is set.
 template <int R, int r, class DF, class V>
 HWY_INLINE void StoreStampRow(DF df, V pv, V z, V b1, V b2, uint32_t object, uint32_t prim, TileBuffer& tile,
-                              size_t i) {
+                              size_t i, int valid) {
     if constexpr (r < R) {
+        // Rows from `valid` on lie past the box, maybe past the tile: not
+        // even a masked store goes there (some CPUs fault on masked-out
+        // lanes of vextract to memory). The rows before are stored with
+        // their masks as they are: a branch on an empty row mispredicts more
+        // than the stores cost.
+        if (r >= valid) return;
         const auto dr = RowTag<R>(df);
         const hn::RebindToUnsigned<decltype(dr)> dur;
         const auto m = hn::MaskFromVec(StampRow<R, r>(df, pv));
@@ -154,10 +160,10 @@ HWY_INLINE bool CoverStampC(const StampSetup& s, TileBuffer& tile) {
                                     hn::Mul(l2, hn::Set(df, pl.v[2])));
             const auto b1 = hn::Div(bu, iw), b2 = hn::Div(bv, iw);
             const auto pv = hn::VecFromMask(df, pass);
-            StoreStampRow<R, 0>(df, pv, z, b1, b2, s.object, s.prim, tile, i);
-            StoreStampRow<R, 1>(df, pv, z, b1, b2, s.object, s.prim, tile, i);
-            StoreStampRow<R, 2>(df, pv, z, b1, b2, s.object, s.prim, tile, i);
-            StoreStampRow<R, 3>(df, pv, z, b1, b2, s.object, s.prim, tile, i);
+            StoreStampRow<R, 0>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
+            StoreStampRow<R, 1>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
+            StoreStampRow<R, 2>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
+            StoreStampRow<R, 3>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
         }
         return true;
     }
