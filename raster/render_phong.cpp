@@ -16,10 +16,8 @@ struct PhongSink final : detail::TileSink {
     ImageRGBA8* out;
 
     void covered(const detail::TileBuffer& t, int x, int y, int w, int h) const override {
-        for (int r = 0; r < h; ++r) {
-            const size_t i = size_t(r) * detail::kTileStride;
-            detail::shade_span(*pass, t.prim + i, t.b1 + i, t.b2 + i, w, out->at(x, y + r));
-        }
+        detail::shade_rows(*pass, t.prim, t.b1, t.b2, detail::kTileStride, w, h, out->at(x, y),
+                           size_t(out->width) * 4);
     }
     void empty(int x, int y, int w, int h) const override {
         uint8_t row[limits::kTileSize * 4];

@@ -295,27 +295,15 @@ PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeO
     return p;
 }
 
-void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int n,
-                uint8_t* out_row) {
-    ShadeRow row;
-    InterpTable table;
-    int where[kShadeRow];
-    if (const Material* u = pass.uniform) { // the same colours for every pixel: filled once
-        std::fill_n(row.kr, kShadeRow, u->diffuse.r);
-        std::fill_n(row.kg, kShadeRow, u->diffuse.g);
-        std::fill_n(row.kb, kShadeRow, u->diffuse.b);
-        std::fill_n(row.sr, kShadeRow, u->specular.r);
-        std::fill_n(row.sg, kShadeRow, u->specular.g);
-        std::fill_n(row.sb, kShadeRow, u->specular.b);
-        std::fill_n(row.shin, kShadeRow, u->shininess);
-    }
-    for (int x0 = 0; x0 < n; x0 += 64) {
-        const int w = std::min(64, n - x0);
-        uint8_t* out = out_row + size_t(x0) * 4;
-        const int m =
-            gather_row(*pass.mesh, prim + x0, b1 + x0, b2 + x0, w, pass.background_row, pass.uniform,
-                       pass.lanes, out, row, pass.scalar_reference ? nullptr : &table, where);
-        if (m == 0) continue;
+namespace {
+
+// Up to 64 pixels of one row.
+void shade_run(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int w,
+               uint8_t* out, ShadeRow& row, InterpTable& table, int* where) {
+    {
+        const int m = gather_row(*pass.mesh, prim, b1, b2, w, pass.background_row, pass.uniform, pass.lanes,
+                                 out, row, pass.scalar_reference ? nullptr : &table, where);
+        if (m == 0) return;
         if (pass.scalar_reference) {
             light_row_scalar(pass.ls, row, m);
             for (int k = 0; k < m; ++k) {
@@ -332,6 +320,31 @@ void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, co
     }
 }
 
+} // namespace
+
+void shade_rows(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, size_t stride,
+                int n, int rows, uint8_t* out, size_t out_stride) {
+    ShadeRow row;
+    InterpTable table;
+    int where[kShadeRow];
+    if (const Material* u = pass.uniform) { // the same colours for every pixel: filled once
+        std::fill_n(row.kr, kShadeRow, u->diffuse.r);
+        std::fill_n(row.kg, kShadeRow, u->diffuse.g);
+        std::fill_n(row.kb, kShadeRow, u->diffuse.b);
+        std::fill_n(row.sr, kShadeRow, u->specular.r);
+        std::fill_n(row.sg, kShadeRow, u->specular.g);
+        std::fill_n(row.sb, kShadeRow, u->specular.b);
+        std::fill_n(row.shin, kShadeRow, u->shininess);
+    }
+    for (int r = 0; r < rows; ++r)
+        for (int x0 = 0; x0 < n; x0 += 64) {
+            const int w = std::min(64, n - x0);
+            const size_t g = size_t(r) * stride + size_t(x0);
+            shade_run(pass, prim + g, b1 + g, b2 + g, w, out + size_t(r) * out_stride + size_t(x0) * 4, row,
+                      table, where);
+        }
+}
+
 } // namespace detail
 
 void shade_phong(const ClipMesh& cm, const GBuffer& g, const LightSet& lights, const ShadeOptions& opt,
@@ -345,10 +358,9 @@ void shade_phong(const ClipMesh& cm, const GBuffer& g, const LightSet& lights, c
     const uint32_t jobs = uint32_t((g.height + kBand - 1) / kBand);
     pool.run(jobs, [&](uint32_t job, int) {
         const int y0 = int(job) * kBand, y1 = std::min(g.height, y0 + kBand);
-        for (int y = y0; y < y1; ++y) {
-            const size_t i = g.index(0, y);
-            detail::shade_span(pass, &g.prim[i], &g.b1[i], &g.b2[i], g.width, out.at(0, y));
-        }
+        const size_t i = g.index(0, y0);
+        detail::shade_rows(pass, &g.prim[i], &g.b1[i], &g.b2[i], size_t(g.width), g.width, y1 - y0,
+                           out.at(0, y0), size_t(out.width) * 4);
     });
 }
 

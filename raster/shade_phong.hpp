@@ -76,11 +76,12 @@ struct PhongPass {
 };
 PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeOptions& opt);
 
-// Shades n pixels of one row from their G-buffer entries (prim, b1, b2) into
-// out_row (RGBA): shade_phong's per-pixel work, for the G-buffer's rows and
-// for a tile's rows alike (render_phong), so both give the same bytes.
-void shade_span(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int n,
-                uint8_t* out_row);
+// Shades `rows` rows of n pixels from their G-buffer entries (prim, b1, b2,
+// rows `stride` entries apart) into `out` (RGBA, rows `out_stride` bytes
+// apart): shade_phong's per-pixel work, for the G-buffer's bands and for a
+// tile's rows alike (render_phong), so both give the same bytes.
+void shade_rows(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, size_t stride,
+                int n, int rows, uint8_t* out, size_t out_stride);
 
 // Lights pixels [0, n) of the row: fills r, g, b.
 void light_row_scalar(const LightingSetup& ls, ShadeRow& row, int n);
