@@ -315,7 +315,10 @@ void shade_run(const PhongPass& pass, const uint32_t* prim, const float* b1, con
             }
         } else {
             light_row_simd_rgba(pass.ls, row, m);
-            for (int k = 0; k < m; ++k) std::memcpy(out + size_t(where[k]) * 4, &row.rgba[k], 4);
+            if (m == w) // every pixel covered: slot k is pixel k
+                std::memcpy(out, row.rgba, size_t(m) * 4);
+            else
+                for (int k = 0; k < m; ++k) std::memcpy(out + size_t(where[k]) * 4, &row.rgba[k], 4);
         }
     }
 }
