@@ -18,8 +18,8 @@ namespace canopy::bench {
 
 struct OursRun {
     std::vector<double> total_ms, transform_ms, draw_ms; // per timed frame
-    std::vector<double> cpu_ms; // process CPU time of each timed frame (all threads)
-    uint64_t covered = 0;       // pixels with a triangle, last frame
+    std::vector<double> cpu_ms;                          // process CPU time of each timed frame (all threads)
+    uint64_t covered = 0;                                // pixels with a triangle, last frame
 };
 
 // One untimed warm-up frame, then `frames` timed ones. With `shade` false a
