@@ -2,11 +2,15 @@
 //
 // Input: byte 0 = vertex count - 1 (1..256 vertices), byte 1 = options
 // (bits 0-1 cull, bit 2 orthographic camera, bit 3 draw a sub-rectangle,
-// bit 4 draw a triangle subset), then 12 bytes per vertex (three raw floats:
-// NaN, Inf, huge, denormal all arrive as they are), then one byte per index
+// bit 4 draw a triangle subset, bit 5 the scalar reference first, bit 6
+// vertex normals = the positions, so shading interpolates them), then 12
+// bytes per vertex (three raw floats: NaN, Inf, huge, denormal all arrive as
+// they are), then one byte per index
 // (value mod count+1, so an index can be out of range). The mesh is
-// transformed and rasterized at 96x80 with a 1-thread and a 2-thread pool;
-// the status and every G-buffer byte must be equal.
+// transformed and rasterized at 96x80 with a 1-thread and a 2-thread pool,
+// and with the SIMD kernels and the scalar reference: the status and every
+// G-buffer byte must be equal. render_phong's image must be rasterize +
+// shade_phong's.
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +19,7 @@
 
 #include "raster/camera.hpp"
 #include "raster/rasterizer.hpp"
+#include "raster/shade.hpp"
 
 namespace {
 
@@ -24,6 +29,8 @@ struct Out {
     bool ok = false;
     std::string message;
     GBuffer g;
+    ImageRGBA8 shaded, fused; // shade_phong of g, render_phong
+    bool fused_ok = false;
 };
 
 Out draw(const Mesh& mesh, const Camera& cam, const DrawOptions& opt, int threads) {
@@ -33,6 +40,10 @@ Out draw(const Mesh& mesh, const Camera& cam, const DrawOptions& opt, int thread
     canopy::Status s = rasterize(clip, opt, o.g, pool);
     o.ok = s.ok();
     if (!s.ok()) o.message = s.error().message;
+    ShadeOptions so;
+    so.scalar_reference = opt.scalar_reference;
+    if (o.ok) shade_phong(clip, o.g, default_lights(), so, o.shaded, pool);
+    o.fused_ok = render_phong(clip, opt, default_lights(), so, o.fused, pool).ok();
     return o;
 }
 
@@ -57,6 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (ni > 3 * 4096) ni = 3 * 4096;
     for (size_t i = 0; i < ni; ++i) mesh.indices.push_back(uint32_t(data[pos + i] % (nv + 1)));
     size_t tris = ni / 3;
+    if (flags & 64) mesh.normals = mesh.positions;
     mesh.object_ids.resize(tris);
     for (size_t t = 0; t < tris; ++t) mesh.object_ids[t] = uint32_t(t + 1);
 
@@ -75,11 +87,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
     Out a = draw(mesh, cam, opt, 1);
     Out b = draw(mesh, cam, opt, 2);
-    if (a.ok != b.ok || a.message != b.message) std::abort();
+    DrawOptions other = opt;
+    other.scalar_reference = !opt.scalar_reference;
+    Out c = draw(mesh, cam, other, 1);
+    if (a.ok != b.ok || a.message != b.message || a.ok != c.ok || a.message != c.message) std::abort();
+    if (a.fused_ok != a.ok || b.fused_ok != b.ok || c.fused_ok != c.ok) std::abort();
     if (!a.ok) return 0;
-    if (a.g.width != b.g.width || a.g.height != b.g.height || !same(a.g.depth, b.g.depth) ||
-        !same(a.g.id, b.g.id) || !same(a.g.prim, b.g.prim) || !same(a.g.b1, b.g.b1) || !same(a.g.b2, b.g.b2))
-        std::abort();
+    for (const Out* o : {&b, &c})
+        if (a.g.width != o->g.width || a.g.height != o->g.height || !same(a.g.depth, o->g.depth) ||
+            !same(a.g.id, o->g.id) || !same(a.g.prim, o->g.prim) || !same(a.g.b1, o->g.b1) ||
+            !same(a.g.b2, o->g.b2))
+            std::abort();
+    for (const Out* o : {&a, &b, &c})
+        if (!same(o->shaded.pixels, o->fused.pixels) || !same(a.shaded.pixels, o->shaded.pixels))
+            std::abort();
     for (size_t i = 0; i < a.g.prim.size(); ++i) {
         uint32_t p = a.g.prim[i] & ~kBackFaceBit;
         if (p > tris) std::abort();
