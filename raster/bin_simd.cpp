@@ -24,14 +24,31 @@ HWY_INLINE uint32_t tile_range(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
     return uint32_t(x0 >> s) | uint32_t(y0 >> s) << 8 | uint32_t(x1 >> s) << 16 | uint32_t(y1 >> s) << 24;
 }
 
+// The vertices of triangles [done, done + lanes) relative to the region
+// origin (ox, oy), in lanes, and whether all three of each are plain.
+template <typename T>
+HWY_INLINE void GatherVertices(const DrawContext& dc, const uint32_t* tris, size_t done, size_t lanes, T ox,
+                               T oy, T (&vx)[3][BinLanes::kMax], T (&vy)[3][BinLanes::kMax], BinLanes& out) {
+    const uint32_t* indices = dc.cm->mesh->indices.data();
+    const ClipMesh::Screen* screen = dc.cm->screen.data();
+    for (size_t j = 0; j < lanes; ++j) {
+        const uint32_t* idx = &indices[size_t(tris[done + j]) * 3];
+        uint32_t any = 0;
+        for (int k = 0; k < 3; ++k) {
+            const ClipMesh::Screen& s = screen[idx[k]];
+            vx[k][j] = T(s.x) - ox;
+            vy[k][j] = T(s.y) - oy;
+            any |= s.outcode;
+        }
+        out.plain[done + j] = any == 0;
+    }
+}
+
 // Double lanes, exact for every triangle inside the guard band: triangles
 // [done, done + lanes of double) of `tris`.
 HWY_NOINLINE void BinDoubleBlock(const DrawContext& dc, const uint32_t* tris, size_t done, BinLanes& out) {
     const hn::ScalableTag<double> d;
     const size_t lanes = hn::Lanes(d);
-    const ClipMesh& cm = *dc.cm;
-    const uint32_t* indices = cm.mesh->indices.data();
-    const ClipMesh::Screen* screen = cm.screen.data();
     alignas(64) double vx[3][BinLanes::kMax], vy[3][BinLanes::kMax];
     const auto sub = hn::Set(d, double(limits::kSubpixel)), inv_sub = hn::Set(d, 1.0 / limits::kSubpixel);
     const auto half = hn::Set(d, double(limits::kSubpixel / 2));
@@ -40,17 +57,7 @@ HWY_NOINLINE void BinDoubleBlock(const DrawContext& dc, const uint32_t* tris, si
     const auto wy0 = hn::Set(d, double(dc.wbox.y0)), wy1 = hn::Set(d, double(dc.wbox.y1));
     const double ox = double(dc.ox), oy = double(dc.oy);
     const Cull cull = dc.opt.cull;
-    for (size_t j = 0; j < lanes; ++j) {
-        const uint32_t* idx = &indices[size_t(tris[done + j]) * 3];
-        uint32_t any = 0;
-        for (int k = 0; k < 3; ++k) {
-            const ClipMesh::Screen& s = screen[idx[k]];
-            vx[k][j] = double(s.x) - ox;
-            vy[k][j] = double(s.y) - oy;
-            any |= s.outcode;
-        }
-        out.plain[done + j] = any == 0;
-    }
+    GatherVertices(dc, tris, done, lanes, ox, oy, vx, vy, out);
     const auto ax = hn::Load(d, vx[0]), bx0 = hn::Load(d, vx[1]), cx0 = hn::Load(d, vx[2]);
     const auto ay = hn::Load(d, vy[0]), by0 = hn::Load(d, vy[1]), cy0 = hn::Load(d, vy[2]);
     // Pixels whose centre lies in the vertices' box, clamped to the writable box.
@@ -122,23 +129,10 @@ HWY_NOINLINE void BinDoubleBlock(const DrawContext& dc, const uint32_t* tris, si
 HWY_INLINE void BinIntBlock(const DrawContext& dc, const uint32_t* tris, size_t done, BinLanes& out) {
     const hn::ScalableTag<int32_t> di;
     const size_t lanes = hn::Lanes(di);
-    const ClipMesh& cm = *dc.cm;
-    const uint32_t* indices = cm.mesh->indices.data();
-    const ClipMesh::Screen* screen = cm.screen.data();
     alignas(64) int32_t vx[3][BinLanes::kMax], vy[3][BinLanes::kMax];
     const int32_t ox = int32_t(dc.ox), oy = int32_t(dc.oy); // within 2^24 (checked by the caller)
-    for (size_t j = 0; j < lanes; ++j) {
-        const uint32_t* idx = &indices[size_t(tris[done + j]) * 3];
-        uint32_t any = 0;
-        for (int k = 0; k < 3; ++k) {
-            const ClipMesh::Screen& s = screen[idx[k]];
-            // Unprojected vertices (outcode set) hold 0; plain ones |x|, |y| < 2^24.
-            vx[k][j] = s.x - ox;
-            vy[k][j] = s.y - oy;
-            any |= s.outcode;
-        }
-        out.plain[done + j] = any == 0;
-    }
+    // Unprojected vertices (outcode set) hold 0; plain ones |x|, |y| < 2^24.
+    GatherVertices(dc, tris, done, lanes, ox, oy, vx, vy, out);
     const auto ax = hn::Load(di, vx[0]), bx0 = hn::Load(di, vx[1]), cx0 = hn::Load(di, vx[2]);
     const auto ay = hn::Load(di, vy[0]), by0 = hn::Load(di, vy[1]), cy0 = hn::Load(di, vy[2]);
     const auto minx = hn::Min(hn::Min(ax, bx0), cx0), maxx = hn::Max(hn::Max(ax, bx0), cx0);
