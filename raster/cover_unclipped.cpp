@@ -105,16 +105,6 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
     pin.o1 = o1;
     pin.o2 = o2;
     pin.area = area;
-    const auto planes = [&](float& inv_area, float(&z)[3], float(&w)[3], float(&u)[3], float(&q)[3]) {
-        const Planes pl = make_planes(pin);
-        inv_area = pl.inv_area;
-        for (int k = 0; k < 3; ++k) {
-            z[k] = pl.z[k];
-            w[k] = pl.w[k];
-            u[k] = pl.u[k];
-            q[k] = pl.v[k];
-        }
-    };
     const uint32_t prim = (tri + 1) | (front ? 0u : kBackFaceBit);
     // Within 64 pixels a side every edge value fits int32 lanes (|E| <
     // 2^30 with the vector overrun, see fits_int32).
@@ -152,7 +142,14 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
         t.y0 = int32_t(by0);
         t.x1 = int32_t(bx1);
         t.y1 = int32_t(by1);
-        planes(t.inv_area, t.z, t.w, t.u, t.v);
+        const Planes pl = make_planes(pin);
+        t.inv_area = pl.inv_area;
+        for (int k = 0; k < 3; ++k) {
+            t.z[k] = pl.z[k];
+            t.w[k] = pl.w[k];
+            t.u[k] = pl.u[k];
+            t.v[k] = pl.v[k];
+        }
         t.prim = prim;
         t.object = mesh.object_of(tri);
         t.material = material;
@@ -165,7 +162,7 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
     }
 
     bool ready = false;
-    float inv_area = 0.0f, zp[3] = {}, wp[3] = {}, up[3] = {}, qp[3] = {};
+    Planes pl{};
     uint32_t object = 0;
     const int64_t step0 = ea[0] * limits::kSubpixel, step1 = ea[1] * limits::kSubpixel,
                   step2 = ea[2] * limits::kSubpixel;
@@ -179,18 +176,18 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
         for (int x = xa; x <= xb; ++x, e0 += step0, e1 += step1, e2 += step2) {
             if (e0 < et[0] || e1 < et[1] || e2 < et[2]) continue;
             if (!ready) {
-                planes(inv_area, zp, wp, up, qp);
+                pl = make_planes(pin);
                 object = mesh.object_of(tri);
                 ready = true;
             }
-            const float l1 = float(e1) * inv_area;
-            const float l2 = float(e2) * inv_area;
-            const float z = (zp[0] + l1 * zp[1]) + l2 * zp[2];
+            const float l1 = float(e1) * pl.inv_area;
+            const float l2 = float(e2) * pl.inv_area;
+            const float z = (pl.z[0] + l1 * pl.z[1]) + l2 * pl.z[2];
             const size_t i = row + size_t(x - ctx.tile_x);
             if (!(z < tile.depth[i])) continue;
-            const float iw = (wp[0] + l1 * wp[1]) + l2 * wp[2];
-            const float bu = (up[0] + l1 * up[1]) + l2 * up[2];
-            const float bv = (qp[0] + l1 * qp[1]) + l2 * qp[2];
+            const float iw = (pl.w[0] + l1 * pl.w[1]) + l2 * pl.w[2];
+            const float bu = (pl.u[0] + l1 * pl.u[1]) + l2 * pl.u[2];
+            const float bv = (pl.v[0] + l1 * pl.v[1]) + l2 * pl.v[2];
             tile.depth[i] = z;
             tile.id[i] = object;
             tile.prim[i] = prim;
