@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "core/version.hpp"
+#include "io/files.hpp"
 
 namespace canopy::cli {
 
@@ -18,6 +19,8 @@ int report(const Error& e) {
 
 int main(int argc, char** argv) {
     using namespace canopy::cli;
+    // An interrupted render leaves no temporary file behind (io/files.hpp).
+    canopy::io::remove_temporaries_on_signals();
     CLI::App app{"canopy: painterly trees on a deterministic pure-CPU rasterizer", "canopy"};
     app.set_version_flag("--version", std::string("canopy ") + canopy::version_string());
     app.require_subcommand(1);

@@ -2,12 +2,7 @@
 
 #include "io/texture_bind.hpp"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <limits>
-#include <unistd.h>
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
@@ -32,25 +27,6 @@ Status encode_and_write(const std::string& path, int w, int h, int comp, const u
 
 } // namespace
 
-Status write_file_atomic(const std::string& path, const std::string& bytes) {
-    std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return io_error(path, std::string("cannot write: ") + std::strerror(errno));
-    bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    ok = (std::fflush(f) == 0) && ok;
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-        std::remove(tmp.c_str());
-        return io_error(path, "write failed (disk full?)");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        int e = errno;
-        std::remove(tmp.c_str());
-        return io_error(path, std::string("cannot replace: ") + std::strerror(e));
-    }
-    return {};
-}
-
 Status write_png(const std::string& path, const raster::ImageRGBA8& image) {
     if (image.width <= 0 || image.height <= 0) return io_error(path, "empty image");
     return encode_and_write(path, image.width, image.height, 4, image.pixels.data());
@@ -59,23 +35,6 @@ Status write_png(const std::string& path, const raster::ImageRGBA8& image) {
 Status write_png(const std::string& path, const raster::ImageGray8& image) {
     if (image.width <= 0 || image.height <= 0) return io_error(path, "empty image");
     return encode_and_write(path, image.width, image.height, 1, image.pixels.data());
-}
-
-Result<std::string> read_file(const std::string& path, size_t max_bytes) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return io_error(path, std::string("cannot open: ") + std::strerror(errno));
-    in.seekg(0, std::ios::end);
-    std::streamoff size = in.tellg();
-    if (size < 0) return io_error(path, "cannot read (not a regular file?)");
-    if (uint64_t(size) > max_bytes)
-        return make_error(
-            ErrorKind::LimitExceeded,
-            "file is " + std::to_string(size) + " bytes; the limit is " + std::to_string(max_bytes), path);
-    std::string s(size_t(size), '\0');
-    in.seekg(0);
-    in.read(s.data(), size);
-    if (!in) return io_error(path, "read failed");
-    return s;
 }
 
 Result<raster::ImageRGBA8> read_image(const std::string& path) {

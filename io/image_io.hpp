@@ -1,14 +1,16 @@
 // io/image_io: PNG and JPEG in and out, and the "nothing lost" rule.
 //
-// Every file Canopy writes is written to a temporary file beside the target
-// and renamed into place, so a crash, a full disk or bad input never leaves a
-// half-written image or clobbers the one that was there. Images are decoded
+// Every file goes through io/files.hpp: a regular target is written to a
+// temporary file beside it and renamed into place, so a crash, a full disk
+// or bad input never leaves a half-written image or clobbers the one that
+// was there. Images are decoded
 // only after their header says they are within limits (stbi_info first).
 #pragma once
 
 #include <string>
 
 #include "core/status.hpp"
+#include "io/files.hpp"
 #include "raster/image.hpp"
 
 namespace canopy::io {
@@ -21,13 +23,7 @@ inline constexpr int kMaxImageSide = 32768;
 Status write_png(const std::string& path, const raster::ImageRGBA8& image);
 Status write_png(const std::string& path, const raster::ImageGray8& image);
 
-// Writes bytes to `path` atomically (temporary file + rename).
-Status write_file_atomic(const std::string& path, const std::string& bytes);
-
 // Reads any PNG or JPEG stb_image decodes, as RGBA.
 Result<raster::ImageRGBA8> read_image(const std::string& path);
-
-// Reads a whole file, with a size limit.
-Result<std::string> read_file(const std::string& path, size_t max_bytes);
 
 } // namespace canopy::io

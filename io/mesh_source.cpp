@@ -2,31 +2,14 @@
 #include "io/mesh_source.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <system_error>
 
+#include "io/files.hpp"
 #include "io/limits.hpp"
 
 namespace canopy::io {
 
 Result<std::string> read_text_file(const std::string& path, size_t max_bytes) {
-    std::error_code ec;
-    const std::filesystem::path p(path);
-    if (std::filesystem::is_directory(p, ec))
-        return make_error(ErrorKind::Io, "is a folder, not a file", path);
-    const auto size = std::filesystem::file_size(p, ec);
-    if (ec) return make_error(ErrorKind::Io, "cannot read: " + ec.message(), path);
-    if (size > max_bytes)
-        return make_error(ErrorKind::LimitExceeded,
-                          "file is " + std::to_string(size) + " bytes, more than the " +
-                              std::to_string(max_bytes) + " allowed",
-                          path);
-    std::ifstream in(p, std::ios::binary);
-    if (!in) return make_error(ErrorKind::Io, "cannot open", path);
-    std::string data(size_t(size), '\0');
-    in.read(data.data(), std::streamsize(size));
-    if (size_t(in.gcount()) != size_t(size)) return make_error(ErrorKind::Io, "read failed", path);
-    return data;
+    return read_file(path, max_bytes);
 }
 
 MtlReader mtl_reader_for_folder(const std::string& folder) {

@@ -51,7 +51,7 @@ TEST_CASE("a failed write leaves the existing file untouched", "[cli]") {
     CHECK(slurp(out) == "precious");
     // A folder that cannot be written: the error names the path, nothing is left behind.
     CHECK(run_canopy("render --size 32x32 -o /proc/canopy.png", &err) == 5);
-    CHECK(err.rfind("canopy: /proc/canopy.png: cannot write", 0) == 0);
+    CHECK(err == "canopy: /proc/canopy.png: cannot create a file in /proc: No such file or directory\n");
     std::remove(out.c_str());
     std::remove(bad.c_str());
 }
