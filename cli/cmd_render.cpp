@@ -246,7 +246,10 @@ Runner add_render(CLI::App& app) {
     std::string style_help = "Style:";
     for (const auto& s : *styles) style_help += " " + s.name + " (" + s.help + ");";
     sub->add_option("--style", args->style, style_help)->capture_default_str()->group(kGroupRender);
-    sub->add_option("--size", args->size, "Image size as WxH")->capture_default_str()->group(kGroupRender);
+    sub->add_option("--size", args->size, "Image size as WxH")
+        ->check(size_check(raster::limits::kMaxTargetSize))
+        ->capture_default_str()
+        ->group(kGroupRender);
     sub->add_option("--threads", args->threads,
                     "Worker threads; 0 = one per core (output is identical for any count)")
         ->capture_default_str()
@@ -257,7 +260,11 @@ Runner add_render(CLI::App& app) {
         ->group(kGroupRender);
     sub->add_flag("--list-keys", args->list_keys, "Print every scene-file key and its option, then stop");
 
-    sub->add_option("-o,--output", args->output, "Output PNG file (written atomically)")
+    sub->add_option(
+           "-o,--output", args->output,
+           "Output PNG file: replaced atomically; a device or FIFO is written in place; - is standard "
+           "output")
+        ->check(non_empty_path())
         ->capture_default_str()
         ->group(kGroupOutput);
     sub->add_option("--passes", args->passes, "Folder for the style's intermediate passes")

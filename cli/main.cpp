@@ -1,10 +1,12 @@
 // canopy: the command-line front end. Parses arguments, runs one
 // subcommand, maps library errors to one line on stderr and an exit code.
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/options.hpp"
 #include "core/version.hpp"
 #include "io/files.hpp"
 
@@ -38,11 +40,17 @@ int main(int argc, char** argv) {
     add(add_presets);
     add(add_info);
     add(add_gallery);
+    require_finite_numbers(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        int code = app.exit(e);
-        return code == 0 ? 0 : kExitUsage;
+        if (e.get_exit_code() == 0) return app.exit(e); // --help, --version
+        // One line, like every other error.
+        std::string what = e.what();
+        for (char& c : what)
+            if (c == '\n') c = ' ';
+        std::fprintf(stderr, "canopy: %s (see --help)\n", what.c_str());
+        return kExitUsage;
     }
     for (auto& [sub, run] : runners)
         if (sub->parsed()) return run();

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <vector>
 
+#include "core/number.hpp"
+
 namespace canopy::cli {
 
 std::optional<Size> parse_size(const std::string& text, int max_side) {
@@ -49,11 +51,9 @@ bool parse_numbers(const std::string& text, int n, float* out) {
         size_t b = start, e = end;
         while (b < e && text[b] == ' ') ++b;
         while (e > b && text[e - 1] == ' ') --e;
-        float f = 0;
-        auto r = std::from_chars(text.data() + b, text.data() + e, f);
-        if (b == e || r.ec != std::errc() || r.ptr != text.data() + e || !(f - f == 0.0f) || count == n)
-            return false;
-        out[count++] = f;
+        const ParsedFloat f = parse_float(std::string_view(text).substr(b, e - b));
+        if (f.status != NumberStatus::Ok || count == n) return false;
+        out[count++] = f.value;
         start = end + 1;
     }
     return count == n;
@@ -67,6 +67,38 @@ CLI::Validator number_list(int n) {
             return "expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'";
         },
         std::to_string(n) + " NUMBERS");
+}
+
+CLI::Validator size_check(int max_side) {
+    return CLI::Validator(
+        [max_side](std::string& text) -> std::string {
+            if (parse_size(text, max_side)) return {};
+            return "expected WxH with each side 1 to " + std::to_string(max_side) + ", got '" + text + "'";
+        },
+        "WxH");
+}
+
+CLI::Validator non_empty_path() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string { return text.empty() ? "the file name is empty" : ""; }, "");
+}
+
+CLI::Validator finite_number() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const ParsedFloat f = parse_float(text);
+            if (f.status == NumberStatus::Ok) return {};
+            return "'" + text + "' " + number_status_text(f.status);
+        },
+        "");
+}
+
+void require_finite_numbers(CLI::App& app) {
+    for (CLI::Option* o : app.get_options()) {
+        const std::string t = o->get_type_name();
+        if (t.rfind("FLOAT", 0) == 0) o->check(finite_number());
+    }
+    for (CLI::App* sub : app.get_subcommands({})) require_finite_numbers(*sub);
 }
 
 CLI::Validator color_check() {

@@ -31,6 +31,19 @@ CLI::Validator number_list(int n);
 bool parse_numbers(const std::string& text, int n, float* out);
 CLI::Validator color_check();
 
+// "WxH" as parse_size reads it, so a bad --size is a usage error (exit 2).
+CLI::Validator size_check(int max_side);
+
+// Refuses an empty file name ("-o ''").
+CLI::Validator non_empty_path();
+
+// Adds to every floating-point option of `app` and its subcommands a check
+// that its value is a finite float (core/number.hpp): CLI11's own ranges
+// let NaN through, and a flag given "nan" or "inf" drew a blank or wrong
+// image. Called once, after every option exists. Scene-file values reach the
+// same options, so they are checked the same way.
+void require_finite_numbers(CLI::App& app);
+
 // "#rrggbb", "#rrggbbaa" or "transparent" to RGBA in [0, 1].
 std::optional<glm::vec4> parse_color(const std::string& text);
 

@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "cli/exit_codes.hpp"
+#include "cli/options.hpp"
 #include "cli/styles.hpp"
 #include "core/text.hpp"
 #include "io/image_io.hpp"
@@ -79,27 +80,6 @@ bool parse_hex(const std::string& text, Rgb8& out) {
     return true;
 }
 
-// Exactly n comma-separated numbers.
-bool parse_floats(const std::string& s, size_t n, float* out) {
-    size_t pos = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const size_t end = s.find(',', pos);
-        const std::string part = s.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-        if (part.empty()) return false;
-        char* stop = nullptr;
-        const double v = std::strtod(part.c_str(), &stop);
-        if (stop != part.c_str() + part.size()) return false;
-        out[i] = float(v);
-        if (i + 1 < n) {
-            if (end == std::string::npos) return false;
-            pos = end + 1;
-        } else if (end != std::string::npos) {
-            return false;
-        }
-    }
-    return true;
-}
-
 constexpr const char* kLayerHelp =
     "regions: edit a layer, LAYER:KEY=VALUE[;KEY=VALUE...], repeatable. LAYER is a layer's name "
     "(any case) or 1-based number; a new name appends a layer. KEYs: color=RRGGBB, "
@@ -143,7 +123,7 @@ Status edit_layer(const std::string& spec, RegionOptions& o) {
         for (int s = 0; s < npr::regions::kSlfCount; ++s)
             if (key == npr::regions::slf_name(Slf(s))) {
                 known_slf = true;
-                if (!parse_floats(value, 4, layer->weights[size_t(s)].data()))
+                if (!parse_numbers(value, 4, layer->weights[size_t(s)].data()))
                     return usage(flag + key + ": expected W1,W2,W3,W4, got '" + value + "'");
             }
         if (known_slf) continue;
@@ -152,11 +132,11 @@ Status edit_layer(const std::string& spec, RegionOptions& o) {
                 return usage(flag + "color: expected RRGGBB, got '" + value + "'");
         } else if (key == "contrast") {
             float p[2];
-            if (!parse_floats(value, 2, p))
+            if (!parse_numbers(value, 2, p))
                 return usage(flag + "contrast: expected MIN,MAX, got '" + value + "'");
             layer->contrast = {p[0], p[1]};
         } else if (key == "opacity") {
-            if (!parse_floats(value, 1, &layer->opacity))
+            if (!parse_numbers(value, 1, &layer->opacity))
                 return usage(flag + "opacity: expected a number, got '" + value + "'");
         } else if (key == "name") {
             if (value.empty()) return usage(flag + "name: must not be empty");

@@ -1,6 +1,8 @@
 // io/mtl: implementation (see mtl.hpp).
 #include "io/mtl.hpp"
 
+#include "core/number.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -91,12 +93,9 @@ std::string_view next_token(std::string_view* s) {
 }
 
 bool parse_float(std::string_view token, float* out) {
-    if (!token.empty() && token[0] == '+') token.remove_prefix(1);
-    if (token.empty() || token[0] == '+') return false;
-    float v = 0.0f;
-    auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
-    if (ec != std::errc() || p != token.data() + token.size() || !std::isfinite(v)) return false;
-    *out = v;
+    const ParsedFloat f = canopy::parse_float(token);
+    if (f.status != NumberStatus::Ok) return false;
+    *out = f.value;
     return true;
 }
 

@@ -74,7 +74,7 @@ inline bool is_space(char c) {
 std::string_view trim(std::string_view s);
 // Next white-space separated token of *s (advancing it); empty at the end.
 std::string_view next_token(std::string_view* s);
-// A finite float: optional "+", then what std::from_chars accepts, the whole token.
+// A float as core/number.hpp reads it (finite; underflow reads as 0); false otherwise.
 bool parse_float(std::string_view token, float* out);
 // "Kd"-style keyword comparison, ASCII case-insensitive.
 bool iequals(std::string_view a, std::string_view b);

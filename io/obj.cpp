@@ -3,6 +3,8 @@
 // are triangulated and their corners unified into the mesh.
 #include "io/obj.hpp"
 
+#include "core/number.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -16,6 +18,12 @@ namespace {
 
 using text::next_token;
 using text::parse_float;
+
+// "v: '1e39' is out of float range".
+std::string bad_number(const char* key, std::string_view token) {
+    return std::string(key) + ": '" + std::string(token) + "' " +
+           number_status_text(canopy::parse_float(token).status);
+}
 using text::trim;
 
 struct Corner {
@@ -283,7 +291,7 @@ struct Parser {
                 return fail(ErrorKind::InvalidInput,
                             bad.empty() ? "v needs x y z, x y z w or x y z r g b, got " + std::to_string(n) +
                                               " numbers"
-                                        : "v: malformed or non-finite number '" + std::string(bad) + "'",
+                                        : bad_number("v", bad),
                             ln);
             if (positions.size() >= limits::kMaxVertices)
                 return fail(ErrorKind::LimitExceeded,
@@ -300,7 +308,7 @@ struct Parser {
             if (!numbers(rest, vals, 3, &n, &bad) || n < 1)
                 return fail(ErrorKind::InvalidInput,
                             bad.empty() ? std::string("vt needs 1 to 3 numbers, got none")
-                                        : "vt: malformed or non-finite number '" + std::string(bad) + "'",
+                                        : bad_number("vt", bad),
                             ln);
             if (uvs.size() >= limits::kMaxVertices)
                 return fail(ErrorKind::LimitExceeded,
@@ -308,10 +316,9 @@ struct Parser {
             uvs.emplace_back(vals[0], n > 1 ? vals[1] : 0.0f);
         } else if (key == "vn") {
             if (!numbers(rest, vals, 3, &n, &bad) || n != 3)
-                return fail(ErrorKind::InvalidInput,
-                            bad.empty() ? "vn needs 3 numbers, got " + std::to_string(n)
-                                        : "vn: malformed or non-finite number '" + std::string(bad) + "'",
-                            ln);
+                return fail(
+                    ErrorKind::InvalidInput,
+                    bad.empty() ? "vn needs 3 numbers, got " + std::to_string(n) : bad_number("vn", bad), ln);
             if (normals.size() >= limits::kMaxVertices)
                 return fail(ErrorKind::LimitExceeded,
                             "more than " + std::to_string(limits::kMaxVertices) + " normals", ln);

@@ -30,12 +30,12 @@ TEST_CASE("canopy render writes identical files with 1 and 2 threads", "[cli]") 
 
 TEST_CASE("bad arguments give one line and a documented exit code", "[cli]") {
     std::string err;
-    CHECK(run_canopy("render --size 0x5 -o /dev/null", &err) == 3);
-    CHECK(err == "canopy: --size: expected WxH with each side 1 to 16384, got '0x5'\n");
-    CHECK(run_canopy("render --preset nope -o /dev/null", &err) == 3);
+    CHECK(run_canopy("render --size 0x5 -o /tmp/never-written.png", &err) == 2);
+    CHECK(err == "canopy: --size: expected WxH with each side 1 to 16384, got '0x5' (see --help)\n");
+    CHECK(run_canopy("render --preset nope -o /tmp/never-written.png", &err) == 3);
     CHECK(err == "canopy: unknown preset 'nope' (presets: broadleaf, honda, sympodial, ternary, bush)\n");
     CHECK(run_canopy("render --no-such-flag", &err) == 2);
-    CHECK(run_canopy("render /nonexistent/tree.l -o /dev/null", &err) == 5);
+    CHECK(run_canopy("render /nonexistent/tree.l -o /tmp/never-written.png", &err) == 5);
     CHECK(err.rfind("canopy: /nonexistent/tree.l: cannot open", 0) == 0);
     CHECK(run_canopy("--version", &err) == 0);
 }

@@ -81,6 +81,10 @@ TEST_CASE("obj: numbers are read exactly, w and vertex colours", "[obj]") {
     REQUIRE(s.colors.size() == 3);
     CHECK(s.colors[0] == glm::vec3(1.0f)); // no colour given: white
     CHECK(s.colors[1] == glm::vec3(1.0f, 0.5f, 0.0f));
+    // Too small for a float reads as 0, as an IEEE conversion gives (it used
+    // to be refused as malformed).
+    ObjScene u = must_parse("v 1e-50 -1e-400 2\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    CHECK(u.mesh.positions[0] == glm::vec3(0.0f, 0.0f, 2.0f));
 }
 
 TEST_CASE("obj: concave polygons are ear-clipped in their plane", "[obj]") {
@@ -257,9 +261,9 @@ TEST_CASE("obj: errors name the file, the line and what was wrong", "[obj]") {
           "t.obj:4: malformed face corner '3/' (expected v, v/vt, v//vn or v/vt/vn)");
     CHECK(error_of(tri + "f 1 2 3/a\n") == "t.obj:4: malformed texture coordinate index 'a'");
     CHECK(error_of("v 1 2\n") == "t.obj:1: v needs x y z, x y z w or x y z r g b, got 2 numbers");
-    CHECK(error_of("v 1 2 3.1+e2\n") == "t.obj:1: v: malformed or non-finite number '3.1+e2'");
-    CHECK(error_of("v 1 2 nan\n") == "t.obj:1: v: malformed or non-finite number 'nan'");
-    CHECK(error_of("v 1 2 1e39\n") == "t.obj:1: v: malformed or non-finite number '1e39'");
+    CHECK(error_of("v 1 2 3.1+e2\n") == "t.obj:1: v: '3.1+e2' is not a number");
+    CHECK(error_of("v 1 2 nan\n") == "t.obj:1: v: 'nan' is not a finite number");
+    CHECK(error_of("v 1 2 1e39\n") == "t.obj:1: v: '1e39' is out of float range");
     CHECK(error_of("vn 1 2\n") == "t.obj:1: vn needs 3 numbers, got 2");
     CHECK(error_of("vt\n") == "t.obj:1: vt needs 1 to 3 numbers, got none");
     CHECK(error_of("s smooth\n") == "t.obj:1: s needs a smoothing group number or 'off', got 'smooth'");

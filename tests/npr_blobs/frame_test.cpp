@@ -87,5 +87,5 @@ TEST_CASE("canopy render --style blobs: a bad flag value is a usage error naming
     std::ifstream in(err);
     std::string line;
     std::getline(in, line);
-    CHECK(line == "--blend-light: expected 3 comma-separated numbers, got '1,2'");
+    CHECK(line == "canopy: --blend-light: expected 3 comma-separated numbers, got '1,2' (see --help)");
 }

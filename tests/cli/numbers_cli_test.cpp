@@ -1,0 +1,64 @@
+// Every number on the command line is a finite float (issue 15: NaN passed
+// CLI11's ranges and drew a blank image with exit code 0).
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/cli_run.hpp"
+
+using canopy::test::run_canopy;
+
+namespace {
+// The options whose value is a FLOAT in `canopy SUB --help`.
+std::vector<std::string> float_options(const std::string& sub) {
+    std::string out, err;
+    REQUIRE(run_canopy(sub + " --help", &err, &out) == 0);
+    std::vector<std::string> flags;
+    std::istringstream in(out);
+    for (std::string line; std::getline(in, line);) {
+        std::istringstream words(line);
+        std::string flag, type;
+        words >> flag >> type;
+        if (flag.rfind("--", 0) == 0 && type.rfind("FLOAT", 0) == 0) flags.push_back(flag);
+    }
+    return flags;
+}
+} // namespace
+
+TEST_CASE("every float option refuses nan, inf and values out of float range", "[cli][numbers]") {
+    const auto render = float_options("render");
+    CHECK(render.size() >= 20); // the camera's, and the photo, blob and region styles'
+    for (const std::string& flag : render) {
+        INFO(flag);
+        std::string err;
+        CHECK(run_canopy("render --size 8x8 " + flag + " nan -o /tmp/never-written.png", &err) == 2);
+        CHECK(err == "canopy: " + flag + ": 'nan' is not a finite number (see --help)\n");
+        CHECK(run_canopy("render --size 8x8 " + flag + " -inf -o /tmp/never-written.png", &err) == 2);
+    }
+    for (const std::string& flag : float_options("lsystem")) {
+        std::string err;
+        CHECK(run_canopy("lsystem --stats " + flag + " inf", &err) == 2);
+        CHECK(err == "canopy: " + flag + ": 'inf' is not a finite number (see --help)\n");
+    }
+    std::string err;
+    CHECK(run_canopy("render --size 8x8 --style blobs --scene-ambient 1e39 -o /tmp/never-written.png",
+                     &err) == 2);
+    CHECK(err == "canopy: --scene-ambient: '1e39' is out of float range (see --help)\n");
+    CHECK(run_canopy("render --size 8x8 --style blobs --blend-light 1,nan,1 -o /tmp/never-written.png",
+                     &err) == 2);
+}
+
+TEST_CASE("usage errors are one line with the canopy: prefix and exit code 2", "[cli][numbers]") {
+    std::string err;
+    CHECK(run_canopy("render --size 0x5", &err) == 2);
+    CHECK(err == "canopy: --size: expected WxH with each side 1 to 16384, got '0x5' (see --help)\n");
+    CHECK(run_canopy("render --fov 500", &err) == 2);
+    CHECK(err == "canopy: --fov: Value 500 not in range 5.000000 to 120.000000 (see --help)\n");
+    CHECK(run_canopy("render -o ''", &err) == 2);
+    CHECK(err == "canopy: --output: the file name is empty (see --help)\n");
+    CHECK(run_canopy("render --no-such-flag", &err) == 2);
+    CHECK(err.rfind("canopy: ", 0) == 0);
+    CHECK(err.find('\n') == err.size() - 1);
+}
