@@ -78,19 +78,30 @@ CLI::Validator size_check(int max_side) {
         "WxH");
 }
 
+CLI::Validator positive_number() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const ParsedFloat f = parse_float(text);
+            if (f.status != NumberStatus::Ok) return "'" + text + "' " + number_status_text(f.status);
+            if (f.value > 0.0f) return {};
+            return "expected a positive number, got '" + text + "'";
+        },
+        "");
+}
+
 CLI::Validator non_empty_path() {
     return CLI::Validator(
         [](std::string& text) -> std::string { return text.empty() ? "the file name is empty" : ""; }, "");
 }
 
+std::string finite_problem(const std::string& text) {
+    const ParsedFloat f = parse_float(text);
+    if (f.status == NumberStatus::Ok) return {};
+    return "'" + text + "' " + number_status_text(f.status);
+}
+
 CLI::Validator finite_number() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            const ParsedFloat f = parse_float(text);
-            if (f.status == NumberStatus::Ok) return {};
-            return "'" + text + "' " + number_status_text(f.status);
-        },
-        "");
+    return CLI::Validator([](std::string& text) { return finite_problem(text); }, "");
 }
 
 void require_finite_numbers(CLI::App& app) {

@@ -34,6 +34,13 @@ CLI::Validator color_check();
 // "WxH" as parse_size reads it, so a bad --size is a usage error (exit 2).
 CLI::Validator size_check(int max_side);
 
+// A finite number greater than 0.
+CLI::Validator positive_number();
+
+// Empty if `text` is a finite float, else what is wrong with it (the message
+// of the check require_finite_numbers adds).
+std::string finite_problem(const std::string& text);
+
 // Refuses an empty file name ("-o ''").
 CLI::Validator non_empty_path();
 

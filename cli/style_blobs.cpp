@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -93,6 +94,38 @@ Status write_passes(const std::string& dir, const npr::blobs::BlobPasses& p,
     return io::write_png(dir + "/composite.png", frame);
 }
 
+// The library's own validation of one value, run while the flag (or the
+// scene key) is parsed, so a bad value is refused with its location instead
+// of at render time without one. `set` puts the value into default options;
+// the library judges the whole struct, so its bounds live in one place.
+template <typename T, typename Set>
+CLI::Validator library_check(Set set) {
+    return CLI::Validator(
+        [set](std::string& text) -> std::string {
+            if constexpr (std::is_floating_point_v<T>) {
+                // The finite check comes after this one (it is added last): say it first.
+                if (std::string why = finite_problem(text); !why.empty()) return why;
+            }
+            T v{};
+            if (!CLI::detail::lexical_cast(text, v)) return {}; // CLI11 reports that itself
+            BlobOptions o;
+            set(o, v);
+            Status st = npr::blobs::validate_blob_options(o);
+            return st ? std::string() : st.error().message;
+        },
+        "");
+}
+
+template <typename T>
+CLI::Validator field_check(T BlobOptions::*field) {
+    return library_check<T>([field](BlobOptions& o, T v) { o.*field = v; });
+}
+
+template <typename T>
+CLI::Validator blend_check(T npr::blobs::BlendLight::*field) {
+    return library_check<T>([field](BlobOptions& o, T v) { o.blend_light.*field = v; });
+}
+
 } // namespace
 
 Style blobs_style() {
@@ -103,25 +136,36 @@ Style blobs_style() {
     s.add_options = [a](CLI::App& app) {
         BlobOptions& o = a->o;
         app.add_option("--control-points", o.control_points, "blobs: shrink-wrap control points per blob")
+            ->check(field_check(&BlobOptions::control_points))
             ->capture_default_str();
         app.add_option("--shrink-step", o.shrink_step, "blobs: share of the distance to the centre per step")
+            ->check(field_check(&BlobOptions::shrink_step))
             ->capture_default_str();
         app.add_option("--spline-samples", o.spline_samples, "blobs: outline points per B-spline span")
+            ->check(field_check(&BlobOptions::spline_samples))
             ->capture_default_str();
         app.add_option("--gaussian-width", o.gaussian_width,
                        "blobs: peak sigma as a share of the blob radius")
+            ->check(field_check(&BlobOptions::gaussian_width))
             ->capture_default_str();
         app.add_option("--blob-height", o.blob_height, "blobs: height-field height in grid units (of 10)")
+            ->check(field_check(&BlobOptions::blob_height))
             ->capture_default_str();
         app.add_option(
                "--blend-light", a->blend_light,
                "blobs: blend light direction X,Y,Z relative to the viewer (default 0.7,0.7,1: up right)")
-            ->check(number_list(3));
+            ->check(number_list(3))
+            ->check(library_check<std::string>([](BlobOptions& b, const std::string& t) {
+                parse_numbers(t, 3, &b.blend_light.direction.x);
+            }));
         app.add_option("--blend-strength", o.blend_light.strength, "blobs: blend light strength")
+            ->check(blend_check(&npr::blobs::BlendLight::strength))
             ->capture_default_str();
         app.add_option("--blend-diffuse", o.blend_light.diffuse, "blobs: blend light diffuse share")
+            ->check(blend_check(&npr::blobs::BlendLight::diffuse))
             ->capture_default_str();
         app.add_option("--blend-ambient", o.blend_light.ambient, "blobs: blend light ambient share")
+            ->check(blend_check(&npr::blobs::BlendLight::ambient))
             ->capture_default_str();
         app.add_option("--scene-light", a->scene_light, "blobs: key scene light direction X,Y,Z (world)")
             ->check(number_list(3));
@@ -130,11 +174,14 @@ Style blobs_style() {
             ->check(color_check());
         app.add_option("--outline-mix", o.outline_mix,
                        "blobs: outline = mix(blob colour, outline colour, this)")
+            ->check(field_check(&BlobOptions::outline_mix))
             ->capture_default_str();
         app.add_option("--outline-width", o.outline_width, "blobs: outline width in pixels")
+            ->check(field_check(&BlobOptions::outline_width))
             ->capture_default_str();
         app.add_option("--outline-wide-width", o.outline_wide_width,
                        "blobs: outline width on the side facing --outline-direction")
+            ->check(field_check(&BlobOptions::outline_wide_width))
             ->capture_default_str();
         app.add_option("--outline-direction", a->outline_direction,
                        "blobs: screen direction X,Y (y up) of the wide outline (default -1,0: left)")
@@ -142,8 +189,10 @@ Style blobs_style() {
         app.add_flag("--silhouettes", o.silhouettes, "blobs: draw each leaf's silhouette on the detail");
         app.add_option("--silhouette-tone", o.silhouette_tone,
                        "blobs: silhouette colour -1 black .. 0 leaf average .. 1 white")
+            ->check(field_check(&BlobOptions::silhouette_tone))
             ->capture_default_str();
         app.add_option("--detail", o.detail, "blobs: detail amount 0..1 (1 = the paper's blend)")
+            ->check(field_check(&BlobOptions::detail))
             ->capture_default_str();
         app.add_option("--blobs-texture", a->texture, "blobs: textured parts: both, leaves, branches, none")
             ->check(CLI::IsMember({"both", "leaves", "branches", "none"}))
@@ -156,7 +205,8 @@ Style blobs_style() {
                        "blobs: structure branches drawn up to this generation (0 = none)")
             ->capture_default_str();
         app.add_option("--division-diameter", a->division_diameter,
-                       "blobs: branch diameter below which leaves form a group (default: the preset's)");
+                       "blobs: branch diameter below which leaves form a group (default: the preset's)")
+            ->check(positive_number());
     };
     s.render = [a](const StyleContext& ctx) {
         BlobOptions o = a->o;

@@ -23,6 +23,7 @@
 #include "npr/regions/facing.hpp"
 #include "npr/regions/palette.hpp"
 #include "npr/regions/render_regions.hpp"
+#include "npr/regions/synthesis.hpp"
 #include "plant/presets.hpp"
 #include "raster/dmath.hpp"
 #include "raster/gbuffer.hpp"
@@ -88,7 +89,7 @@ constexpr const char* kLayerHelp =
 
 // Applies one --regions-layer edit.
 Status edit_layer(const std::string& spec, RegionOptions& o) {
-    const std::string flag = "--regions-layer '" + spec + "': ";
+    const std::string flag = "'" + spec + "': ";
     const size_t colon = spec.find(':');
     if (colon == std::string::npos || colon == 0)
         return usage(flag + "expected LAYER:KEY=VALUE[;KEY=VALUE...]");
@@ -193,6 +194,35 @@ raster::ImageRGBA8 scaled(const raster::ImageRGBA8& src, double scale) {
     return out;
 }
 
+// An edit's syntax and values, checked while it is parsed (so a scene
+// file's [[regions.layers]] error keeps its location). A layer number names a
+// layer of the preset chosen later, so here the edit is tried on a new layer;
+// the number itself is checked at render time.
+CLI::Validator layer_edit_check() {
+    return CLI::Validator(
+        [](std::string& spec) -> std::string {
+            std::string trial = spec;
+            const size_t colon = trial.find(':');
+            if (colon != std::string::npos && colon > 0 &&
+                trial.substr(0, colon).find_first_not_of("0123456789") == std::string::npos)
+                trial = "layer" + trial.substr(colon);
+            RegionOptions scratch;
+            scratch.layers.clear();
+            if (Status st = edit_layer(trial, scratch); !st) {
+                // "'TRIAL': what" -> "'SPEC': what"
+                return "'" + spec + "'" + st.error().message.substr(trial.size() + 2);
+            }
+            if (Status st = npr::regions::validate_layers(scratch.layers); !st) {
+                // "regions: layer 1 ('A'): what": the number is the trial's, not the preset's.
+                const std::string& m = st.error().message;
+                const size_t k = m.find("): ");
+                return "'" + spec + "': " + (k == std::string::npos ? m : m.substr(k + 3));
+            }
+            return {};
+        },
+        "");
+}
+
 Result<RegionOptions> options_from(const RegionArgs& a) {
     auto o = npr::regions::region_preset(a.preset);
     if (!o) return o.error();
@@ -213,7 +243,11 @@ Result<RegionOptions> options_from(const RegionArgs& a) {
         return usage("--base-color: expected RRGGBB in hex, got '" + a.base_color + "'");
     if (a.clear_layers) o->layers.clear();
     for (const auto& e : a.layer_edits)
-        if (Status s = edit_layer(e, *o); !s) return s.error();
+        if (Status s = edit_layer(e, *o); !s) {
+            Error err = s.error();
+            err.message = "--regions-layer " + err.message;
+            return err;
+        }
     return o;
 }
 
@@ -301,7 +335,7 @@ Style regions_style() {
             ->check(hex);
         app.add_flag("--regions-clear-layers", args->clear_layers,
                      "regions: drop the preset's layers (build your own with --regions-layer)");
-        app.add_option("--regions-layer", args->layer_edits, kLayerHelp);
+        app.add_option("--regions-layer", args->layer_edits, kLayerHelp)->check(layer_edit_check());
         app.add_option("--branches", args->branches,
                        "regions: palette, photoreal or hidden (default palette)")
             ->check(CLI::IsMember({"palette", "photoreal", "hidden"}));

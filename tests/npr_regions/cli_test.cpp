@@ -72,18 +72,26 @@ TEST_CASE("regions: a [regions] file and the same layer flags give the same byte
 
 TEST_CASE("regions: bad layer edits and file keys are errors with exact messages", "[regions][cli]") {
     std::string err;
-    CHECK(render("--regions-layer 'Highlight:colour=FFFFFF'", "x.png", &err) == 3);
+    // Syntax and values are usage errors while parsing (exit 2); a layer
+    // number is checked against the chosen preset at render time (exit 3).
+    CHECK(render("--regions-layer 'Highlight:colour=FFFFFF'", "x.png", &err) == 2);
     CHECK(err ==
-          "canopy: --regions-layer 'Highlight:colour=FFFFFF': unknown key 'colour' (known: color, diffuse, "
-          "spherical, centre, age, view, contrast, opacity, name)\n");
+          "canopy: --regions-layer: 'Highlight:colour=FFFFFF': unknown key 'colour' (known: color, diffuse, "
+          "spherical, centre, age, view, contrast, opacity, name) (see --help)\n");
     CHECK(render("--regions-layer '7:opacity=1'", "x.png", &err) == 3);
     CHECK(err == "canopy: --regions-layer '7:opacity=1': layer number 7 out of range (there are 3 layers)\n");
-    CHECK(render("--regions-layer 'Highlight:age=1,2,3'", "x.png", &err) == 3);
-    CHECK(err == "canopy: --regions-layer 'Highlight:age=1,2,3': age: expected W1,W2,W3,W4, got '1,2,3'\n");
-    CHECK(render("--regions-layer 'Highlight'", "x.png", &err) == 3);
-    CHECK(err == "canopy: --regions-layer 'Highlight': expected LAYER:KEY=VALUE[;KEY=VALUE...]\n");
-    CHECK(render("--regions-layer 'Highlight:opacity=2'", "x.png", &err) == 3);
-    CHECK(err.rfind("canopy: regions: layer 3 ('Highlight')", 0) == 0);
+    CHECK(render("--regions-layer '7:opacity=x'", "x.png", &err) == 2);
+    CHECK(err ==
+          "canopy: --regions-layer: '7:opacity=x': opacity: expected a number, got 'x' (see --help)\n");
+    CHECK(render("--regions-layer 'Highlight:age=1,2,3'", "x.png", &err) == 2);
+    CHECK(err == "canopy: --regions-layer: 'Highlight:age=1,2,3': age: expected W1,W2,W3,W4, got '1,2,3' "
+                 "(see --help)\n");
+    CHECK(render("--regions-layer 'Highlight'", "x.png", &err) == 2);
+    CHECK(err ==
+          "canopy: --regions-layer: 'Highlight': expected LAYER:KEY=VALUE[;KEY=VALUE...] (see --help)\n");
+    CHECK(render("--regions-layer 'Highlight:opacity=2'", "x.png", &err) == 2);
+    CHECK(err == "canopy: --regions-layer: 'Highlight:opacity=2': opacity must be in [0, 1], got 2.000000 "
+                 "(see --help)\n");
     const fs::path bad = dir() / "bad.toml";
     std::ofstream(bad) << "[regions]\nfacing_rate = 0.5\nfacing = 1\n";
     CHECK(render("--regions-file '" + bad.string() + "'", "x.png", &err) == 3);

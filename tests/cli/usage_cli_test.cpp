@@ -2,6 +2,8 @@
 // CLI11's ranges and drew a blank image with exit code 0).
 #include <catch2/catch.hpp>
 
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -61,4 +63,31 @@ TEST_CASE("usage errors are one line with the canopy: prefix and exit code 2", "
     CHECK(run_canopy("render --no-such-flag", &err) == 2);
     CHECK(err.rfind("canopy: ", 0) == 0);
     CHECK(err.find('\n') == err.size() - 1);
+}
+
+TEST_CASE("style options from a scene file keep file:line:col:key", "[cli][scene]") {
+    const std::string scene = canopy::test::tmp("style-errors.toml");
+    auto refusal = [&](const std::string& text) {
+        { std::ofstream(scene) << text; }
+        std::string err;
+        CHECK(run_canopy("render " + scene + " --size 8x8 -o /tmp/never-written.png", &err) == 3);
+        return err;
+    };
+    CHECK(refusal("style = \"blobs\"\n[blobs]\ncontrol_points = 1\n") ==
+          "canopy: " + scene +
+              ":3:1: blobs.control_points: --control-points: control points: expected 3 to 512, got 1\n");
+    CHECK(refusal("[blobs]\n\ndivision_diameter = -1\n") ==
+          "canopy: " + scene +
+              ":3:1: blobs.division_diameter: --division-diameter: expected a positive number, got '-1'\n");
+    CHECK(refusal("[blobs]\nblend_light = [0, 0, 0]\n") ==
+          "canopy: " + scene +
+              ":2:1: blobs.blend_light: --blend-light: blend light: expected a nonzero direction and finite "
+              "shares\n");
+    CHECK(refusal("[blobs]\nscene_ambient = 1e39\n") ==
+          "canopy: " + scene + ":2:1: blobs.scene_ambient: --scene-ambient: '1e+39' is out of float range\n");
+    CHECK(refusal("[[regions.layers]]\nname = \"A\"\nopacity = 7\n") ==
+          "canopy: " + scene +
+              ":2:1: regions.layers[1].name: --regions-layer: 'A:opacity=7': opacity must be in [0, 1], got "
+              "7.000000\n");
+    std::remove(scene.c_str());
 }
