@@ -33,7 +33,7 @@ int run_lsystem(const LsystemArgs& a) {
     std::string text, name;
     const plant::Preset* preset = nullptr;
     if (!a.source.file.empty()) {
-        auto t = io::read_file(a.source.file, plant::limits::kMaxSourceBytes);
+        auto t = io::read_text_file(a.source.file, plant::limits::kMaxSourceBytes);
         if (!t) return report(t.error());
         text = std::move(*t);
         name = a.source.file;

@@ -150,27 +150,6 @@ Status edit_layer(const std::string& spec, RegionOptions& o) {
     return {};
 }
 
-Status read_file(const std::string& path, RegionOptions& o) {
-    toml::table root;
-#if TOML_EXCEPTIONS
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        return make_error(ErrorKind::InvalidInput, std::string(e.description()), path,
-                          int(e.source().begin.line), int(e.source().begin.column));
-    }
-#else
-    toml::parse_result r = toml::parse_file(path);
-    if (!r)
-        return make_error(ErrorKind::InvalidInput, std::string(r.error().description()), path,
-                          int(r.error().source().begin.line), int(r.error().source().begin.column));
-    root = std::move(r).table();
-#endif
-    const toml::table* t = root["regions"].as_table();
-    if (!t) return make_error(ErrorKind::InvalidInput, "expected a [regions] table", path);
-    return io::read_region_options(*t, o);
-}
-
 // Bilinear resample by `scale` (pixel centres), deterministic plain float.
 raster::ImageRGBA8 scaled(const raster::ImageRGBA8& src, double scale) {
     const int w = std::max(1, int(src.width * scale + 0.5)), h = std::max(1, int(src.height * scale + 0.5));
@@ -227,7 +206,7 @@ Result<RegionOptions> options_from(const RegionArgs& a) {
     auto o = npr::regions::region_preset(a.preset);
     if (!o) return o.error();
     if (!a.file.empty())
-        if (Status s = read_file(a.file, *o); !s) return s.error();
+        if (Status s = io::read_region_file(a.file, *o); !s) return s.error();
     if (a.latitude) o->light_latitude = *a.latitude;
     if (a.longitude) o->light_longitude = *a.longitude;
     if (a.world_light) o->light_relative_to_camera = false;

@@ -11,7 +11,7 @@ Result<std::string> read_include(const std::string& including_file, const std::s
         size_t slash = including_file.find_last_of('/');
         if (slash != std::string::npos) full = including_file.substr(0, slash + 1) + path;
     }
-    return io::read_file(full, plant::limits::kMaxSourceBytes);
+    return io::read_text_file(full, plant::limits::kMaxSourceBytes);
 }
 
 Result<TreeSource> load_tree(const TreeSourceArgs& args) {
@@ -37,11 +37,11 @@ Result<TreeSource> load_tree(const TreeSourceArgs& args) {
         src.name = std::string(p->name);
         return src;
     }
-    auto text = io::read_file(args.file, plant::limits::kMaxSourceBytes);
+    auto text = io::read_text_file(args.file, plant::limits::kMaxSourceBytes);
     if (!text) return text.error();
     std::string view_text;
     if (!args.view_file.empty()) {
-        auto v = io::read_file(args.view_file, plant::limits::kMaxSourceBytes);
+        auto v = io::read_text_file(args.view_file, plant::limits::kMaxSourceBytes);
         if (!v) return v.error();
         view_text = std::move(*v);
     }

@@ -42,6 +42,12 @@ namespace canopy::io {
 // file or cannot be read).
 Result<std::string> read_file(const std::string& path, size_t max_bytes);
 
+// read_file for the text formats (OBJ, MTL, scene files, L-systems, view
+// files): also refuses a file whose lines end in a lone CR (classic Mac OS),
+// naming that, instead of reading it as one long line and blaming whatever
+// comes first.
+Result<std::string> read_text_file(const std::string& path, size_t max_bytes);
+
 // Writes `bytes` to `path` as the table above says.
 Status write_file_atomic(const std::string& path, const std::string& bytes);
 

@@ -8,10 +8,6 @@
 
 namespace canopy::io {
 
-Result<std::string> read_text_file(const std::string& path, size_t max_bytes) {
-    return read_file(path, max_bytes);
-}
-
 MtlReader mtl_reader_for_folder(const std::string& folder) {
     return [folder](const std::string& name) -> Result<std::string> {
         std::string n = name;

@@ -11,13 +11,10 @@
 #include <string>
 
 #include "core/status.hpp"
+#include "io/files.hpp"
 #include "io/obj.hpp"
 
 namespace canopy::io {
-
-// Reads a whole file of at most `max_bytes` (ErrorKind::LimitExceeded past
-// it, ErrorKind::Io if it cannot be read).
-Result<std::string> read_text_file(const std::string& path, size_t max_bytes);
 
 // An MtlReader that resolves names relative to `folder`.
 MtlReader mtl_reader_for_folder(const std::string& folder);

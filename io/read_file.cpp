@@ -68,4 +68,19 @@ Result<std::string> read_file(const std::string& path, size_t max_bytes) {
     return data;
 }
 
+Result<std::string> read_text_file(const std::string& path, size_t max_bytes) {
+    auto text = read_file(path, max_bytes);
+    if (!text) return text;
+    // The first line end decides: a CR not followed by LF before any LF.
+    // (UTF-16 puts a NUL after or before each CR: the parsers name that.)
+    const size_t cr = text->find('\r'), lf = text->find('\n');
+    if (cr != std::string::npos && cr + 1 < text->size() && cr < lf && (*text)[cr + 1] != '\n' &&
+        (*text)[cr + 1] != '\0' && (cr == 0 || (*text)[cr - 1] != '\0'))
+        return make_error(ErrorKind::Unsupported,
+                          "lines end in CR alone (classic Mac OS); convert them to LF or CRLF, "
+                          "e.g. tr '\\r' '\\n'",
+                          path, 1);
+    return text;
+}
+
 } // namespace canopy::io

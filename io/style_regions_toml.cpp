@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "io/files.hpp"
+#include "io/limits.hpp"
 #include "io/toml_values.hpp"
 
 #include "npr/regions/palette.hpp"
@@ -146,6 +148,29 @@ Status read_region_options(const toml::table& t, RegionOptions& out) {
     }
     out = std::move(o);
     return {};
+}
+
+Status read_region_file(const std::string& path, RegionOptions& out) {
+    auto text = read_text_file(path, limits::kMaxSceneBytes);
+    if (!text) return text.error();
+    toml::table root;
+#if TOML_EXCEPTIONS
+    try {
+        root = toml::parse(*text, path);
+    } catch (const toml::parse_error& e) {
+        return make_error(ErrorKind::InvalidInput, std::string(e.description()), path,
+                          int(e.source().begin.line), int(e.source().begin.column));
+    }
+#else
+    toml::parse_result r = toml::parse(*text, path);
+    if (!r)
+        return make_error(ErrorKind::InvalidInput, std::string(r.error().description()), path,
+                          int(r.error().source().begin.line), int(r.error().source().begin.column));
+    root = std::move(r).table();
+#endif
+    const toml::table* t = root["regions"].as_table();
+    if (!t) return make_error(ErrorKind::InvalidInput, "expected a [regions] table", path);
+    return read_region_options(*t, out);
 }
 
 } // namespace canopy::io

@@ -20,6 +20,8 @@
 //       (unset = zero), contrast = [min, max], opacity = [0, 1].
 #pragma once
 
+#include <string>
+
 #include <toml++/toml.h>
 
 #include "core/status.hpp"
@@ -28,5 +30,9 @@
 namespace canopy::io {
 
 Status read_region_options(const toml::table& regions, npr::regions::RegionOptions& out);
+
+// A --regions-file: a TOML file with a [regions] table, read through
+// io/files.hpp (a regular text file of at most limits::kMaxSceneBytes).
+Status read_region_file(const std::string& path, npr::regions::RegionOptions& out);
 
 } // namespace canopy::io

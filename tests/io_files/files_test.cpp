@@ -231,3 +231,41 @@ TEST_CASE("canopy render -o: devices written in place, - is standard output", "[
         CHECK(S_ISCHR(mode_of(d / "full")));
     }
 }
+
+TEST_CASE("text files whose lines end in CR alone are named as such", "[files]") {
+    Folder d("cr");
+    put(d / "mac.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r");
+    auto r = canopy::io::read_text_file(d / "mac.obj", 1000);
+    REQUIRE(!r);
+    CHECK(r.error().kind == ErrorKind::Unsupported);
+    CHECK(r.error().to_string() ==
+          d / "mac.obj" +
+              ":1: lines end in CR alone (classic Mac OS); convert them to LF or CRLF, e.g. tr '\\r' '\\n'");
+    // CRLF, LF, a lone CR at the very end, and UTF-16 (left to the parsers) are not.
+    for (const std::string& text : {std::string("v 0 0 0\r\nv 1 0 0\r\n"), std::string("v 0 0 0\nv 1\r0 0\n"),
+                                    std::string("v 0 0 0\r"), std::string("\0v\0\r\0\n", 7)}) {
+        put(d / "ok.obj", text);
+        CHECK(canopy::io::read_text_file(d / "ok.obj", 1000));
+    }
+}
+
+TEST_CASE("every file the CLI reads refuses a FIFO at once", "[files][cli]") {
+    using canopy::test::run_canopy;
+    Folder d("cli-fifo");
+    REQUIRE(::mkfifo((d / "p").c_str(), 0600) == 0);
+    const std::string out = d / "never.png";
+    std::string err;
+    const std::string want = "canopy: " + d / "p" + ": is a FIFO, not a regular file\n";
+    const std::string render = "render --size 8x8 -o " + out + " ";
+    const std::string tree = std::string(CANOPY_TEST_DATA) + "/lsystems/abop/";
+    for (const std::string& args : {render + "--lsystem " + d / "p", render + "--mesh " + d / "p",
+                                    render + "--style regions --painting " + d / "p",
+                                    render + "--style regions --regions-file " + d / "p",
+                                    render + tree + "fig1.24a.l --view-file " + d / "p", "info " + d / "p",
+                                    "lsystem " + d / "p" + " --stats"}) {
+        INFO(args);
+        CHECK(run_canopy(args, &err) == 5);
+        CHECK(err == want);
+    }
+    CHECK(!fs::exists(out));
+}

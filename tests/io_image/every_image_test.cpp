@@ -20,6 +20,8 @@ TEST_CASE("every shared image decodes or is refused clearly", "[io][image]") {
         {"ez-tree-leaves/ash_color.png", "1024x1024"},
         {"ez-tree-leaves/aspen_color.png", "1024x1024"},
         {"ez-tree-leaves/oak_color.png", "1024x1024"},
+        {"limits/black_8193x8193_1bit.png",
+         "image is 8193x8193; the limit is 67108864 pixels and 32768 a side"},
         {"libjpeg-turbo/monkey12.jpg", "not a JPEG stb_image reads: 12-bit JPEG (8-bit only)"},
         {"libjpeg-turbo/testimgari.jpg", "not a JPEG stb_image reads: arithmetic-coded JPEG"},
         {"libjpeg-turbo/testimgint.jpg", "227x149"},

@@ -48,3 +48,12 @@ TEST_CASE("read_image reads a PNG and a JPEG", "[io][image]") {
     CHECK(png->pixels.size() == size_t(png->width) * size_t(png->height) * 4);
     CHECK(jpg->pixels.size() == size_t(jpg->width) * size_t(jpg->height) * 4);
 }
+
+TEST_CASE("a valid image over the pixel limit is 'over the limit', not corrupt", "[io][image]") {
+    const std::string path = std::string(CANOPY_TEST_DATA) + "/images/limits/black_8193x8193_1bit.png";
+    auto r = io::read_image(path);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().kind == ErrorKind::LimitExceeded);
+    CHECK(r.error().to_string() ==
+          path + ": image is 8193x8193; the limit is 67108864 pixels and 32768 a side");
+}
