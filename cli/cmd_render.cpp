@@ -198,6 +198,8 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
         }
         for (const auto& p : model.polygon_points) pts.emplace_back(p);
     }
+    if (Status s = raster::check_frameable(pts, pad); !s)
+        return report(make_error(ErrorKind::InvalidInput, s.error().message, name));
     ctx.camera = raster::frame_points(pts, pad, -glm::vec3(dir), glm::vec3(0, 1, 0), float(a.fov),
                                       size->width, size->height, float(a.margin));
     ctx.pool = &pool;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "raster/dmath.hpp"
+#include "raster/limits.hpp"
 
 namespace canopy::raster {
 namespace {
@@ -87,6 +89,39 @@ Camera frame_bounds(glm::vec3 lo, glm::vec3 hi, glm::vec3 dir, glm::vec3 up, flo
     float near_plane = std::max(float(dist) - radius * 1.5f, float(dist) * 0.01f);
     float far_plane = float(dist) + radius * 1.5f;
     return look_at(eye, centre, up, fovy_deg, width, height, near_plane, far_plane);
+}
+
+Status check_frameable(std::span<const glm::vec3> points, float pad) {
+    if (points.empty()) return {};
+    float largest = 0.0f;
+    glm::vec3 lo = points[0], hi = points[0];
+    for (const glm::vec3& p : points) {
+        for (int k = 0; k < 3; ++k) {
+            if (!(p[k] - p[k] == 0.0f))
+                return make_error(ErrorKind::InvalidInput, "a coordinate is not a finite number");
+            largest = std::max(largest, std::fabs(p[k]));
+        }
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    if (largest > limits::kMaxFrameCoordinate) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "coordinates up to %.3g are too large to frame (the limit is %.0e)",
+                      double(largest), double(limits::kMaxFrameCoordinate));
+        return make_error(ErrorKind::InvalidInput, buf);
+    }
+    const glm::dvec3 size = glm::dvec3(hi) - glm::dvec3(lo) + 2.0 * double(pad);
+    const double extent = 0.5 * std::sqrt(glm::dot(size, size));
+    if (extent == 0.0)
+        return make_error(ErrorKind::InvalidInput,
+                          "every point is at one place (zero extent): nothing to frame");
+    if (extent < double(limits::kMinFrameExtentRatio) * double(largest) || extent < 1e-15) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "its extent (%.3g) is too small to frame at coordinates up to %.3g",
+                      extent, double(largest));
+        return make_error(ErrorKind::InvalidInput, buf);
+    }
+    return {};
 }
 
 Camera frame_points(std::span<const glm::vec3> points, float pad, glm::vec3 dir, glm::vec3 up, float fovy_deg,

@@ -6,6 +6,8 @@
 // so a camera is bit-identical on every machine.
 #pragma once
 
+#include "core/status.hpp"
+
 #include <span>
 
 #include <glm/glm.hpp>
@@ -30,6 +32,12 @@ Camera look_at(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fovy_deg, in
 // An orthographic camera; `half_height` is half the visible height in world units.
 Camera look_at_ortho(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float half_height, int width, int height,
                      float near_plane, float far_plane);
+
+// Whether frame_points can frame `points` (padded by `pad`): every
+// coordinate finite and within limits::kMaxFrameCoordinate, and an extent
+// that float can resolve (limits::kMinFrameExtentRatio). ErrorKind::InvalidInput
+// saying which, for the caller to prefix with the scene's name.
+Status check_frameable(std::span<const glm::vec3> points, float pad);
 
 // A perspective camera that looks along `dir` at the box [lo, hi] and fits
 // its bounding sphere in the frame with a small margin; near and far hug the

@@ -40,6 +40,17 @@ inline constexpr uint64_t kMaxTriangles = (1ull << 31) - 2;
 // Threads the pool may run.
 inline constexpr int kMaxThreads = 256;
 
+// Largest |coordinate| a scene may have to be framed: the camera's set-up
+// squares distances in float (glm::length), and 1e18 squared (1e36) is still
+// below float's 3.4e38, where 1e20 would overflow to inf and poison the view
+// matrix with NaN.
+inline constexpr float kMaxFrameCoordinate = 1e18f;
+
+// Smallest extent (half-diagonal of the framed box) relative to the largest
+// |coordinate|: below about float's precision (2^-23) the positions
+// collapse onto each other and no view of them can be computed.
+inline constexpr float kMinFrameExtentRatio = 1e-6f;
+
 // Lights a shading pass takes.
 inline constexpr int kMaxLights = 16;
 

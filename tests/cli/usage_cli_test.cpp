@@ -91,3 +91,24 @@ TEST_CASE("style options from a scene file keep file:line:col:key", "[cli][scene
               "7.000000\n");
     std::remove(scene.c_str());
 }
+
+TEST_CASE("a mesh that cannot be framed is refused with a message about the mesh", "[cli][mesh]") {
+    // These gave a NaN camera: a blank image with exit 0 in the photo and blob
+    // styles, "the camera's view is not the one the geometry was prepared
+    // for" in the region style.
+    const std::string zero = canopy::test::tmp("zero.obj"), huge = canopy::test::tmp("huge.obj");
+    { std::ofstream(zero) << "o Leaf\nv 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"; }
+    { std::ofstream(huge) << "o Leaf\nv 1e30 0 0\nv 1e30 1e30 0\nv 0 1e30 0\nf 1 2 3\n"; }
+    for (const char* style : {"photo", "blobs", "regions"}) {
+        INFO(style);
+        std::string err;
+        const std::string args = std::string(" --style ") + style + " --size 16x16 -o /tmp/never-written.png";
+        CHECK(run_canopy("render " + zero + args, &err) == 3);
+        CHECK(err == "canopy: " + zero + ": every point is at one place (zero extent): nothing to frame\n");
+        CHECK(run_canopy("render " + huge + args, &err) == 3);
+        CHECK(err ==
+              "canopy: " + huge + ": coordinates up to 1e+30 are too large to frame (the limit is 1e+18)\n");
+    }
+    std::remove(zero.c_str());
+    std::remove(huge.c_str());
+}
