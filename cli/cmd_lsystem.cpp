@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/tree_source.hpp"
+#include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "plant/grouping.hpp"
 #include "plant/lsystem/limits.hpp"
@@ -40,7 +41,8 @@ int run_lsystem(const LsystemArgs& a) {
     } else {
         std::string pname = a.source.preset.empty() ? std::string(plant::kDefaultPreset) : a.source.preset;
         preset = plant::find_preset(pname);
-        if (!preset) return report(make_error(ErrorKind::InvalidInput, "unknown preset '" + pname + "'"));
+        if (!preset)
+            return report(make_error(ErrorKind::InvalidInput, "unknown preset '" + quote_input(pname) + "'"));
         text = std::string(preset->grammar);
         name = std::string(preset->file_name);
     }

@@ -96,8 +96,9 @@ int resolve_sources(RenderArgs& a, CLI::App& sub) {
     }
     if (!a.lsystem.empty()) {
         if (!a.source.file.empty())
-            return report(make_error(ErrorKind::InvalidInput, "two L-system files: '" + a.source.file +
-                                                                  "' and --lsystem '" + a.lsystem + "'"));
+            return report(
+                make_error(ErrorKind::InvalidInput, "two L-system files: '" + quote_input(a.source.file) +
+                                                        "' and --lsystem '" + quote_input(a.lsystem) + "'"));
         a.source.file = a.lsystem;
     }
     int sources = int(!a.source.file.empty()) + int(!a.mesh.file.empty()) + int(!a.source.preset.empty());
@@ -115,7 +116,7 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     if (!size)
         return report(make_error(ErrorKind::InvalidInput, "--size: expected WxH with each side 1 to " +
                                                               std::to_string(raster::limits::kMaxTargetSize) +
-                                                              ", got '" + a.size + "'"));
+                                                              ", got '" + quote_input(a.size) + "'"));
     raster::ThreadPool pool(a.threads);
     if (a.test_scene) return render_test_scene(a, *size, pool);
 
@@ -123,7 +124,8 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     for (const auto& s : styles)
         if (s.name == a.style) style = &s;
     if (!style)
-        return report(make_error(ErrorKind::InvalidInput, "--style: unknown style '" + a.style + "'"));
+        return report(
+            make_error(ErrorKind::InvalidInput, "--style: unknown style '" + quote_input(a.style) + "'"));
 
     StyleContext ctx;
     if (!a.background.empty()) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/number.hpp"
+#include "core/text.hpp"
 
 namespace canopy::cli {
 
@@ -64,7 +65,8 @@ CLI::Validator number_list(int n) {
         [n](std::string& text) -> std::string {
             std::vector<float> v(size_t(std::max(n, 0)));
             if (parse_numbers(text, n, v.data())) return {};
-            return "expected " + std::to_string(n) + " comma-separated numbers, got '" + text + "'";
+            return "expected " + std::to_string(n) + " comma-separated numbers, got '" + quote_input(text) +
+                   "'";
         },
         std::to_string(n) + " NUMBERS");
 }
@@ -73,7 +75,8 @@ CLI::Validator size_check(int max_side) {
     return CLI::Validator(
         [max_side](std::string& text) -> std::string {
             if (parse_size(text, max_side)) return {};
-            return "expected WxH with each side 1 to " + std::to_string(max_side) + ", got '" + text + "'";
+            return "expected WxH with each side 1 to " + std::to_string(max_side) + ", got '" +
+                   quote_input(text) + "'";
         },
         "WxH");
 }
@@ -82,9 +85,10 @@ CLI::Validator positive_number() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
             const ParsedFloat f = parse_float(text);
-            if (f.status != NumberStatus::Ok) return "'" + text + "' " + number_status_text(f.status);
+            if (f.status != NumberStatus::Ok)
+                return "'" + quote_input(text) + "' " + number_status_text(f.status);
             if (f.value > 0.0f) return {};
-            return "expected a positive number, got '" + text + "'";
+            return "expected a positive number, got '" + quote_input(text) + "'";
         },
         "");
 }
@@ -97,7 +101,7 @@ CLI::Validator non_empty_path() {
 std::string finite_problem(const std::string& text) {
     const ParsedFloat f = parse_float(text);
     if (f.status == NumberStatus::Ok) return {};
-    return "'" + text + "' " + number_status_text(f.status);
+    return "'" + quote_input(text) + "' " + number_status_text(f.status);
 }
 
 CLI::Validator finite_number() {
@@ -116,7 +120,7 @@ CLI::Validator color_check() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
             if (parse_color(text)) return {};
-            return "expected #rrggbb, #rrggbbaa or 'transparent', got '" + text + "'";
+            return "expected #rrggbb, #rrggbbaa or 'transparent', got '" + quote_input(text) + "'";
         },
         "COLOR");
 }

@@ -12,6 +12,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/options.hpp"
 #include "cli/styles.hpp"
+#include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "npr/blobs/render_blobs.hpp"
 #include "plant/presets.hpp"
@@ -36,21 +37,21 @@ Error usage(const std::string& m) {
 // Applies the string flags to the options; an error names the flag.
 Status finish(const BlobArgs& a, BlobOptions& o) {
     if (!a.blend_light.empty() && !parse_numbers(a.blend_light, 3, &o.blend_light.direction.x))
-        return usage("--blend-light: expected X,Y,Z, got '" + a.blend_light + "'");
+        return usage("--blend-light: expected X,Y,Z, got '" + quote_input(a.blend_light) + "'");
     if (!a.scene_light.empty()) {
         glm::vec3 v;
         if (!parse_numbers(a.scene_light, 3, &v.x))
-            return usage("--scene-light: expected X,Y,Z, got '" + a.scene_light + "'");
+            return usage("--scene-light: expected X,Y,Z, got '" + quote_input(a.scene_light) + "'");
         o.scene_lights.lights[0].vector = v;
     }
     if (a.scene_ambient) o.scene_lights.ambient = glm::vec3(*a.scene_ambient);
     if (!a.outline_color.empty()) {
         auto c = parse_color(a.outline_color);
-        if (!c) return usage("--outline-color: expected #rrggbb, got '" + a.outline_color + "'");
+        if (!c) return usage("--outline-color: expected #rrggbb, got '" + quote_input(a.outline_color) + "'");
         o.outline_color = glm::vec3(*c);
     }
     if (!a.outline_direction.empty() && !parse_numbers(a.outline_direction, 2, &o.outline_direction.x))
-        return usage("--outline-direction: expected X,Y, got '" + a.outline_direction + "'");
+        return usage("--outline-direction: expected X,Y, got '" + quote_input(a.outline_direction) + "'");
     if (a.texture == "both")
         o.texture_target = npr::blobs::TextureTarget::Both;
     else if (a.texture == "leaves")
@@ -60,13 +61,15 @@ Status finish(const BlobArgs& a, BlobOptions& o) {
     else if (a.texture == "none")
         o.texture_target = npr::blobs::TextureTarget::None;
     else
-        return usage("--blobs-texture: expected both, leaves, branches or none, got '" + a.texture + "'");
+        return usage("--blobs-texture: expected both, leaves, branches or none, got '" +
+                     quote_input(a.texture) + "'");
     if (a.texture_mapping == "leaf")
         o.texture_mapping = npr::blobs::TextureMapping::PerLeaf;
     else if (a.texture_mapping == "face")
         o.texture_mapping = npr::blobs::TextureMapping::PerFace;
     else
-        return usage("--blobs-texture-mapping: expected leaf or face, got '" + a.texture_mapping + "'");
+        return usage("--blobs-texture-mapping: expected leaf or face, got '" +
+                     quote_input(a.texture_mapping) + "'");
     return npr::blobs::validate_blob_options(o);
 }
 

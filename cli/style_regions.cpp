@@ -89,7 +89,7 @@ constexpr const char* kLayerHelp =
 
 // Applies one --regions-layer edit.
 Status edit_layer(const std::string& spec, RegionOptions& o) {
-    const std::string flag = "'" + spec + "': ";
+    const std::string flag = "'" + quote_input(spec) + "': ";
     const size_t colon = spec.find(':');
     if (colon == std::string::npos || colon == 0)
         return usage(flag + "expected LAYER:KEY=VALUE[;KEY=VALUE...]");
@@ -118,27 +118,28 @@ Status edit_layer(const std::string& spec, RegionOptions& o) {
         const std::string item = rest.substr(pos, end - pos);
         pos = end + 1;
         const size_t eq = item.find('=');
-        if (eq == std::string::npos) return usage(flag + "expected KEY=VALUE, got '" + item + "'");
+        if (eq == std::string::npos)
+            return usage(flag + "expected KEY=VALUE, got '" + quote_input(item) + "'");
         const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
         bool known_slf = false;
         for (int s = 0; s < npr::regions::kSlfCount; ++s)
             if (key == npr::regions::slf_name(Slf(s))) {
                 known_slf = true;
                 if (!parse_numbers(value, 4, layer->weights[size_t(s)].data()))
-                    return usage(flag + key + ": expected W1,W2,W3,W4, got '" + value + "'");
+                    return usage(flag + key + ": expected W1,W2,W3,W4, got '" + quote_input(value) + "'");
             }
         if (known_slf) continue;
         if (key == "color") {
             if (!parse_hex(value, layer->color))
-                return usage(flag + "color: expected RRGGBB, got '" + value + "'");
+                return usage(flag + "color: expected RRGGBB, got '" + quote_input(value) + "'");
         } else if (key == "contrast") {
             float p[2];
             if (!parse_numbers(value, 2, p))
-                return usage(flag + "contrast: expected MIN,MAX, got '" + value + "'");
+                return usage(flag + "contrast: expected MIN,MAX, got '" + quote_input(value) + "'");
             layer->contrast = {p[0], p[1]};
         } else if (key == "opacity") {
             if (!parse_numbers(value, 1, &layer->opacity))
-                return usage(flag + "opacity: expected a number, got '" + value + "'");
+                return usage(flag + "opacity: expected a number, got '" + quote_input(value) + "'");
         } else if (key == "name") {
             if (value.empty()) return usage(flag + "name: must not be empty");
             layer->name = value;
@@ -189,13 +190,14 @@ CLI::Validator layer_edit_check() {
             scratch.layers.clear();
             if (Status st = edit_layer(trial, scratch); !st) {
                 // "'TRIAL': what" -> "'SPEC': what"
-                return "'" + spec + "'" + st.error().message.substr(trial.size() + 2);
+                return "'" + quote_input(spec) + "'" +
+                       st.error().message.substr(quote_input(trial).size() + 2);
             }
             if (Status st = npr::regions::validate_layers(scratch.layers); !st) {
                 // "regions: layer 1 ('A'): what": the number is the trial's, not the preset's.
                 const std::string& m = st.error().message;
                 const size_t k = m.find("): ");
-                return "'" + spec + "': " + (k == std::string::npos ? m : m.substr(k + 3));
+                return "'" + quote_input(spec) + "': " + (k == std::string::npos ? m : m.substr(k + 3));
             }
             return {};
         },
@@ -216,10 +218,10 @@ Result<RegionOptions> options_from(const RegionArgs& a) {
                       : a.branches == "hidden"  ? npr::regions::BranchStyle::Hidden
                                                 : npr::regions::BranchStyle::Palette;
     if (!a.branch_color.empty() && !parse_hex(a.branch_color, o->branch_color))
-        return usage("--branch-color: expected RRGGBB in hex, got '" + a.branch_color + "'");
+        return usage("--branch-color: expected RRGGBB in hex, got '" + quote_input(a.branch_color) + "'");
     if (a.branch_shade) o->branch_shade = *a.branch_shade;
     if (!a.base_color.empty() && !parse_hex(a.base_color, o->base_color))
-        return usage("--base-color: expected RRGGBB in hex, got '" + a.base_color + "'");
+        return usage("--base-color: expected RRGGBB in hex, got '" + quote_input(a.base_color) + "'");
     if (a.clear_layers) o->layers.clear();
     for (const auto& e : a.layer_edits)
         if (Status s = edit_layer(e, *o); !s) {
@@ -306,7 +308,8 @@ Style regions_style() {
         const CLI::Validator hex(
             [](std::string& t) -> std::string {
                 Rgb8 c;
-                return parse_hex(t, c) ? std::string() : "expected RRGGBB in hex, got '" + t + "'";
+                return parse_hex(t, c) ? std::string()
+                                       : "expected RRGGBB in hex, got '" + quote_input(t) + "'";
             },
             "RRGGBB");
         app.add_option("--base-color", args->base_color,

@@ -1,5 +1,6 @@
 #include "cli/tree_source.hpp"
 
+#include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "plant/lsystem/limits.hpp"
 
@@ -26,7 +27,7 @@ Result<TreeSource> load_tree(const TreeSourceArgs& args) {
             std::string known;
             for (const auto& q : plant::presets()) known += (known.empty() ? "" : ", ") + std::string(q.name);
             return make_error(ErrorKind::InvalidInput,
-                              "unknown preset '" + name + "' (presets: " + known + ")");
+                              "unknown preset '" + quote_input(name) + "' (presets: " + known + ")");
         }
         auto grown = plant::grow_preset(*p, grow);
         if (!grown) return grown.error();

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/text.hpp"
 #include "plant/lsystem/limits.hpp"
 #include "raster/dmath.hpp"
 
@@ -224,14 +225,15 @@ struct Parser {
             while (q < t.size() &&
                    (std::isalnum(static_cast<unsigned char>(t[q])) || t[q] == '.' || t[q] == '_'))
                 ++q;
-            return fail(start, "bad number '" + std::string(t.substr(start, q - start)) + "'");
+            return fail(start, "bad number '" + quote_input(std::string(t.substr(start, q - start))) + "'");
         }
         double v = 0.0;
         auto r = std::from_chars(t.data() + start, t.data() + p, v);
         if (r.ec == std::errc::result_out_of_range)
-            return fail(start, "number '" + std::string(t.substr(start, p - start)) + "' is out of range");
+            return fail(start, "number '" + quote_input(std::string(t.substr(start, p - start))) +
+                                   "' is out of range");
         if (r.ec != std::errc() || r.ptr != t.data() + p)
-            return fail(start, "bad number '" + std::string(t.substr(start, p - start)) + "'");
+            return fail(start, "bad number '" + quote_input(std::string(t.substr(start, p - start))) + "'");
         cur.pos = p;
         emit(Op::Const, 0, v);
         return true;
@@ -260,22 +262,23 @@ struct Parser {
                 const FuncInfo* f = nullptr;
                 for (const FuncInfo& fi : kFuncs)
                     if (name == fi.name) f = &fi;
-                if (!f) return fail(start, "unknown function '" + name + "'");
+                if (!f) return fail(start, "unknown function '" + quote_input(name) + "'");
                 ++cur.pos;
                 for (int a = 0; a < f->arity; ++a) {
                     if (a > 0) {
                         cur.skip_space();
                         if (cur.peek() != ',')
-                            return fail(cur.pos, "function '" + name + "' takes " + std::to_string(f->arity) +
-                                                     " arguments; expected ','");
+                            return fail(cur.pos, "function '" + quote_input(name) + "' takes " +
+                                                     std::to_string(f->arity) + " arguments; expected ','");
                         ++cur.pos;
                     }
                     if (!ternary()) return false;
                 }
                 cur.skip_space();
                 if (cur.peek() != ')')
-                    return fail(cur.pos, "function '" + name + "' takes " + std::to_string(f->arity) +
-                                             " argument" + (f->arity == 1 ? "" : "s") + "; expected ')'");
+                    return fail(cur.pos, "function '" + quote_input(name) + "' takes " +
+                                             std::to_string(f->arity) + " argument" +
+                                             (f->arity == 1 ? "" : "s") + "; expected ')'");
                 ++cur.pos;
                 emit(f->op, f->f);
                 return true;
@@ -286,7 +289,8 @@ struct Parser {
                     emit(Op::Var, static_cast<uint32_t>(i));
                     return true;
                 }
-            return fail(start, "unknown name '" + name + "' (not a parameter of this production)");
+            return fail(start,
+                        "unknown name '" + quote_input(name) + "' (not a parameter of this production)");
         }
         if (cur.at_end()) return fail(cur.pos, "expected an expression, found the end of the line");
         return fail(cur.pos, std::string("expected an expression, found '") + c + "'");

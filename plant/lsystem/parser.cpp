@@ -2,6 +2,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/text.hpp"
 #include "plant/lsystem/grammar.hpp"
 #include "plant/lsystem/limits.hpp"
 #include "plant/lsystem/lsystem.hpp"
@@ -97,7 +98,8 @@ struct LineParser {
             std::string name(cur.text.substr(s, cur.pos - s));
             for (const std::string& v : vars)
                 if (v == name)
-                    return error_at(s, "parameter name '" + name + "' is used twice in this production");
+                    return error_at(s, "parameter name '" + quote_input(name) +
+                                           "' is used twice in this production");
             vars.push_back(name);
             if (++m.param_count > static_cast<uint32_t>(limits::kMaxParamsPerModule))
                 return error_at(s,
@@ -173,7 +175,7 @@ struct LineParser {
                     ExprError ee;
                     if (!detail::parse_expr(cur, vars, e, ee)) return expr_error(ee);
                     if (e.is_constant() && !std::isfinite(e.code[0].value))
-                        return error_at(cur.pos, "parameter of '" + *name + "' is " +
+                        return error_at(cur.pos, "parameter of '" + quote_input(*name) + "' is " +
                                                      fmt_double(e.code[0].value) + ", not a finite number");
                     args.push_back(std::move(e));
                     if (++m.arg_count > static_cast<uint32_t>(limits::kMaxParamsPerModule))
@@ -191,9 +193,11 @@ struct LineParser {
                         break;
                     }
                     if (cur.at_end())
-                        return error_at(cur.pos, "expected ')' closing the parameters of '" + *name + "'");
+                        return error_at(cur.pos, "expected ')' closing the parameters of '" +
+                                                     quote_input(*name) + "'");
                     return error_at(cur.pos, std::string("expected ',' or ')' in the parameters of '") +
-                                                 *name + "', found '" + cur.peek() + "'");
+                                                 *name + "', found '" +
+                                                 quote_input(std::string(1, cur.peek())) + "'");
                 }
             }
             if (out.size() >= limits::kMaxSuccessorModules)

@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "core/text.hpp"
 #include "plant/lsystem/limits.hpp"
 
 namespace canopy::plant::detail {
@@ -214,15 +215,16 @@ Status Pre::expand(std::string_view text, const int* lines, const int* cols, int
             }
             if (!closed)
                 return err(ErrorKind::InvalidInput,
-                           "call of macro '" + mac.name + "' has no closing ')' on this line", file, use_line,
-                           use_col);
+                           "call of macro '" + quote_input(mac.name) + "' has no closing ')' on this line",
+                           file, use_line, use_col);
             if (mac.params.empty() && args.size() == 1 &&
                 args[0].find_first_not_of(" \t") == std::string::npos)
                 args.clear();
             if (args.size() != mac.params.size())
                 return err(ErrorKind::InvalidInput,
-                           "macro '" + mac.name + "' takes " + std::to_string(mac.params.size()) +
-                               " arguments, given " + std::to_string(args.size()),
+                           "macro '" + quote_input(mac.name) + "' takes " +
+                               std::to_string(mac.params.size()) + " arguments, given " +
+                               std::to_string(args.size()),
                            file, use_line, use_col);
             // Substitute parameters in the body (no # or ##; cpfg files do not use them).
             const std::string& b = mac.body;
@@ -418,7 +420,8 @@ Status Pre::directive(const Located& ll, size_t pos, int file, int depth, std::v
                         "this is an lpfg file (#include <lpfgall.h>, C++); lpfg is not supported, only cpfg",
                         ns);
         if (!reader)
-            return fail(ErrorKind::Unsupported, "#include \"" + path + "\": no include reader was given", p);
+            return fail(ErrorKind::Unsupported,
+                        "#include \"" + quote_input(path) + "\": no include reader was given", p);
         if (depth + 1 > limits::kMaxIncludeDepth)
             return fail(ErrorKind::LimitExceeded,
                         "#include nested deeper than " + std::to_string(limits::kMaxIncludeDepth) +
@@ -435,7 +438,9 @@ Status Pre::directive(const Located& ll, size_t pos, int file, int depth, std::v
         Result<std::string> contents = reader(including, path);
         if (!contents) {
             Error e2 = contents.error();
-            return fail(e2.kind, "#include \"" + path + "\": " + e2.to_string(), p);
+            // The reader's error names the resolved path: input too, so quoted like it.
+            const std::string where = e2.file.empty() ? std::string() : quote_input(e2.file, 80) + ": ";
+            return fail(e2.kind, "#include \"" + quote_input(path) + "\": " + where + e2.message, p);
         }
         out.files.push_back(resolved);
         int idx = static_cast<int>(out.files.size() - 1);

@@ -112,3 +112,30 @@ TEST_CASE("a mesh that cannot be framed is refused with a message about the mesh
     std::remove(zero.c_str());
     std::remove(huge.c_str());
 }
+
+TEST_CASE("messages quote at most a short, escaped prefix of the input", "[cli]") {
+    const std::string junk(300, 'Q'), q40 = std::string(40, 'Q') + "...", q60 = std::string(60, 'Q') + "...";
+    const std::string lsys = canopy::test::tmp("long-include.l");
+    { std::ofstream(lsys) << "#include \"" << junk << "\"\nAxiom: F\n"; }
+    const std::pair<std::string, std::string> cases[] = {
+        {"render --preset " + junk,
+         "canopy: unknown preset '" + q40 + "' (presets: broadleaf, honda, sympodial, ternary, bush)\n"},
+        {"render --size " + junk,
+         "canopy: --size: expected WxH with each side 1 to 16384, got '" + q40 + "' (see --help)\n"},
+        {"render --fov " + junk,
+         "canopy: --fov: Value " + q60 + " not in range 5.000000 to 120.000000 (see --help)\n"},
+        {"render --bogus" + junk, "canopy: The following argument was not expected: --bogus" +
+                                      std::string(53, 'Q') + "... (see --help)\n"},
+        {"render --fov '\x1b[31mred'",
+         "canopy: --fov: Value \\x1b[31mred not in range 5.000000 to 120.000000 (see --help)\n"},
+        {"render " + lsys + " -o /tmp/never-written.png", "canopy: " + lsys + ":1:10: #include \"" + q40 +
+                                                              "\": /tmp/" + std::string(75, 'Q') +
+                                                              "...: cannot open: File name too long\n"},
+    };
+    for (const auto& [args, want] : cases) {
+        std::string err;
+        CHECK(run_canopy(args, &err) != 0);
+        CHECK(err == want);
+    }
+    std::remove(lsys.c_str());
+}
