@@ -7,7 +7,6 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/options.hpp"
-#include "core/text.hpp"
 #include "core/version.hpp"
 #include "io/files.hpp"
 
@@ -45,23 +44,8 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        if (e.get_exit_code() == 0) return app.exit(e); // --help, --version
-        // One line, like every other error. CLI11 quotes arguments whole:
-        // each one in its message is cut and escaped like any quoted input.
-        std::string what = e.what();
-        for (char& c : what)
-            if (c == '\n') c = ' ';
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i], value = arg.substr(arg.find('=') + 1);
-            for (const std::string& raw : {arg, value}) {
-                const std::string quoted = canopy::quote_input(raw, 60);
-                if (raw.empty() || quoted == raw) continue;
-                for (size_t at = what.find(raw); at != std::string::npos;
-                     at = what.find(raw, at + quoted.size()))
-                    what.replace(at, raw.size(), quoted);
-            }
-        }
-        std::fprintf(stderr, "canopy: %s (see --help)\n", what.c_str());
+        if (e.get_exit_code() == 0) return app.exit(e);                        // --help, --version
+        std::fprintf(stderr, "%s\n", usage_error_line(e, argc, argv).c_str()); // one line, like every error
         return kExitUsage;
     }
     for (auto& [sub, run] : runners)

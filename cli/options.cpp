@@ -81,13 +81,17 @@ CLI::Validator size_check(int max_side) {
         "WxH");
 }
 
+std::string finite_problem(const std::string& text) {
+    const ParsedFloat f = parse_float(text);
+    if (f.status == NumberStatus::Ok) return {};
+    return "'" + quote_input(text) + "' " + number_status_text(f.status);
+}
+
 CLI::Validator positive_number() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
-            const ParsedFloat f = parse_float(text);
-            if (f.status != NumberStatus::Ok)
-                return "'" + quote_input(text) + "' " + number_status_text(f.status);
-            if (f.value > 0.0f) return {};
+            if (std::string why = finite_problem(text); !why.empty()) return why;
+            if (parse_float(text).value > 0.0f) return {};
             return "expected a positive number, got '" + quote_input(text) + "'";
         },
         "");
@@ -96,12 +100,6 @@ CLI::Validator positive_number() {
 CLI::Validator non_empty_path() {
     return CLI::Validator(
         [](std::string& text) -> std::string { return text.empty() ? "the file name is empty" : ""; }, "");
-}
-
-std::string finite_problem(const std::string& text) {
-    const ParsedFloat f = parse_float(text);
-    if (f.status == NumberStatus::Ok) return {};
-    return "'" + quote_input(text) + "' " + number_status_text(f.status);
 }
 
 CLI::Validator finite_number() {
@@ -114,6 +112,22 @@ void require_finite_numbers(CLI::App& app) {
         if (t.rfind("FLOAT", 0) == 0) o->check(finite_number());
     }
     for (CLI::App* sub : app.get_subcommands({})) require_finite_numbers(*sub);
+}
+
+std::string usage_error_line(const CLI::ParseError& e, int argc, const char* const* argv) {
+    std::string what = e.what();
+    for (char& c : what)
+        if (c == '\n') c = ' ';
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i], value = arg.substr(arg.find('=') + 1);
+        for (const std::string& raw : {arg, value}) {
+            const std::string quoted = quote_input(raw, 60);
+            if (raw.empty() || quoted == raw) continue;
+            for (size_t at = what.find(raw); at != std::string::npos; at = what.find(raw, at + quoted.size()))
+                what.replace(at, raw.size(), quoted);
+        }
+    }
+    return "canopy: " + what + " (see --help)";
 }
 
 CLI::Validator color_check() {

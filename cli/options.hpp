@@ -41,6 +41,11 @@ CLI::Validator positive_number();
 // of the check require_finite_numbers adds).
 std::string finite_problem(const std::string& text);
 
+// CLI11's error as the one line `canopy` prints: "canopy: MESSAGE (see
+// --help)". CLI11 quotes arguments whole, so each argument in the message is
+// replaced by its quote_input form (cut, escaped) like any quoted input.
+std::string usage_error_line(const CLI::ParseError& e, int argc, const char* const* argv);
+
 // Refuses an empty file name ("-o ''").
 CLI::Validator non_empty_path();
 
