@@ -46,7 +46,7 @@ int run_lsystem(const LsystemArgs& a) {
         text = std::string(preset->grammar);
         name = std::string(preset->file_name);
     }
-    auto ls = plant::parse_lsystem(text, name, read_include);
+    auto ls = plant::parse_lsystem(text, name, include_reader(name, a.source.allow_outside));
     if (!ls) return report(ls.error());
     plant::DeriveOptions dopt;
     dopt.steps = a.source.steps;
@@ -150,6 +150,8 @@ Runner add_lsystem(CLI::App& app) {
     sub->add_flag("--json", a->json,
                   "The statistics as JSON (total under \"modules\", per symbol under \"counts\")");
     sub->add_flag("--print", a->print, "Print the derived string in cpfg notation");
+    sub->add_flag("--allow-outside-paths", a->source.allow_outside,
+                  "Let #include name files outside the L-system file's folder (default: refused)");
     sub->add_option(
         "--obj", a->obj,
         "Write the tree as OBJ (+ .mtl, + .json sidecar with generation, diameter, path length, group)");

@@ -13,6 +13,7 @@
 #include "cli/styles.hpp"
 #include "cli/test_scene.hpp"
 #include "cli/tree_source.hpp"
+#include "cli/work_limits.hpp"
 #include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "raster/dmath.hpp"
@@ -39,6 +40,7 @@ struct RenderArgs {
     double margin = 1.05;
     bool test_scene = false;
     bool list_keys = false;
+    double max_work = kDefaultMaxWork;
 };
 
 bool ends_with(const std::string& s, const char* suffix) {
@@ -92,8 +94,12 @@ int resolve_sources(RenderArgs& a, CLI::App& sub) {
     if (!scene_path.empty()) {
         auto scene = io::read_scene_file(scene_path);
         if (!scene) return report(scene.error());
+        const size_t cli_textures = a.mesh.textures.size();
         if (Status s = apply_scene(*scene, sub, cli_tree); !s) return report(s.error());
+        // The file's bindings come first (apply_scene): those are confined.
+        a.mesh.scene_textures = a.mesh.textures.size() - std::min(cli_textures, a.mesh.textures.size());
     }
+    a.source.allow_outside = a.mesh.allow_outside;
     if (!a.lsystem.empty()) {
         if (!a.source.file.empty())
             return report(
@@ -204,6 +210,10 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
         return report(make_error(ErrorKind::InvalidInput, s.error().message, name));
     ctx.camera = raster::frame_points(pts, pad, -glm::vec3(dir), glm::vec3(0, 1, 0), float(a.fov),
                                       size->width, size->height, float(a.margin));
+    // The work budget: --max-work times the image's pixels (cli/work_limits.hpp).
+    raster::WorkBudget budget(work_budget_pixels(a.max_work, size->width, size->height),
+                              work_budget_message(a.max_work, size->width, size->height));
+    ctx.budget = &budget;
     ctx.pool = &pool;
     ctx.output = a.output;
     ctx.passes_dir = a.passes;
@@ -244,7 +254,7 @@ Runner add_render(CLI::App& app) {
            "--seed", [args](uint64_t s) { args->source.seed = s; }, "Seed of stochastic productions")
         ->group(kGroupTree);
     add_mesh_options(sub, args->mesh);
-    for (const char* n : {"--texture", "--textures-dir", "--leaf-material"})
+    for (const char* n : {"--texture", "--textures-dir", "--leaf-material", "--allow-outside-paths"})
         sub->get_option(n)->group(kGroupTree);
 
     std::string style_help = "Style:";
@@ -263,6 +273,12 @@ Runner add_render(CLI::App& app) {
                   "Draw the built-in lit test scene (a sphere on a floor) instead")
         ->group(kGroupRender);
     sub->add_flag("--list-keys", args->list_keys, "Print every scene-file key and its option, then stop");
+    sub->add_option("--max-work", args->max_work,
+                    "Work budget: pixel visits allowed, as a multiple of the image's pixels (0 = no bound; "
+                    "cli/work_limits.hpp)")
+        ->check(CLI::Range(0.0, kMaxMaxWork))
+        ->capture_default_str()
+        ->group(kGroupRender);
 
     sub->add_option(
            "-o,--output", args->output,

@@ -10,10 +10,13 @@ void add_mesh_options(CLI::App* sub, MeshSourceArgs& a) {
     sub->add_option("--textures-dir", a.texture_dirs, "Also look for textures here (repeatable)");
     sub->add_option("--leaf-material", a.leaf_materials,
                     "This material is leaves, every other one bark (repeatable; overrides the name rules)");
+    sub->add_flag("--allow-outside-paths", a.allow_outside,
+                  "Let the input's references (mtllib, map_Kd, a scene file's paths, #include) name files "
+                  "outside its folder (default: refused; docs/security-inputs.md)");
 }
 
 Result<LoadedMesh> load_mesh(const MeshSourceArgs& a) {
-    auto scene = io::load_obj(a.file);
+    auto scene = io::load_obj(a.file, a.allow_outside);
     if (!scene) return scene.error();
     LoadedMesh out;
     out.scene = std::move(*scene);
@@ -23,9 +26,11 @@ Result<LoadedMesh> load_mesh(const MeshSourceArgs& a) {
     to.texture_dirs = a.texture_dirs;
     to.texture_dirs.push_back(to.obj_folder + "/../Textures");
     to.texture_dirs.push_back(to.obj_folder + "/Textures");
-    for (const auto& t : a.textures) {
-        auto b = io::parse_texture_binding(t);
+    to.allow_outside = a.allow_outside;
+    for (size_t i = 0; i < a.textures.size(); ++i) {
+        auto b = io::parse_texture_binding(a.textures[i]);
         if (!b) return b.error();
+        b->confined = i < a.scene_textures;
         to.bindings.push_back(*b);
     }
     auto bound = a.decode_textures ? io::bind_textures(out.scene, to, &out.warnings)

@@ -21,6 +21,10 @@ struct MeshSourceArgs {
     std::vector<std::string> texture_dirs;   // searched after the OBJ's folder
     std::vector<std::string> leaf_materials; // override of the leaf rules
     bool decode_textures = true;             // false: resolve only (no pixels, alpha rule unused)
+    // --allow-outside-paths: the OBJ's mtllib and its MTL's map_Kd/map_d may
+    // name files outside the OBJ's folder and the texture folders.
+    bool allow_outside = false;
+    size_t scene_textures = 0; // the first this many `textures` came from a scene file (confined)
 };
 
 struct LoadedMesh {
@@ -30,11 +34,13 @@ struct LoadedMesh {
     std::vector<Error> warnings; // texture warnings (the OBJ's own are in scene.warnings)
 };
 
-// Adds --texture, --textures-dir and --leaf-material to `sub`.
+// Adds --texture, --textures-dir, --leaf-material and --allow-outside-paths to `sub`.
 void add_mesh_options(CLI::App* sub, MeshSourceArgs& args);
 
 // Reads args.file. The OBJ's folder, then args.texture_dirs, then
-// "<folder>/../Textures" and "<folder>/Textures" are searched for textures.
+// "<folder>/../Textures" and "<folder>/Textures" are searched for textures;
+// what the mesh names (mtllib, map_Kd, map_d) must lie inside those folders
+// unless args.allow_outside (io/confine.hpp).
 Result<LoadedMesh> load_mesh(const MeshSourceArgs& args);
 
 } // namespace canopy::cli

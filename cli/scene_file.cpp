@@ -1,6 +1,7 @@
 #include "cli/scene_file.hpp"
 
 #include "core/text.hpp"
+#include "io/confine.hpp"
 
 #include <filesystem>
 #include <map>
@@ -31,6 +32,26 @@ bool is_path_option(const std::string& lname) {
     static const std::set<std::string> paths = {"lsystem", "mesh",   "view-file",    "textures-dir",
                                                 "output",  "passes", "regions-file", "painting"};
     return paths.count(lname) != 0;
+}
+
+// Path options that name files or folders to read: confined to the scene
+// file's folder unless allow_outside_paths (the written ones, output and
+// passes, are not reads).
+bool is_read_path_option(const std::string& lname) {
+    return is_path_option(lname) && lname != "output" && lname != "passes";
+}
+
+// Whether the paths of `f` may leave its folder: the command line's
+// --allow-outside-paths[=true|false] when given (the file cannot change it),
+// else the file's own tree.allow_outside_paths.
+bool outside_allowed(const io::SceneFile& f, const std::map<std::string, CLI::Option*>& by_key) {
+    auto it = by_key.find("tree.allow_outside_paths");
+    if (it == by_key.end()) return false;
+    if (it->second->count() > 0) return it->second->as<bool>();
+    for (const io::SceneValue& v : f.values)
+        if (v.table_index < 0 && v.name() == "tree.allow_outside_paths")
+            return v.type == io::SceneType::Bool && v.items[0].text == "true";
+    return false;
 }
 
 std::string resolve(const io::SceneFile& f, const std::string& p) {
@@ -184,6 +205,7 @@ Status apply_scene(const io::SceneFile& f, CLI::App& render, bool command_line_h
         if (!k.empty()) by_key[k] = o;
     }
     static const std::set<std::string> tree_source = {"tree.preset", "tree.lsystem", "tree.mesh"};
+    const io::Confinement conf = io::confine_to({f.folder}, outside_allowed(f, by_key));
 
     // File values per option, in file order; layers per table.
     std::map<CLI::Option*, std::pair<const io::SceneValue*, std::vector<std::string>>> file_values;
@@ -213,6 +235,11 @@ Status apply_scene(const io::SceneFile& f, CLI::App& render, bool command_line_h
         const std::string lname = o->get_lnames().front();
         for (std::string& s : *t) {
             if (is_path_option(lname)) s = resolve(f, s);
+            if (is_read_path_option(lname) && !s.empty() && !io::is_allowed(conf, s))
+                return at(f, v,
+                          "'" + quote_input(s, 80) +
+                              "' is outside the scene file's folder; allow_outside_paths = true under [tree] "
+                              "or --allow-outside-paths reads it");
         }
         file_values[o] = {&v, std::move(*t)};
     }

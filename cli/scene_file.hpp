@@ -15,7 +15,14 @@
 // after them. The tree source (preset, lsystem, mesh) is one choice: a
 // source on the command line replaces the file's. Paths in the file are
 // relative to the file's folder (texture binding files are searched for as
-// on the command line: the OBJ's folder, then textures_dir). [[regions.layers]] tables replace the
+// on the command line: the OBJ's folder, then textures_dir). The paths it
+// reads (tree.mesh, tree.lsystem, tree.view_file, tree.textures_dir,
+// regions.file, regions.painting) must resolve, symbolic links followed,
+// inside the file's folder: "scene.toml:LINE:COL: tree.mesh: '/etc/shadow' is
+// outside the scene file's folder ..." (exit 3) otherwise, unless
+// `allow_outside_paths = true` under [tree] or --allow-outside-paths
+// (--allow-outside-paths=false on the command line pins it off: the file
+// cannot lift it then). [[regions.layers]] tables replace the
 // preset's layers (like --regions-clear-layers plus one --regions-layer
 // each).
 #pragma once

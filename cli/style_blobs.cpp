@@ -226,7 +226,8 @@ Style blobs_style() {
         auto scene = npr::blobs::build_blob_scene(
             *ctx.tree, o, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
         if (!scene) return report(scene.error());
-        auto f = npr::blobs::render_blobs(*scene, o, ctx.camera, *ctx.pool, want_passes ? &passes : nullptr);
+        auto f = npr::blobs::render_blobs(*scene, o, ctx.camera, *ctx.pool, want_passes ? &passes : nullptr,
+                                          ctx.budget);
         if (!f) return report(f.error());
         if (want_passes)
             if (Status st = write_passes(ctx.passes_dir, passes, f->image); !st) return report(st.error());

@@ -82,7 +82,9 @@ Style photo_style() {
         if (!args->key_light.empty()) // checked by number_list(3) while parsing
             parse_numbers(args->key_light, 3, &lights.lights[0].vector.x);
         if (args->ambient) lights.ambient = glm::vec3(*args->ambient);
-        if (Status st = raster::render_phong(cm, {}, lights, so, img, *ctx.pool); !st)
+        raster::DrawOptions draw;
+        draw.budget = ctx.budget;
+        if (Status st = raster::render_phong(cm, draw, lights, so, img, *ctx.pool); !st)
             return report(st.error());
         if (Status st = io::write_png(ctx.output, img); !st) return report(st.error());
         return int(kExitOk);

@@ -258,8 +258,10 @@ int render(const RegionArgs& a, const StyleContext& ctx) {
     npr::regions::RegionPasses passes;
     // A mesh from a file is painted with its own triangles.
     npr::regions::SourceMesh source{ctx.mesh, ctx.mesh_triangle_leaf};
+    npr::regions::RegionRenderOptions ro;
+    ro.budget = ctx.budget;
     auto f = npr::regions::render_regions(*ctx.tree, *o, ctx.camera, *ctx.pool, source,
-                                          ctx.passes_dir.empty() ? nullptr : &passes);
+                                          ctx.passes_dir.empty() ? nullptr : &passes, ro);
     if (!f) return report(f.error());
     raster::ImageRGBA8 out = std::move(f->image);
     if (!o->background && ctx.background_set && ctx.background.a > 0.0f) {

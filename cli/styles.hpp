@@ -18,6 +18,7 @@
 #include "raster/camera.hpp"
 #include "raster/mesh.hpp"
 #include "raster/thread_pool.hpp"
+#include "raster/work_budget.hpp"
 
 namespace canopy::cli {
 
@@ -35,6 +36,7 @@ struct StyleContext {
     std::string passes_dir;                       // "" = no intermediate passes
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
     bool background_set = false;                  // --background was given (else the style's own default)
+    raster::WorkBudget* budget = nullptr;         // --max-work: every draw and per-pixel pass charges it
 };
 
 struct Style {

@@ -1,18 +1,32 @@
 #include "cli/tree_source.hpp"
 
 #include "core/text.hpp"
+#include "io/confine.hpp"
 #include "io/image_io.hpp"
 #include "plant/lsystem/limits.hpp"
 
 namespace canopy::cli {
 
-Result<std::string> read_include(const std::string& including_file, const std::string& path) {
+Result<std::string> read_include(const std::string& including_file, const std::string& path,
+                                 const std::string& root_folder, bool allow_outside) {
     std::string full = path;
     if (!path.empty() && path[0] != '/') {
         size_t slash = including_file.find_last_of('/');
         if (slash != std::string::npos) full = including_file.substr(0, slash + 1) + path;
     }
+    const io::Confinement conf = io::confine_to({root_folder}, allow_outside);
+    if (!io::is_allowed(conf, full))
+        return make_error(ErrorKind::InvalidInput,
+                          "is outside the L-system file's folder; --allow-outside-paths reads it");
     return io::read_text_file(full, plant::limits::kMaxSourceBytes);
+}
+
+plant::IncludeReader include_reader(const std::string& lsystem_file, bool allow_outside) {
+    const size_t slash = lsystem_file.find_last_of('/');
+    const std::string root = slash == std::string::npos ? "." : lsystem_file.substr(0, slash + 1);
+    return [root, allow_outside](const std::string& including, const std::string& path) {
+        return read_include(including, path, root, allow_outside);
+    };
 }
 
 Result<TreeSource> load_tree(const TreeSourceArgs& args) {
@@ -46,7 +60,8 @@ Result<TreeSource> load_tree(const TreeSourceArgs& args) {
         if (!v) return v.error();
         view_text = std::move(*v);
     }
-    auto grown = plant::grow_tree(*text, args.file, view_text, args.view_file, grow, read_include);
+    auto grown = plant::grow_tree(*text, args.file, view_text, args.view_file, grow,
+                                  include_reader(args.file, args.allow_outside));
     if (!grown) return grown.error();
     src.tree = std::move(*grown);
     src.name = args.file;

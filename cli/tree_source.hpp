@@ -17,6 +17,7 @@ struct TreeSourceArgs {
     std::string view_file; // cpfg view file for `file`
     int steps = -1;        // -1 = the grammar's derivation length
     std::optional<uint64_t> seed;
+    bool allow_outside = false; // #include may name files outside the L-system file's folder
 };
 
 struct TreeSource {
@@ -28,9 +29,17 @@ struct TreeSource {
 };
 
 // Reads and grows the tree (file access for .l and #include happens here).
+// An #include must resolve (symbolic links followed) inside the folder of
+// args.file unless args.allow_outside: "file:line: #include '...' is
+// outside ..." (exit 3) otherwise.
 Result<TreeSource> load_tree(const TreeSourceArgs& args);
 
-// Reads an #include relative to the including file, for plant::IncludeReader.
-Result<std::string> read_include(const std::string& including_file, const std::string& path);
+// Reads an #include relative to the including file, for plant::IncludeReader;
+// refuses one that resolves outside `root_folder` unless allow_outside.
+Result<std::string> read_include(const std::string& including_file, const std::string& path,
+                                 const std::string& root_folder, bool allow_outside);
+
+// read_include confined to the folder of `lsystem_file` (the top-level file).
+plant::IncludeReader include_reader(const std::string& lsystem_file, bool allow_outside);
 
 } // namespace canopy::cli

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/text.hpp"
 #include "io/limits.hpp"
 
 namespace canopy::io {
@@ -110,6 +111,31 @@ bool iequals(std::string_view a, std::string_view b) {
     return true;
 }
 
+Status check_text_kind(std::string_view src, const std::string& file_name, const char* kind,
+                       bool (*is_keyword)(std::string_view)) {
+    int line = 1;
+    for (size_t i = 0; i < src.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(src[i]);
+        if (c == '\n') ++line;
+        if (c >= 0x20 || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r') continue;
+        static const char kHex[] = "0123456789abcdef";
+        return make_error(ErrorKind::InvalidInput,
+                          c == 0 ? std::string("NUL byte in a text line (binary file?)")
+                                 : std::string("control byte 0x") + kHex[c >> 4] + kHex[c & 15] +
+                                       " in a text line (binary file?)",
+                          file_name, line);
+    }
+    LineReader reader(src, file_name);
+    std::string_view first;
+    if (!reader.next(&first)) return {}; // empty, or an error the parser reports
+    std::string_view rest = first;
+    if (is_keyword(next_token(&rest))) return {};
+    const std::string k(kind);
+    return make_error(ErrorKind::InvalidInput,
+                      "not an " + k + " file: its first statement is not one " + k + " has", file_name,
+                      reader.line_number());
+}
+
 } // namespace text
 
 namespace {
@@ -177,6 +203,28 @@ bool parse_one(std::string_view rest, float* out) {
     return next_token(&rest).empty();
 }
 
+// The statements Canopy reads.
+bool used_keyword(std::string_view key) {
+    return iequals(key, "Kd") || iequals(key, "Ks") || iequals(key, "Ns") || iequals(key, "d") ||
+           iequals(key, "Tr") || iequals(key, "map_Kd") || iequals(key, "map_d");
+}
+
+// Valid MTL (and its common PBR extensions) that Canopy does not use.
+bool ignored_keyword(std::string_view key) {
+    static constexpr const char* kIgnored[] = {
+        "Ka",       "Ke",     "Ni",        "illum",  "Tf",     "sharpness", "map_Ka",  "map_Ks", "map_Ns",
+        "map_bump", "bump",   "disp",      "decal",  "refl",   "norm",      "map_Ke",  "Pr",     "Pm",
+        "Ps",       "Pc",     "Pcr",       "aniso",  "anisor", "map_Pr",    "map_Pm",  "map_Ps", "map_Pc",
+        "map_Pcr",  "map_Pa", "map_aniso", "map_Tr", "Tc",     "map_Disp",  "map_Norm"};
+    for (const char* k : kIgnored)
+        if (iequals(key, k)) return true;
+    return false;
+}
+
+bool mtl_keyword(std::string_view key) {
+    return iequals(key, "newmtl") || used_keyword(key) || ignored_keyword(key);
+}
+
 } // namespace
 
 Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name) {
@@ -184,6 +232,7 @@ Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name)
         return make_error(ErrorKind::LimitExceeded,
                           "material library larger than " + std::to_string(limits::kMaxMtlBytes) + " bytes",
                           file_name);
+    if (Status st = text::check_text_kind(src, file_name, "MTL", mtl_keyword); !st) return st.error();
     MtlLibrary lib;
     text::LineReader reader(src, file_name);
     std::string_view line;
@@ -201,14 +250,14 @@ Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name)
         rest = trim(rest);
         auto bad = [&](const char* what) {
             return make_error(ErrorKind::InvalidInput,
-                              std::string(key) + ": " + what + ", got '" + std::string(rest) + "'", file_name,
+                              std::string(key) + ": " + what + ", got '" + quote_input(rest) + "'", file_name,
                               ln);
         };
         if (iequals(key, "newmtl")) {
             std::string name(rest);
             skipping_repeat = names.count(name) != 0;
             if (skipping_repeat) {
-                warn("material '" + name + "' defined again; the first definition is kept", ln);
+                warn("material '" + quote_input(name) + "' defined again; the first definition is kept", ln);
                 cur = nullptr;
                 continue;
             }
@@ -220,22 +269,13 @@ Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name)
             lib.materials.push_back(MtlMaterial{});
             cur = &lib.materials.back();
             cur->name = std::move(name);
+            cur->file = file_name;
             cur->line = ln;
             continue;
         }
-        bool known = iequals(key, "Kd") || iequals(key, "Ks") || iequals(key, "Ns") || iequals(key, "d") ||
-                     iequals(key, "Tr") || iequals(key, "map_Kd") || iequals(key, "map_d");
-        if (!known) {
-            static constexpr const char* kIgnored[] = {
-                "Ka",     "Ke",        "Ni",       "illum",  "Tf",       "sharpness", "map_Ka",
-                "map_Ks", "map_Ns",    "map_bump", "bump",   "disp",     "decal",     "refl",
-                "norm",   "map_Ke",    "Pr",       "Pm",     "Ps",       "Pc",        "Pcr",
-                "aniso",  "anisor",    "map_Pr",   "map_Pm", "map_Ps",   "map_Pc",    "map_Pcr",
-                "map_Pa", "map_aniso", "map_Tr",   "Tc",     "map_Disp", "map_Norm"};
-            bool ignored = false;
-            for (const char* k : kIgnored) ignored = ignored || iequals(key, k);
-            if (!ignored && warned.insert(std::string(key)).second)
-                warn("unknown statement '" + std::string(key) + "' skipped", ln);
+        if (!used_keyword(key)) {
+            if (!ignored_keyword(key) && warned.insert(std::string(key)).second)
+                warn("unknown statement '" + quote_input(key) + "' skipped", ln);
             continue;
         }
         if (skipping_repeat) continue;
@@ -264,8 +304,10 @@ Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name)
             cur->opacity = iequals(key, "d") ? v : 1.0f - v;
         } else if (iequals(key, "map_Kd")) {
             cur->map_kd = texture_path(rest);
+            cur->map_kd_line = ln;
         } else if (iequals(key, "map_d")) {
             cur->map_d = texture_path(rest);
+            cur->map_d_line = ln;
         }
     }
     if (reader.failed()) return reader.error();

@@ -30,7 +30,9 @@ struct MtlMaterial {
     float opacity = 1.0f;                // d, or 1 - Tr
     std::string map_kd;                  // path as written, texture options removed; empty = none
     std::string map_d;
-    int line = 0; // line of its "newmtl"
+    std::string file;                    // the library it came from (parse_mtl's file_name)
+    int line = 0;                        // line of its "newmtl"
+    int map_kd_line = 0, map_d_line = 0; // lines of map_Kd and map_d (0 = none)
 };
 
 struct MtlLibrary {
@@ -78,6 +80,13 @@ std::string_view next_token(std::string_view* s);
 bool parse_float(std::string_view token, float* out);
 // "Kd"-style keyword comparison, ASCII case-insensitive.
 bool iequals(std::string_view a, std::string_view b);
+// Refuses, before any of it is parsed or quoted, text that is not a text file
+// of the kind named: a control byte other than tab, LF, VT, FF and CR
+// (binary data; "file:line: NUL byte in a text line (binary file?)"), or a
+// first statement that `is_keyword` does not know ("file:line: not an OBJ
+// file: ..."; the statement is not quoted). Text with no statement passes.
+Status check_text_kind(std::string_view text, const std::string& file_name, const char* kind,
+                       bool (*is_keyword)(std::string_view));
 
 } // namespace text
 

@@ -11,6 +11,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/text.hpp"
 #include "io/limits.hpp"
 
 namespace canopy::io {
@@ -21,7 +22,7 @@ using text::parse_float;
 
 // "v: '1e39' is out of float range".
 std::string bad_number(const char* key, std::string_view token) {
-    return std::string(key) + ": '" + std::string(token) + "' " +
+    return std::string(key) + ": '" + quote_input(token) + "' " +
            number_status_text(canopy::parse_float(token).status);
 }
 using text::trim;
@@ -118,7 +119,7 @@ struct Parser {
         auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
         if (tok.empty() || ec != std::errc() || p != tok.data() + tok.size())
             return fail(ErrorKind::InvalidInput,
-                        std::string("malformed ") + what + " index '" + std::string(tok) + "'", line);
+                        std::string("malformed ") + what + " index '" + quote_input(tok) + "'", line);
         *in_range = false;
         if (v == 0) {
             *why = std::string(what) + " index 0 is invalid (OBJ indices start at 1)";
@@ -174,12 +175,12 @@ struct Parser {
                     pn = tok.substr(s2 + 1);
                     if (pn.find('/') != std::string_view::npos || pn.empty())
                         return fail(ErrorKind::InvalidInput,
-                                    "malformed face corner '" + std::string(tok) +
+                                    "malformed face corner '" + quote_input(tok) +
                                         "' (expected v, v/vt, v//vn or v/vt/vn)",
                                     line);
                 } else if (pt.empty()) {
                     return fail(ErrorKind::InvalidInput,
-                                "malformed face corner '" + std::string(tok) +
+                                "malformed face corner '" + quote_input(tok) +
                                     "' (expected v, v/vt, v//vn or v/vt/vn)",
                                 line);
                 }
@@ -253,7 +254,7 @@ struct Parser {
         for (const std::string& name : names) {
             if (name.empty()) continue;
             if (!read_mtl) {
-                warn("material library '" + name + "' not read (no reader given)", line);
+                warn("material library '" + quote_input(name) + "' not read (no reader given)", line);
                 continue;
             }
             if (++libraries_read > limits::kMaxMtlLibraries)
@@ -262,7 +263,13 @@ struct Parser {
                             line);
             Result<std::string> txt = read_mtl(name);
             if (!txt) {
-                warn("cannot read material library '" + name + "': " + txt.error().to_string(), line);
+                // A library the reader refuses (outside the mesh's folder) stops the read: the
+                // mesh would render differently than its author meant, and silently.
+                const ErrorKind k = txt.error().kind;
+                if (k != ErrorKind::Io && k != ErrorKind::LimitExceeded)
+                    return fail(k, txt.error().message, line);
+                warn("cannot read material library '" + quote_input(name) + "': " + txt.error().to_string(),
+                     line);
                 continue;
             }
             Result<MtlLibrary> lib = parse_mtl(*txt, name);
@@ -341,7 +348,7 @@ struct Parser {
                 auto [p, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), s);
                 if (ec != std::errc() || p != rest.data() + rest.size())
                     return fail(ErrorKind::InvalidInput,
-                                "s needs a smoothing group number or 'off', got '" + std::string(rest) + "'",
+                                "s needs a smoothing group number or 'off', got '" + quote_input(rest) + "'",
                                 ln);
                 smooth = s;
             }
@@ -350,7 +357,7 @@ struct Parser {
         } else if (key == "p") {
             ++out.point_statements;
         } else if (warned_keywords.size() < 64 && warned_keywords.insert(std::string(key)).second) {
-            warn("unsupported statement '" + std::string(key) + "' skipped", ln);
+            warn("unsupported statement '" + quote_input(key) + "' skipped", ln);
         }
         return {};
     }
@@ -559,6 +566,20 @@ Status build(Parser& ps, ObjScene& out) {
     return {};
 }
 
+// Every statement keyword of the OBJ format (Wavefront's appendix B1), so
+// that a file which starts with none of them is refused as not an OBJ.
+bool obj_keyword(std::string_view k) {
+    static constexpr const char* kKeywords[] = {
+        "v",     "vt",       "vn",       "vp",     "f",          "l",         "p",      "g",
+        "o",     "s",        "usemtl",   "mtllib", "cstype",     "deg",       "bmat",   "step",
+        "curv",  "curv2",    "surf",     "parm",   "trim",       "hole",      "scrv",   "sp",
+        "end",   "con",      "mg",       "lod",    "shadow_obj", "trace_obj", "ctech",  "stech",
+        "bevel", "c_interp", "d_interp", "call",   "csh",        "maplib",    "usemap", "res"};
+    for (const char* w : kKeywords)
+        if (k == w) return true;
+    return false;
+}
+
 } // namespace
 
 Result<ObjScene> parse_obj(std::string_view src, const std::string& file_name, const MtlReader& read_mtl) {
@@ -569,6 +590,7 @@ Result<ObjScene> parse_obj(std::string_view src, const std::string& file_name, c
                             (uint8_t(src[0]) == 0xFF && uint8_t(src[1]) == 0xFE)))
         return make_error(ErrorKind::Unsupported,
                           "UTF-16 text is not supported; save the file as UTF-8 or ASCII", file_name, 1);
+    if (Status st = text::check_text_kind(src, file_name, "OBJ", obj_keyword); !st) return st.error();
     ObjScene scene;
     Parser ps(file_name, read_mtl, scene);
     text::LineReader reader(src, file_name);

@@ -10,6 +10,7 @@
 
 #include <stb/stb_image.h>
 
+#include "io/confine.hpp"
 #include "io/image_io.hpp"
 
 namespace canopy::io {
@@ -24,8 +25,15 @@ std::string normalise(std::string path) {
     return path;
 }
 
-// The first of folder/name, dir/name, dir/basename(name) that exists.
-std::string find_file(const std::string& name, const TextureOptions& options) {
+// What find_file found: the path, or "" and whether a candidate was refused.
+struct Found {
+    std::string path;
+    bool refused = false; // a candidate lay outside the confinement (its existence was not tested)
+};
+
+// The first of folder/name, dir/name, dir/basename(name) that lies inside
+// `conf` and exists.
+Found find_file(const std::string& name, const TextureOptions& options, const Confinement& conf) {
     namespace fs = std::filesystem;
     std::error_code ec;
     std::string n = normalise(name);
@@ -45,9 +53,15 @@ std::string find_file(const std::string& name, const TextureOptions& options) {
             tries.push_back(dir / p.filename());
         }
     }
-    for (const auto& t : tries)
-        if (fs::is_regular_file(t, ec)) return t.lexically_normal().string();
-    return {};
+    Found f;
+    for (const auto& t : tries) {
+        if (!is_allowed(conf, t.string())) {
+            f.refused = true;
+            continue;
+        }
+        if (fs::is_regular_file(t, ec)) return {t.lexically_normal().string(), false};
+    }
+    return f;
 }
 
 // Exports often name no texture but call the material after its image
@@ -289,8 +303,35 @@ Result<TextureBinding> parse_texture_binding(std::string_view text) {
     return b;
 }
 
+namespace {
+
+// The folders a mesh's own references may resolve into: the OBJ's and the
+// texture folders searched (relative ones under the OBJ's folder and as given).
+Confinement texture_confinement(const TextureOptions& options) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> roots{options.obj_folder.empty() ? "." : options.obj_folder};
+    for (const auto& d : options.texture_dirs) {
+        if (fs::path(d).is_relative() && !options.obj_folder.empty())
+            roots.push_back((fs::path(options.obj_folder) / d).string());
+        roots.push_back(d);
+    }
+    return confine_to(roots, options.allow_outside);
+}
+
+Error outside(const std::string& what, const std::string& path, const std::string& file, int line) {
+    return make_error(
+        ErrorKind::InvalidInput,
+        what + " '" + quote_input(path, 80) +
+            "' is outside the mesh's folder and texture folders; --allow-outside-paths reads it",
+        file, line);
+}
+
+} // namespace
+
 Result<std::vector<BoundTexture>> resolve_textures(const ObjScene& scene, const TextureOptions& options,
                                                    std::vector<Error>* warnings) {
+    const Confinement conf = texture_confinement(options);
+    const Confinement anywhere = confine_to({}, true);
     std::vector<BoundTexture> out(scene.materials.size());
     for (size_t i = 0; i < scene.materials.size(); ++i) out[i].material = scene.materials[i].mtl.name;
     for (const auto& b : options.bindings) {
@@ -304,10 +345,15 @@ Result<std::vector<BoundTexture>> resolve_textures(const ObjScene& scene, const 
                                                            "' (it has " + (names.empty() ? "none" : names) +
                                                            ")");
         }
-        std::string path = find_file(b.file, options);
-        if (path.empty())
+        const Found found = find_file(b.file, options, b.confined ? conf : anywhere);
+        if (found.path.empty() && found.refused)
+            return outside("texture binding '" + quote_input(b.material) + "=" + quote_input(b.file) +
+                               "': file",
+                           b.file, "", 0);
+        if (found.path.empty())
             return make_error(ErrorKind::Io,
                               "texture binding '" + b.material + "=" + b.file + "': file not found", b.file);
+        const std::string& path = found.path;
         out[i].file = path;
         out[i].from = "binding";
     }
@@ -315,21 +361,28 @@ Result<std::vector<BoundTexture>> resolve_textures(const ObjScene& scene, const 
         if (!out[i].from.empty()) continue;
         const MtlMaterial& m = scene.materials[i].mtl;
         if (m.map_kd.empty()) continue;
-        std::string path = find_file(m.map_kd, options);
+        const Found found = find_file(m.map_kd, options, conf);
+        if (found.path.empty() && found.refused) return outside("map_Kd", m.map_kd, m.file, m.map_kd_line);
+        const std::string& path = found.path;
         if (path.empty()) {
             if (warnings)
-                warnings->push_back(
-                    make_error(ErrorKind::Io,
-                               "material '" + m.name + "': map_Kd '" + m.map_kd + "' not found", m.map_kd));
+                warnings->push_back(make_error(ErrorKind::Io,
+                                               "material '" + quote_input(m.name) + "': map_Kd '" +
+                                                   quote_input(m.map_kd, 80) + "' not found",
+                                               m.file, m.map_kd_line));
             continue;
         }
         out[i].file = path;
         out[i].from = "map_Kd";
         if (!m.map_d.empty() && normalise(m.map_d) != normalise(m.map_kd)) {
-            std::string a = find_file(m.map_d, options);
+            const Found fa = find_file(m.map_d, options, conf);
+            if (fa.path.empty() && fa.refused) return outside("map_d", m.map_d, m.file, m.map_d_line);
+            const std::string& a = fa.path;
             if (a.empty() && warnings)
-                warnings->push_back(make_error(
-                    ErrorKind::Io, "material '" + m.name + "': map_d '" + m.map_d + "' not found", m.map_d));
+                warnings->push_back(make_error(ErrorKind::Io,
+                                               "material '" + quote_input(m.name) + "': map_d '" +
+                                                   quote_input(m.map_d, 80) + "' not found",
+                                               m.file, m.map_d_line));
             out[i].alpha = a;
         }
     }
@@ -337,6 +390,15 @@ Result<std::vector<BoundTexture>> resolve_textures(const ObjScene& scene, const 
         if (!out[i].from.empty() || !scene.materials[i].mtl.map_kd.empty()) continue;
         std::string path = find_by_material_name(out[i].material, options);
         if (path.empty()) continue;
+        if (!is_allowed(conf, path)) { // a link in a searched folder that leads out of them
+            if (warnings)
+                warnings->push_back(make_error(ErrorKind::Io,
+                                               "material '" + quote_input(out[i].material) + "': image '" +
+                                                   quote_input(path, 80) +
+                                                   "' is outside the mesh's folders; not used",
+                                               path));
+            continue;
+        }
         out[i].file = path;
         out[i].from = "name";
     }

@@ -5,9 +5,10 @@
 // "MATERIAL=FILE" given by the user, then the MTL's map_Kd (and map_d for
 // the alpha), then, for a material with neither, an image named after the
 // material (Tree_Leaves -> Tree_Leaves.png; or the only Birch_Leaves_*.png).
-// Files are looked up relative to the OBJ's folder and to `texture_dirs`. Images are decoded from memory only
-// after stbi_info says they are within io/image_io.hpp's limits, so a hostile header never makes the decoder
-// allocate gigabytes; the decoder is also a fuzz target (decode_texture).
+// Files are looked up relative to the OBJ's folder and to `texture_dirs`, and what the MTL names must lie
+// inside those folders (io/confine.hpp; TextureOptions::allow_outside lifts it). Images are decoded from
+// memory only after stbi_info says they are within io/image_io.hpp's limits, so a hostile header never makes
+// the decoder allocate gigabytes; the decoder is also a fuzz target (decode_texture).
 #pragma once
 
 #include <string>
@@ -28,6 +29,7 @@ Result<raster::Texture> decode_texture(std::string_view bytes, const std::string
 struct TextureBinding {
     std::string material;
     std::string file;
+    bool confined = false; // from a scene file: the file found must lie in the searched folders
 };
 
 // Parses "Bark=Tree_Bark.jpg"; the material name may hold spaces, the file
@@ -48,6 +50,12 @@ struct TextureOptions {
     std::string obj_folder;                // folder of the OBJ (relative names start here)
     std::vector<std::string> texture_dirs; // also searched, in order (e.g. "../Textures")
     float alpha_cutoff = 0.5f;             // set on materials whose texture has alpha
+    // map_Kd / map_d, images found by a material's name and confined bindings
+    // must resolve (symbolic links followed) inside obj_folder or one of
+    // texture_dirs; else an error naming the MTL file and line (exit 3). true
+    // = anywhere (--allow-outside-paths). Bindings given on the command line
+    // are the user's own choice and never confined.
+    bool allow_outside = false;
 };
 
 // Decides what each material of `scene` is bound to, without reading pixels.

@@ -261,6 +261,50 @@ static Status check_draw(const ClipMesh& cm, const DrawOptions& opt, Rect& regio
     return {};
 }
 
+// The pixel work a draw would do, for its budget (raster/work_budget.hpp):
+// per triangle its pixel box clipped to the writable pixels, or the whole
+// writable box when it needs clipping; nothing for one that is dropped
+// (non-finite) or wholly beyond one side of the view. Sums per chunk, in
+// chunk order, so the total is the same for any thread count.
+static uint64_t estimate_work(const ClipMesh& cm, const DrawOptions& opt, const detail::DrawContext& dc,
+                              uint64_t total, ThreadPool& pool) {
+    const detail::PixelBox& wb = dc.wbox;
+    if (wb.x1 < wb.x0 || wb.y1 < wb.y0) return 0;
+    const uint64_t whole = uint64_t(wb.x1 - wb.x0 + 1) * uint64_t(wb.y1 - wb.y0 + 1);
+    const uint32_t* idx = cm.mesh->indices.data();
+    const ClipMesh::Screen* scr = cm.screen.data();
+    constexpr uint32_t kOutSides = detail::kOutLeft | detail::kOutRight | detail::kOutBottom |
+                                   detail::kOutTop | detail::kOutNear | detail::kOutFar;
+    const uint32_t nchunks = uint32_t((total + limits::kChunkTriangles - 1) / limits::kChunkTriangles);
+    std::vector<uint64_t> part(nchunks, 0);
+    pool.run(nchunks, [&](uint32_t c, int) {
+        uint64_t sum = 0;
+        const uint64_t begin = uint64_t(c) * limits::kChunkTriangles;
+        const uint64_t end = std::min<uint64_t>(begin + limits::kChunkTriangles, total);
+        for (uint64_t k = begin; k < end; ++k) {
+            const size_t t = opt.triangles.empty() ? size_t(k) : size_t(opt.triangles[k]);
+            const ClipMesh::Screen& a = scr[idx[3 * t]];
+            const ClipMesh::Screen& b = scr[idx[3 * t + 1]];
+            const ClipMesh::Screen& d = scr[idx[3 * t + 2]];
+            const uint32_t any = a.outcode | b.outcode | d.outcode;
+            if ((any & detail::kOutNonFinite) || (a.outcode & b.outcode & d.outcode & kOutSides)) continue;
+            if (any & detail::kNeedsClip) {
+                sum += whole;
+                continue;
+            }
+            const int64_t x0 = std::max<int64_t>(detail::floor_sub(std::min({a.x, b.x, d.x}) - dc.ox), wb.x0);
+            const int64_t y0 = std::max<int64_t>(detail::floor_sub(std::min({a.y, b.y, d.y}) - dc.oy), wb.y0);
+            const int64_t x1 = std::min<int64_t>(detail::floor_sub(std::max({a.x, b.x, d.x}) - dc.ox), wb.x1);
+            const int64_t y1 = std::min<int64_t>(detail::floor_sub(std::max({a.y, b.y, d.y}) - dc.oy), wb.y1);
+            if (x1 >= x0 && y1 >= y0) sum += uint64_t(x1 - x0 + 1) * uint64_t(y1 - y0 + 1);
+        }
+        part[c] = sum;
+    });
+    uint64_t sum = 0;
+    for (uint64_t p : part) sum += p;
+    return sum;
+}
+
 // Draws into `out` (cleared first if `clear`), or, when `sink` is given, into
 // no G-buffer at all: each tile goes to the sink once covered (a cleared draw
 // of a single batch only).
@@ -285,6 +329,8 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
     std::vector<std::unique_ptr<detail::TileBuffer>> buffers(size_t(pool.size()));
     std::vector<Chunk> chunks;
     const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
+    if (opt.budget)
+        if (Status s = charge(opt.budget, estimate_work(cm, opt, dc, total, pool)); !s) return s;
 
     if (clear && total == 0 && out) {
         out->clear();

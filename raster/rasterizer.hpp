@@ -23,6 +23,7 @@
 #include "raster/gbuffer.hpp"
 #include "raster/mesh.hpp"
 #include "raster/thread_pool.hpp"
+#include "raster/work_budget.hpp"
 
 namespace canopy::raster {
 
@@ -70,6 +71,9 @@ struct DrawOptions {
     std::span<const uint32_t> triangles;
     // Use the scalar reference instead of the SIMD kernels (for tests).
     bool scalar_reference = false;
+    // Charged with the draw's pixel work before any pixel is covered; the draw
+    // fails with LimitExceeded past its limit (raster/work_budget.hpp). nullptr = unbounded.
+    WorkBudget* budget = nullptr;
 };
 
 // Clears `out` to the region's size and draws into it.

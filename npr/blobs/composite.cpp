@@ -17,7 +17,8 @@ std::vector<size_t> painter_order(std::span<const Billboard> billboards) {
 
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
-                      raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool) {
+                      raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
+                      raster::WorkBudget* budget) {
     const int W = tree.camera.width, H = tree.camera.height;
     const uint8_t bg[4] = {raster::to_u8(background.r), raster::to_u8(background.g),
                            raster::to_u8(background.b), raster::to_u8(background.a)};
@@ -34,6 +35,7 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
     d.triangles = triangles;
     d.scalar_reference = scalar_reference;
     d.region = region;
+    d.budget = budget;
     if (Status s = raster::rasterize(tree, d, g, pool); !s) return s;
     raster::ShadeOptions so;
     so.background = background;

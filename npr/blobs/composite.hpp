@@ -30,7 +30,8 @@ std::vector<size_t> painter_order(std::span<const Billboard> billboards);
 // none) and Phong-shaded under `lights` over it.
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
-                      raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool);
+                      raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
+                      raster::WorkBudget* budget = nullptr);
 
 // frame: the structure already shaded over the background; structure: its
 // G-buffer, anywhere in the frame (origin_x/y); pixels outside it have no

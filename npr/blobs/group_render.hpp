@@ -54,8 +54,9 @@ VertexScreen vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool)
 raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
                          const std::vector<uint32_t>& triangles, int pad);
 
-// Draws `triangles` alone into `region`: ids and depth of that group only.
+// Draws `triangles` alone into `region`: ids and depth of that group only
+// (charging `budget`, raster/work_budget.hpp).
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
-                    raster::GBuffer& out, raster::ThreadPool& pool);
+                    raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr);
 
 } // namespace canopy::npr::blobs

@@ -47,6 +47,7 @@ struct Shared {
     raster::LightSet blend;
     OutlineStyle outline;
     glm::vec3 ink_colour;
+    raster::WorkBudget* budget = nullptr;
 };
 
 // One worker's buffers, reused from blob to blob (they grow to the largest
@@ -143,7 +144,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     const std::vector<uint32_t>& tris = sh.scene.triangles[k];
     if (region.width <= 0) return r;
     raster::GBuffer& g = sc.group;
-    if (Status s = group_render(sh.tree, tris, region, g, one); !s) {
+    if (Status s = group_render(sh.tree, tris, region, g, one, sh.budget); !s) {
         r.status = s;
         return r;
     }
@@ -404,14 +405,15 @@ Result<BlobFrame> render_blobs(const plant::TreeModel& model, const BlobOptions&
 }
 
 Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& options,
-                               const raster::Camera& camera, raster::ThreadPool& pool, BlobPasses* passes) {
+                               const raster::Camera& camera, raster::ThreadPool& pool, BlobPasses* passes,
+                               raster::WorkBudget* budget) {
     if (Status s = validate_blob_options(options); !s) return s.error();
     auto t0 = Clock::now(), t = t0;
     BlobFrame frame;
     const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
     if (!tree.status) return tree.status.error();
 
-    Shared sh{scene, options, camera, tree, blend_lights(options.blend_light, camera), {}, {}};
+    Shared sh{scene, options, camera, tree, blend_lights(options.blend_light, camera), {}, {}, budget};
     sh.outline.thin = options.outline_width;
     sh.outline.wide = options.outline_wide_width;
     glm::vec2 dir(options.outline_direction.x, -options.outline_direction.y);
@@ -434,7 +436,7 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
         raster::ThreadPool one(1);
         structure_status =
             draw_structure(tree, scene.structure_triangles, structure_region, options.scene_lights,
-                           options.background, options.scalar_reference, sg, frame.image, one);
+                           options.background, options.scalar_reference, sg, frame.image, one, budget);
         if (passes) passes->structure = frame.image;
         structure_seconds += since(ts);
     };
@@ -451,6 +453,11 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
              [&](uint32_t k, int) { regions[k] = screen_rect(tree, vs, scene.triangles[k], pad); });
     for (size_t k = 0; k < n; ++k) order_of_work[k] = uint32_t(k);
     auto area = [&](uint32_t k) { return int64_t(regions[k].width) * int64_t(regions[k].height); };
+    // Each group's per-pixel passes (coverage, shrink-wrap, outline, wash,
+    // detail, combine, billboard) visit its rectangle: charged before any runs.
+    uint64_t group_pixels = 0;
+    for (size_t k = 0; k < n; ++k) group_pixels += uint64_t(std::max<int64_t>(area(uint32_t(k)), 0));
+    if (Status s = raster::charge(budget, group_pixels); !s) return s.error();
     std::stable_sort(order_of_work.begin(), order_of_work.end(),
                      [&](uint32_t a, uint32_t b) { return area(a) > area(b); });
     std::vector<BlobOut> outs(n);

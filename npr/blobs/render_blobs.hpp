@@ -23,6 +23,7 @@
 #include "raster/camera.hpp"
 #include "raster/image.hpp"
 #include "raster/thread_pool.hpp"
+#include "raster/work_budget.hpp"
 
 namespace canopy::npr::blobs {
 
@@ -73,8 +74,12 @@ Result<BlobFrame> render_blobs(const plant::TreeModel& model, const BlobOptions&
                                BlobPasses* passes = nullptr);
 
 // The same from a scene built once (build_blob_scene), e.g. for many frames.
+// With a `budget` (raster/work_budget.hpp), every draw charges it and the
+// per-pixel passes of each group charge its rectangle's pixels, all before
+// that work is done: a tree of many groups each spanning the frame is
+// refused (LimitExceeded) in O(groups + triangles).
 Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& options,
                                const raster::Camera& camera, raster::ThreadPool& pool,
-                               BlobPasses* passes = nullptr);
+                               BlobPasses* passes = nullptr, raster::WorkBudget* budget = nullptr);
 
 } // namespace canopy::npr::blobs

@@ -6,6 +6,7 @@
 
 #include "npr/regions/clusters.hpp"
 #include "npr/regions/facing.hpp"
+#include "npr/regions/limits.hpp"
 #include "npr/regions/lookup.hpp"
 #include "npr/regions/slf.hpp"
 #include "npr/regions/synthesis.hpp"
@@ -185,6 +186,15 @@ Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, co
     geo.branches = options.branches;
     geo.faced = face_leaves(model, geo.eye, options.facing_rate);
     geo.clusters = region_clusters(geo.faced);
+    // The spherical SLF compares every leaf with every cluster of each generation.
+    uint64_t pairs = 0;
+    for (const auto& level : geo.clusters.levels) pairs += uint64_t(nl) * uint64_t(level.size());
+    if (pairs > limits::kMaxSphericalPairs)
+        return make_error(ErrorKind::LimitExceeded,
+                          "regions: " + std::to_string(nl) + " leaves against their clusters make " +
+                              std::to_string(pairs) +
+                              " leaf-cluster pairs for the spherical shading, more than " +
+                              std::to_string(limits::kMaxSphericalPairs) + " (npr/regions/limits.hpp)");
     geo.slf_basis = slf_basis(geo.faced, geo.clusters, camera);
     // Geometry: leaf i = object i + 1, every branch = object nl + 1.
     geo.branch_id = uint32_t(nl) + 1;
@@ -260,6 +270,7 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     raster::GBuffer& g = render.gbuffer ? *render.gbuffer : own;
     raster::DrawOptions dopt;
     dopt.scalar_reference = scalar;
+    dopt.budget = render.budget;
     if (Status s = raster::rasterize(cm, dopt, g, pool); !s) return s.error();
 
     // Leaves (and transparent empties) by table; then branches.

@@ -25,6 +25,7 @@
 #include "raster/image.hpp"
 #include "raster/mesh.hpp"
 #include "raster/thread_pool.hpp"
+#include "raster/work_budget.hpp"
 
 namespace canopy::npr::regions {
 
@@ -54,6 +55,8 @@ struct RegionRenderOptions {
     // frame keeps its memory mapped instead of faulting in a fresh one each
     // time (several ms a frame). The bytes do not depend on it.
     raster::GBuffer* gbuffer = nullptr;
+    // Charged by the frame's draws (raster/work_budget.hpp); nullptr = unbounded.
+    raster::WorkBudget* budget = nullptr;
 };
 
 // What a frame needs that depends only on the eye, the facing rate and the
