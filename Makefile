@@ -68,9 +68,9 @@ bench: build
 
 # libFuzzer targets (fuzz/, clang): the library under ASan + UBSan, coverage
 # reaching into it. See docs/fuzzing.md.
-FUZZ_TARGETS := fuzz_obj fuzz_lsystem fuzz_image fuzz_raster fuzz_scene
+FUZZ_TARGETS := fuzz_obj fuzz_lsystem fuzz_image fuzz_raster fuzz_scene fuzz_render
 FUZZ_FLAGS   := -timeout=25 -rss_limit_mb=2560 -print_final_stats=1
-.PHONY: fuzz-build fuzz-replay
+.PHONY: fuzz-build fuzz-replay fuzz-long
 
 fuzz-build: build-asan
 
@@ -84,6 +84,31 @@ fuzz: fuzz-build
 	  $(FUZZ_DIR)/fuzz/$$t $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) \
 	    -artifact_prefix=$(FUZZ_DIR)/artifacts/$$c- $(FUZZ_DIR)/corpus/$$c fuzz/corpus/$$c || exit 1; \
 	done
+
+# Nightly length: every target for FUZZ_LONG_SECONDS (an hour by default),
+# FUZZ_LONG_JOBS of them side by side (default: one per core). Each grows
+# $(FUZZ_DIR)/corpus/<target> from it and fuzz/corpus/<target>, logs to
+# $(FUZZ_DIR)/fuzz-long/<target>.log and writes a crash to
+# $(FUZZ_DIR)/artifacts/; at the end one line per target gives its
+# executions, and the exit status is non-zero if any target found something.
+FUZZ_LONG_SECONDS ?= 3600
+FUZZ_LONG_JOBS    ?= $(JOBS)
+fuzz-long: fuzz-build
+	@mkdir -p $(FUZZ_DIR)/fuzz-long $(FUZZ_DIR)/artifacts
+	@echo "== $(words $(FUZZ_TARGETS)) targets, $(FUZZ_LONG_SECONDS) s each, $(FUZZ_LONG_JOBS) at a time"
+	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(FUZZ_LONG_JOBS) -I{} sh -c ' \
+	  t={}; c=$${t#fuzz_}; mkdir -p $(FUZZ_DIR)/corpus/$$c; \
+	  if $(FUZZ_DIR)/fuzz/$$t $(FUZZ_FLAGS) -max_total_time=$(FUZZ_LONG_SECONDS) \
+	       -artifact_prefix=$(FUZZ_DIR)/artifacts/$$c- $(FUZZ_DIR)/corpus/$$c fuzz/corpus/$$c \
+	       >$(FUZZ_DIR)/fuzz-long/$$t.log 2>&1; \
+	  then echo "$$t: done"; else echo "$$t: FOUND SOMETHING, see $(FUZZ_DIR)/fuzz-long/$$t.log"; exit 1; fi'; \
+	  status=$$?; \
+	  for t in $(FUZZ_TARGETS); do \
+	    printf '%-14s %s executions, %s new units, peak %s MB\n' $$t \
+	      "$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_DIR)/fuzz-long/$$t.log)" \
+	      "$$(sed -n 's/^stat::new_units_added: *//p' $(FUZZ_DIR)/fuzz-long/$$t.log)" \
+	      "$$(sed -n 's/^stat::peak_rss_mb: *//p' $(FUZZ_DIR)/fuzz-long/$$t.log)"; \
+	  done; exit $$status
 
 # CI: every corpus file once, then a smoke run of SMOKE_RUNS inputs each from a
 # fixed seed, so every CI run does the same bounded work from the same start

@@ -1,5 +1,12 @@
+# The commands as a library (everything but main.cpp), so the fuzz target
+# fuzz_render runs the very `canopy render` code; main.cpp defines main and
+# cli::report (the fuzz target brings a quiet report of its own).
 file(GLOB_RECURSE cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(canopy ${cli_srcs})
+list(FILTER cli_srcs EXCLUDE REGEX "/main\\.cpp$")
+add_library(canopy_cli STATIC ${cli_srcs})
+target_include_directories(canopy_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(canopy_cli PUBLIC canopy_io canopy_npr canopy_plant canopy_raster canopy_core CLI11::CLI11)
+
+add_executable(canopy main.cpp)
 set_target_properties(canopy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_include_directories(canopy PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(canopy PRIVATE canopy_io canopy_npr canopy_plant canopy_raster canopy_core CLI11::CLI11)
+target_link_libraries(canopy PRIVATE canopy_cli)

@@ -13,6 +13,9 @@ foreach(src ${fuzz_srcs})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE canopy_io)
+  if(name STREQUAL "fuzz_render")
+    target_link_libraries(${name} PRIVATE canopy_cli)
+  endif()
   if(name STREQUAL "fuzz_image")
     # stb_image 2.27 (Debian 12's) has two known arithmetic faults on corrupt
     # JPEG scans, both fixed upstream in 2.28: a shift by 32 when the bit
