@@ -28,11 +28,13 @@ std::string repeated_leaf(const std::string& name, int n) {
 
 } // namespace
 
-TEST_CASE("work budget: a mesh of one triangle repeated is refused in every style", "[cli][budget]") {
-    const std::string obj = repeated_triangle("repeated.obj", 1000), png = tmp("repeated.png");
-    const std::string msg = "canopy: the drawing needs more than 256 times the image's 16384 pixels in pixel "
-                            "work (a mesh of many "
-                            "large overlapping triangles?); --max-work raises the budget\n";
+TEST_CASE("work budget: a mesh of one leaf repeated is refused in every style", "[cli][budget]") {
+    const std::string obj = repeated_leaf("repeated.obj", 1000), png = tmp("repeated.png");
+    const std::string msg =
+        "canopy: warning: " + obj +
+        ":3002: material 'Leaves' is not defined by any material library; defaults used\n"
+        "canopy: the drawing needs more than 256 times the image's 16384 pixels in pixel "
+        "work (a mesh of many large overlapping triangles?); --max-work raises the budget\n";
     for (const char* style : {"photo", "blobs", "regions"}) {
         std::string err;
         INFO(style);
