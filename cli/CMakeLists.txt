@@ -1,6 +1,7 @@
 # The commands as a library (everything but main.cpp), so the fuzz target
 # fuzz_render runs the very `canopy render` code; main.cpp defines main and
-# cli::report (the fuzz target brings a quiet report of its own).
+# cli::report (the fuzz target brings a quiet report of its own, as does the
+# golden runner tests/golden_runner, which runs `canopy render` in-process).
 file(GLOB_RECURSE cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER cli_srcs EXCLUDE REGEX "/main\\.cpp$")
 add_library(canopy_cli STATIC ${cli_srcs})

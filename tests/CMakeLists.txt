@@ -9,7 +9,7 @@ set(CANOPY_GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})
   get_filename_component(name ${dir} NAME)
-  if(NOT IS_DIRECTORY ${dir} OR name STREQUAL "data" OR name STREQUAL "golden")
+  if(NOT IS_DIRECTORY ${dir} OR name STREQUAL "data" OR name STREQUAL "golden" OR name STREQUAL "golden_runner")
     continue()
   endif()
   file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -28,3 +28,29 @@ foreach(dir ${test_dirs})
   # well under a minute, under the sanitizers too).
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# canopy_golden: every golden scene on every compiled Highway target against
+# tests/golden/HASHES; also the program each leg of `make test-cross` runs
+# (docs/determinism.md). Not Catch2: it has its own main and options.
+add_executable(canopy_golden golden_runner/golden_runner.cpp)
+target_include_directories(canopy_golden PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(canopy_golden PRIVATE canopy_cli PkgConfig::HWY)
+target_compile_definitions(canopy_golden PRIVATE CANOPY_TEST_DATA="${CANOPY_TEST_DATA}"
+                                                 CANOPY_GOLDEN="${CANOPY_GOLDEN}")
+add_test(NAME golden_hashes COMMAND canopy_golden --targets all)
+set_tests_properties(golden_hashes PROPERTIES TIMEOUT 600)
+
+# A consumer's flags (docs/determinism.md): the same runner built as a
+# program of theirs would be, against the library built with Canopy's own
+# flags; `make test-cross` builds and runs these (not part of `all`:
+# -march=native is this machine's). Later flags win over the project's
+# -ffp-contract=off -fno-fast-math.
+foreach(leg consumer fastmath)
+  add_executable(canopy_golden_${leg} EXCLUDE_FROM_ALL golden_runner/golden_runner.cpp)
+  target_include_directories(canopy_golden_${leg} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(canopy_golden_${leg} PRIVATE canopy_cli)
+  target_compile_definitions(canopy_golden_${leg} PRIVATE CANOPY_GOLDEN_CONSUMER
+    CANOPY_TEST_DATA="${CANOPY_TEST_DATA}" CANOPY_GOLDEN="${CANOPY_GOLDEN}")
+  target_compile_options(canopy_golden_${leg} PRIVATE -O3 -march=native -ffp-contract=fast)
+endforeach()
+target_compile_options(canopy_golden_fastmath PRIVATE -ffast-math)
