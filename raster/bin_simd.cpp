@@ -83,8 +83,9 @@ HWY_NOINLINE void BinDoubleBlock(const DrawContext& dc, const uint32_t* tris, si
     const auto small = hn::And(nonempty, hn::Le(count, four));
     const auto X = hn::Add(hn::Mul(x0, sub), half), Y = hn::Add(hn::Mul(y0, sub), half);
     const auto w1 = hn::Eq(w, one), w2 = hn::Eq(w, two);
-    const hn::Vec<decltype(d)> px[3] = {ax, bx, cx}, py[3] = {ay, by, cy};
-    hn::Mask<decltype(d)> in[4];
+    // SVE vectors and masks are sizeless: no arrays of them, so the three
+    // edges are three calls (edge k from vertex k+1 to k+2, as emit()'s).
+    auto covers = hn::Lt(zero, zero); // all false
     for (int c = 0; c < 4; ++c) {
         const double fc = double(c);
         // Centre c of a box of at most four: columns first, as rows of w.
@@ -93,20 +94,21 @@ HWY_NOINLINE void BinDoubleBlock(const DrawContext& dc, const uint32_t* tris, si
         const auto cdy =
             hn::IfThenElse(w1, hn::Set(d, fc), hn::IfThenElse(w2, hn::Set(d, double(c >> 1)), zero));
         const auto Xc = hn::Add(X, hn::Mul(cdx, sub)), Yc = hn::Add(Y, hn::Mul(cdy, sub));
-        auto inside = hn::Lt(hn::Set(d, fc), count);
-        for (int k = 0; k < 3; ++k) {
-            const int i = (k + 1) % 3, j = (k + 2) % 3;
-            const auto dx = hn::Sub(px[j], px[i]), dy = hn::Sub(py[j], py[i]);
+        const auto edge_in = [&](auto xi, auto yi, auto xj, auto yj) {
+            const auto dx = hn::Sub(xj, xi), dy = hn::Sub(yj, yi);
             // Top or left edge: inside where E >= 0; else E >= 1.
             const auto top_left = hn::Or(hn::And(hn::Eq(dy, zero), hn::Gt(dx, zero)), hn::Lt(dy, zero));
             const auto t = hn::IfThenZeroElse(top_left, one);
-            const auto c0 = hn::Sub(hn::Mul(dy, px[i]), hn::Mul(dx, py[i]));
+            const auto c0 = hn::Sub(hn::Mul(dy, xi), hn::Mul(dx, yi));
             const auto e = hn::Add(hn::Sub(hn::Mul(dx, Yc), hn::Mul(dy, Xc)), c0);
-            inside = hn::And(inside, hn::Ge(e, t));
-        }
-        in[c] = inside;
+            return hn::Ge(e, t);
+        };
+        auto inside = hn::Lt(hn::Set(d, fc), count);
+        inside = hn::And(inside, edge_in(bx, by, cx, cy));
+        inside = hn::And(inside, edge_in(cx, cy, ax, ay));
+        inside = hn::And(inside, edge_in(ax, ay, bx, by));
+        covers = hn::Or(covers, inside);
     }
-    const auto covers = hn::Or(hn::Or(in[0], in[1]), hn::Or(in[2], in[3]));
     const auto keep = hn::And(nonempty, hn::Or(hn::Not(small), covers));
     alignas(64) double k8[BinLanes::kMax], b0[BinLanes::kMax], b1[BinLanes::kMax], b2[BinLanes::kMax],
         b3[BinLanes::kMax];
@@ -176,28 +178,31 @@ HWY_INLINE void BinIntBlock(const DrawContext& dc, const uint32_t* tris, size_t 
     const auto X = hn::IfThenElseZero(small, hn::Add(hn::Mul(x0, sub), half));
     const auto Y = hn::IfThenElseZero(small, hn::Add(hn::Mul(y0, sub), half));
     const auto w1 = hn::Eq(w, one), w2 = hn::Eq(w, two);
-    const hn::Vec<decltype(di)> px[3] = {hn::IfThenElseZero(small, ax), hn::IfThenElseZero(small, bx),
-                                         hn::IfThenElseZero(small, cx)};
-    const hn::Vec<decltype(di)> py[3] = {hn::IfThenElseZero(small, ay), hn::IfThenElseZero(small, by),
-                                         hn::IfThenElseZero(small, cy)};
+    // No arrays of (sizeless SVE) vectors: the edges are three calls, as above.
+    const auto px0 = hn::IfThenElseZero(small, ax), px1 = hn::IfThenElseZero(small, bx),
+               px2 = hn::IfThenElseZero(small, cx);
+    const auto py0 = hn::IfThenElseZero(small, ay), py1 = hn::IfThenElseZero(small, by),
+               py2 = hn::IfThenElseZero(small, cy);
     auto covers = hn::Lt(zero, zero); // all false
     for (int c = 0; c < 4; ++c) {
         // Centre c of a box of at most four: columns first, as rows of w.
         const auto cdx = hn::IfThenElse(w1, zero, hn::IfThenElse(w2, hn::Set(di, c & 1), hn::Set(di, c)));
         const auto cdy = hn::IfThenElse(w1, hn::Set(di, c), hn::IfThenElse(w2, hn::Set(di, c >> 1), zero));
         const auto Xc = hn::Add(X, hn::Mul(cdx, sub)), Yc = hn::Add(Y, hn::Mul(cdy, sub));
-        auto inside = hn::Lt(hn::Set(di, c), count);
-        for (int k = 0; k < 3; ++k) {
-            const int i = (k + 1) % 3, j = (k + 2) % 3;
-            const auto dx = hn::Sub(px[j], px[i]), dy = hn::Sub(py[j], py[i]);
+        const auto edge_in = [&](auto xi, auto yi, auto xj, auto yj) {
+            const auto dx = hn::Sub(xj, xi), dy = hn::Sub(yj, yi);
             // Top or left edge: inside where E >= 0; else E >= 1.
             const auto top_left = hn::Or(hn::And(hn::Eq(dy, zero), hn::Gt(dx, zero)), hn::Lt(dy, zero));
             const auto t = hn::IfThenZeroElse(top_left, one);
             // The double lanes' E = dx * Yc - dy * Xc + (dy * px - dx * py), regrouped:
             // the same integer, each product below 2^24 (the centre is within the box).
-            const auto e = hn::Sub(hn::Mul(dx, hn::Sub(Yc, py[i])), hn::Mul(dy, hn::Sub(Xc, px[i])));
-            inside = hn::And(inside, hn::Gt(e, hn::Sub(t, one))); // e >= t
-        }
+            const auto e = hn::Sub(hn::Mul(dx, hn::Sub(Yc, yi)), hn::Mul(dy, hn::Sub(Xc, xi)));
+            return hn::Gt(e, hn::Sub(t, one)); // e >= t
+        };
+        auto inside = hn::Lt(hn::Set(di, c), count);
+        inside = hn::And(inside, edge_in(px1, py1, px2, py2));
+        inside = hn::And(inside, edge_in(px2, py2, px0, py0));
+        inside = hn::And(inside, edge_in(px0, py0, px1, py1));
         covers = hn::Or(covers, inside);
     }
     const auto keep = hn::And(nonempty, hn::Or(hn::Not(small), covers));

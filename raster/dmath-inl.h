@@ -33,14 +33,12 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 namespace detail {
 
-template <class D>
-struct FFv {
-    hn::Vec<D> hi, lo;
-};
+// Pairs hi + lo come back through two references: SVE vectors are sizeless,
+// so no struct may hold them.
 
 // Dekker's exact product (Veltkamp split by 4097 = 2^12 + 1).
 template <class D>
-HWY_INLINE FFv<D> TwoProdF(D d, hn::Vec<D> a, hn::Vec<D> b) {
+HWY_INLINE void TwoProdF(D d, hn::Vec<D> a, hn::Vec<D> b, hn::Vec<D>& hi, hn::Vec<D>& lo) {
     const auto split = hn::Set(d, 4097.0f);
     const auto p = hn::Mul(a, b);
     const auto ca = hn::Mul(split, a);
@@ -51,7 +49,8 @@ HWY_INLINE FFv<D> TwoProdF(D d, hn::Vec<D> a, hn::Vec<D> b) {
     const auto bl = hn::Sub(b, bh);
     const auto err = hn::Add(hn::Add(hn::Add(hn::Sub(hn::Mul(ah, bh), p), hn::Mul(ah, bl)), hn::Mul(al, bh)),
                              hn::Mul(al, bl));
-    return {p, err};
+    hi = p;
+    lo = err;
 }
 
 // 2^(hi + lo); lanes with NaN are fixed by the caller.
@@ -86,7 +85,7 @@ HWY_INLINE hn::Vec<D> Exp2FF(D d, hn::Vec<D> hi, hn::Vec<D> lo) {
 
 // log2(x) as hi + lo for finite x > 0 (other lanes: garbage, fixed by the caller).
 template <class D>
-HWY_INLINE FFv<D> Log2FF(D d, hn::Vec<D> x) {
+HWY_INLINE void Log2FF(D d, hn::Vec<D> x, hn::Vec<D>& hi, hn::Vec<D>& lo_out) {
     const hn::RebindToSigned<D> di;
     const auto denorm = hn::Lt(x, hn::Set(d, 0x1p-126f));
     x = hn::IfThenElse(denorm, hn::Mul(x, hn::Set(d, 0x1p23f)), x);
@@ -104,8 +103,9 @@ HWY_INLINE FFv<D> Log2FF(D d, hn::Vec<D> x) {
     const auto dh = hn::Add(two, f);
     const auto dl = hn::Sub(f, hn::Sub(dh, two));
     const auto sh = hn::Div(f, dh);
-    const FFv<D> p = TwoProdF(d, sh, dh);
-    const auto sl = hn::Div(hn::Sub(hn::Sub(hn::Sub(f, p.hi), p.lo), hn::Mul(sh, dl)), dh);
+    hn::Vec<D> p_hi, p_lo;
+    TwoProdF(d, sh, dh, p_hi, p_lo);
+    const auto sl = hn::Div(hn::Sub(hn::Sub(hn::Sub(f, p_hi), p_lo), hn::Mul(sh, dl)), dh);
     const auto z = hn::Mul(sh, sh);
     auto t = hn::Set(d, 2.0f / 11.0f);
     t = hn::Add(hn::Set(d, 2.0f / 9.0f), hn::Mul(z, t));
@@ -117,15 +117,17 @@ HWY_INLINE FFv<D> Log2FF(D d, hn::Vec<D> x) {
     const auto B = hn::Add(hn::Mul(two, sl), t);
     const auto Lh = hn::Set(d, 0x1.715476p+0f);
     const auto Ll = hn::Set(d, 0x1.4ae0c0p-26f);
-    const FFv<D> q = TwoProdF(d, A, Lh);
-    const auto ql = hn::Add(q.lo, hn::Add(hn::Mul(A, Ll), hn::Mul(B, Lh)));
-    const auto S = hn::Add(e, q.hi);
-    const auto err = hn::Sub(q.hi, hn::Sub(S, e));
+    hn::Vec<D> q_hi, q_lo;
+    TwoProdF(d, A, Lh, q_hi, q_lo);
+    const auto ql = hn::Add(q_lo, hn::Add(hn::Mul(A, Ll), hn::Mul(B, Lh)));
+    const auto S = hn::Add(e, q_hi);
+    const auto err = hn::Sub(q_hi, hn::Sub(S, e));
     const auto lo = hn::Add(err, ql);
     const auto H = hn::Add(S, lo);
     const auto bb = hn::Sub(H, S);
     const auto L = hn::Add(hn::Sub(S, hn::Sub(H, bb)), hn::Sub(lo, bb));
-    return {H, L};
+    hi = H;
+    lo_out = L;
 }
 
 template <class D>
@@ -214,9 +216,10 @@ HWY_INLINE hn::Vec<D> ExpF(D d, hn::Vec<D> x) {
     // Clamp first so the split in TwoProdF cannot overflow (those lanes are
     // replaced below anyway).
     const auto xc = hn::Min(hn::Max(x, hn::Set(d, -110.0f)), hn::Set(d, 100.0f));
-    const detail::FFv<D> t = detail::TwoProdF(d, xc, hn::Set(d, 0x1.715476p+0f));
-    const auto lo = hn::Add(t.lo, hn::Mul(xc, hn::Set(d, 0x1.4ae0c0p-26f)));
-    auto r = detail::Exp2FF(d, t.hi, lo);
+    hn::Vec<D> t_hi, t_lo;
+    detail::TwoProdF(d, xc, hn::Set(d, 0x1.715476p+0f), t_hi, t_lo);
+    const auto lo = hn::Add(t_lo, hn::Mul(xc, hn::Set(d, 0x1.4ae0c0p-26f)));
+    auto r = detail::Exp2FF(d, t_hi, lo);
     r = hn::IfThenElse(hn::Gt(x, hn::Set(d, 100.0f)), hn::Inf(d), r);
     r = hn::IfThenElse(hn::Lt(x, hn::Set(d, -110.0f)), hn::Zero(d), r);
     return hn::IfThenElse(hn::IsNaN(x), detail::NaNF(d), r);
@@ -229,8 +232,9 @@ HWY_INLINE hn::Vec<D> Log2F(D d, hn::Vec<D> x) {
     // Keep the garbage lanes finite and positive.
     const auto ok = hn::And(hn::Gt(x, hn::Zero(d)), hn::Lt(x, inf));
     const auto xs = hn::IfThenElse(ok, x, hn::Set(d, 1.0f));
-    const detail::FFv<D> l = detail::Log2FF(d, xs);
-    auto r = hn::Add(l.hi, l.lo);
+    hn::Vec<D> l_hi, l_lo;
+    detail::Log2FF(d, xs, l_hi, l_lo);
+    auto r = hn::Add(l_hi, l_lo);
     r = hn::IfThenElse(hn::Eq(x, inf), inf, r);
     r = hn::IfThenElse(hn::Eq(x, hn::Zero(d)), hn::Neg(inf), r);
     const auto bad = hn::Or(hn::IsNaN(x), hn::Lt(x, hn::Zero(d)));
@@ -253,14 +257,16 @@ HWY_INLINE hn::Vec<D> PowF(D d, hn::Vec<D> x, hn::Vec<D> y) {
     } else {
         const auto ok = hn::And(hn::Gt(x, zero), hn::Lt(x, inf));
         const auto xs = hn::IfThenElse(ok, x, one);
-        const detail::FFv<D> l = detail::Log2FF(d, xs);
-        const auto ph = hn::Mul(y, l.hi);
+        hn::Vec<D> l_hi, l_lo;
+        detail::Log2FF(d, xs, l_hi, l_lo);
+        const auto ph = hn::Mul(y, l_hi);
         const auto in_range = hn::And(hn::Le(ph, lim), hn::Ge(ph, hn::Neg(lim)));
         // Lanes out of range (or NaN) go through the product with y = 0.
         const auto ys = hn::IfThenElseZero(in_range, y);
-        const detail::FFv<D> p = detail::TwoProdF(d, ys, l.hi);
-        const auto lo = hn::Add(p.lo, hn::Mul(ys, l.lo));
-        r = detail::Exp2FF(d, p.hi, lo);
+        hn::Vec<D> p_hi, p_lo;
+        detail::TwoProdF(d, ys, l_hi, p_hi, p_lo);
+        const auto lo = hn::Add(p_lo, hn::Mul(ys, l_lo));
+        r = detail::Exp2FF(d, p_hi, lo);
         r = hn::IfThenElse(hn::Lt(ph, hn::Neg(lim)), zero, r);
         r = hn::IfThenElse(hn::Gt(ph, lim), inf, r);
         if (!hn::AllFalse(d, whole)) r = hn::IfThenElse(whole, detail::PowWholeF(d, x, y, whole), r);

@@ -43,14 +43,18 @@ size_t TransformSimd(const TransformParams& tp, const glm::vec3* pos, size_t n, 
             in[2][k] = pos[i + k].z;
         }
         const auto px = hn::Load(df, in[0]), py = hn::Load(df, in[1]), pz = hn::Load(df, in[2]);
-        hn::Vec<decltype(df)> c[4];
-        for (int r = 0; r < 4; ++r)
-            c[r] =
-                hn::Add(hn::Add(hn::Add(hn::Mul(hn::Set(df, m[r]), px), hn::Mul(hn::Set(df, m[4 + r]), py)),
-                                hn::Mul(hn::Set(df, m[8 + r]), pz)),
-                        hn::Set(df, m[12 + r]));
-        for (int r = 0; r < 4; ++r) hn::Store(c[r], df, out[r]);
-        const auto &cx = c[0], &cy = c[1], &cz = c[2], &cw = c[3];
+        // Row r of the clip-space product (no arrays of vectors: SVE's are sizeless).
+        const auto row = [&](int r) {
+            return hn::Add(
+                hn::Add(hn::Add(hn::Mul(hn::Set(df, m[r]), px), hn::Mul(hn::Set(df, m[4 + r]), py)),
+                        hn::Mul(hn::Set(df, m[8 + r]), pz)),
+                hn::Set(df, m[12 + r]));
+        };
+        const auto cx = row(0), cy = row(1), cz = row(2), cw = row(3);
+        hn::Store(cx, df, out[0]);
+        hn::Store(cy, df, out[1]);
+        hn::Store(cz, df, out[2]);
+        hn::Store(cw, df, out[3]);
         const auto finite =
             hn::And(hn::And(hn::IsFinite(cx), hn::IsFinite(cy)), hn::And(hn::IsFinite(cz), hn::IsFinite(cw)));
         const auto ncw = hn::Neg(cw);

@@ -52,9 +52,16 @@ V ToU8Lanes(D df, V c) {
 
 // sum_c += dc_c * nl over the lights whose length is positive and n.l/len > 0,
 // in light order, as light_terms in blend_mask.cpp.
+// The sums come back in s0..s2 (s0 only for one channel): SVE vectors are
+// sizeless, so no arrays of them.
 template <int Channels, class D, class V>
-void LightLanes(D df, const detail::WashLights& ls, V nx, V ny, V nz, V px, V py, V pz, V* sum) {
-    for (int c = 0; c < Channels; ++c) sum[c] = hn::Set(df, ls.ambient[c]);
+void LightLanes(D df, const detail::WashLights& ls, V nx, V ny, V nz, V px, V py, V pz, V& s0, V& s1, V& s2) {
+    static_assert(Channels == 1 || Channels == 3);
+    s0 = hn::Set(df, ls.ambient[0]);
+    if (Channels == 3) {
+        s1 = hn::Set(df, ls.ambient[1]);
+        s2 = hn::Set(df, ls.ambient[2]);
+    }
     const auto zero = hn::Zero(df);
     for (const detail::WashLight& l : ls.lights) {
         V dx = hn::Set(df, l.x), dy = hn::Set(df, l.y), dz = hn::Set(df, l.z), len = hn::Set(df, l.len);
@@ -69,8 +76,14 @@ void LightLanes(D df, const detail::WashLights& ls, V nx, V ny, V nz, V px, V py
         const auto dot = hn::Add(hn::Add(hn::Mul(nx, dx), hn::Mul(ny, dy)), hn::Mul(nz, dz));
         const auto nl = hn::Div(dot, len);
         const auto use = hn::And(hn::Gt(len, zero), hn::Gt(nl, zero));
-        for (int c = 0; c < Channels; ++c)
-            sum[c] = hn::IfThenElse(use, hn::Add(sum[c], hn::Mul(hn::Set(df, l.dc[c]), nl)), sum[c]);
+        const auto add = [&](V& sum, int c) {
+            sum = hn::IfThenElse(use, hn::Add(sum, hn::Mul(hn::Set(df, l.dc[c]), nl)), sum);
+        };
+        add(s0, 0);
+        if (Channels == 3) {
+            add(s1, 1);
+            add(s2, 2);
+        }
     }
 }
 
@@ -95,13 +108,16 @@ void WashRowSimd(const detail::WashLights& scene, const detail::WashLights& blen
         nz = hn::Mul(nz, s);
         const auto px = hn::LoadU(df, row.px + i), py = hn::LoadU(df, row.py + i),
                    pz = hn::LoadU(df, row.pz + i);
-        decltype(nx) w[3], m[1];
-        LightLanes<3>(df, scene, nx, ny, nz, px, py, pz, w);
-        LightLanes<1>(df, blend, nx, ny, nz, px, py, pz, m);
-        const decltype(nx) out[4] = {ToU8Lanes(df, hn::Mul(cr, w[0])), ToU8Lanes(df, hn::Mul(cg, w[1])),
-                                     ToU8Lanes(df, hn::Mul(cb, w[2])), ToU8Lanes(df, m[0])};
-        uint8_t* dst[4] = {row.r + i, row.g + i, row.b + i, row.a + i};
-        for (int c = 0; c < 4; ++c) hn::StoreU(hn::DemoteTo(d8, hn::BitCast(di, out[c])), d8, dst[c]);
+        decltype(nx) w0, w1, w2, m, unused1, unused2;
+        LightLanes<3>(df, scene, nx, ny, nz, px, py, pz, w0, w1, w2);
+        LightLanes<1>(df, blend, nx, ny, nz, px, py, pz, m, unused1, unused2);
+        const auto store = [&](decltype(nx) v, uint8_t* dst) {
+            hn::StoreU(hn::DemoteTo(d8, hn::BitCast(di, ToU8Lanes(df, v))), d8, dst);
+        };
+        store(hn::Mul(cr, w0), row.r + i);
+        store(hn::Mul(cg, w1), row.g + i);
+        store(hn::Mul(cb, w2), row.b + i);
+        store(m, row.a + i);
     }
 }
 
