@@ -46,6 +46,7 @@ HWY_INLINE void CoverTwoRows(DI di, DF df, DU du, const TriSetup& t, const Cover
     const auto u0 = hn::Set(df, t.u[0]), u1 = hn::Set(df, t.u[1]), u2 = hn::Set(df, t.u[2]);
     const auto v0 = hn::Set(df, t.v[0]), v1 = hn::Set(df, t.v[1]), v2 = hn::Set(df, t.v[2]);
     const auto object = hn::Set(duh, t.object), prim = hn::Set(duh, t.prim);
+    const auto half_lanes = hn::FirstN(dh, size_t(half));
     const int64_t X = int64_t(xa) * limits::kSubpixel + limits::kSubpixel / 2;
     for (int y = ya; y <= yb; y += 2) {
         const int64_t Y = int64_t(y) * limits::kSubpixel + limits::kSubpixel / 2;
@@ -69,7 +70,11 @@ HWY_INLINE void CoverTwoRows(DI di, DF df, DU du, const TriSetup& t, const Cover
         const auto bv = hn::Add(hn::Add(v0, hn::Mul(l1, v1)), hn::Mul(l2, v2));
         const auto b1 = hn::Div(bu, iw), b2 = hn::Div(bv, iw);
         const auto pv = hn::VecFromMask(df, pass);
-        const auto lo = hn::MaskFromVec(hn::LowerHalf(dh, pv)), hi = hn::MaskFromVec(hn::UpperHalf(dh, pv));
+        // Only the half's own lanes: on SVE a half vector is a whole register
+        // whose lanes past Lanes(dh) hold the other row (LowerHalf is the
+        // identity), and BlendedStore writes every lane its mask sets.
+        const auto lo = hn::And(hn::MaskFromVec(hn::LowerHalf(dh, pv)), half_lanes);
+        const auto hi = hn::And(hn::MaskFromVec(hn::UpperHalf(dh, pv)), half_lanes);
         hn::BlendedStore(hn::LowerHalf(dh, z), lo, dh, tile.depth + i);
         hn::BlendedStore(hn::LowerHalf(dh, b1), lo, dh, tile.b1 + i);
         hn::BlendedStore(hn::LowerHalf(dh, b2), lo, dh, tile.b2 + i);

@@ -98,7 +98,10 @@ HWY_INLINE void StoreStampRow(DF df, V pv, V z, V b1, V b2, uint32_t object, uin
         if (r >= valid) return;
         const auto dr = RowTag<R>(df);
         const hn::RebindToUnsigned<decltype(dr)> dur;
-        const auto m = hn::MaskFromVec(StampRow<R, r>(df, pv));
+        // Only the row's own lanes: on SVE a row's vector is a whole
+        // register holding the other rows past Lanes(dr) (LowerHalf is the
+        // identity), and BlendedStore writes every lane its mask sets.
+        const auto m = hn::And(hn::MaskFromVec(StampRow<R, r>(df, pv)), hn::FirstN(dr, hn::Lanes(dr)));
         const size_t at = i + size_t(r) * kTileStride;
         hn::BlendedStore(StampRow<R, r>(df, z), m, dr, tile.depth + at);
         hn::BlendedStore(StampRow<R, r>(df, b1), m, dr, tile.b1 + at);
