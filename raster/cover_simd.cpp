@@ -94,7 +94,9 @@ HWY_INLINE void CoverTwoRows(DI di, DF df, DU du, const TriSetup& t, const Cover
 #endif
 
 void CoverSimd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) {
-    if (t.cutout || !t.simd) {
+    // A tile row is padded for 16 lanes (kTileStride): a wider vector (SVE
+    // at 1024 or 2048 bits) would load past it, so it takes the scalar walk.
+    if (t.cutout || !t.simd || hn::Lanes(hn::ScalableTag<float>()) > 16) {
         cover_scalar(t, ctx, tile);
         return;
     }

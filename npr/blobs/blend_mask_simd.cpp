@@ -93,6 +93,9 @@ void WashRowSimd(const detail::WashLights& scene, const detail::WashLights& blen
     const hn::RebindToSigned<decltype(df)> di;
     const hn::Rebind<uint8_t, decltype(di)> d8;
     const int lanes = int(hn::Lanes(df));
+    // The callers pad their buffers for 16 lanes: a wider vector (SVE at
+    // 1024 or 2048 bits) would run past them, so it takes the scalar twin.
+    if (lanes > 16) return detail::wash_row_scalar(scene, blend, colour, row, n);
     const auto zero = hn::Zero(df);
     const auto cr = hn::Set(df, colour.r), cg = hn::Set(df, colour.g), cb = hn::Set(df, colour.b);
     for (int i = 0; i < n; i += lanes) {

@@ -18,6 +18,9 @@ void OutlineRowSimd(const OutlineEdge& e, const uint8_t* inside, float* ink, int
     const hn::ScalableTag<int32_t> di;
     const hn::Rebind<uint8_t, decltype(di)> d8;
     const int n = int(hn::Lanes(df));
+    // The callers pad their buffers for 16 lanes: a wider vector (SVE at
+    // 1024 or 2048 bits) would run past them, so it takes the scalar twin.
+    if (n > 16) return outline_row_scalar(e, inside, ink, y, x0, x1);
     const float dxs = e.bx - e.ax, dys = e.by - e.ay;
     const float len2 = dxs * dxs + dys * dys;
     const float invs = len2 > 0.0f ? 1.0f / len2 : 0.0f;

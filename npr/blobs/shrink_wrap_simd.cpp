@@ -20,6 +20,9 @@ void ShrinkPointsSimd(const CoverageMask& mask, float cx, float cy, float step, 
     const hn::ScalableTag<float> df;
     const hn::ScalableTag<int32_t> di;
     const int lanes = int(hn::Lanes(df));
+    // The callers pad their buffers for 16 lanes: a wider vector (SVE at
+    // 1024 or 2048 bits) would run past them, so it takes the scalar twin.
+    if (lanes > 16) return shrink_points_scalar(mask, cx, cy, step, xs, ys, steps, landed, n);
     const auto vcx = hn::Set(df, cx), vcy = hn::Set(df, cy), vstep = hn::Set(df, step);
     const auto zero = hn::Zero(df), w = hn::Set(df, float(mask.width)), h = hn::Set(df, float(mask.height));
     HWY_ALIGN float tx[64], ty[64];
