@@ -11,7 +11,7 @@ ASAN_DIR  := build-asan
 FUZZ_DIR  := $(ASAN_DIR)
 FUZZ_SECONDS ?= 60
 
-.PHONY: all setup build build-clang build-asan demo test test-quick test-asan bench fuzz format clean
+.PHONY: all setup build build-clang build-asan demo test test-quick test-asan test-cross test-a64-neon bench fuzz format clean
 
 all: build
 
@@ -36,8 +36,10 @@ demo: build
 
 # Every test, built by gcc and by clang: the golden images are compared by
 # bytes, so passing under both proves both compilers give identical pixels.
-# Then the whole suite once more under ASan + UBSan, and every fuzz corpus
-# replayed with a short smoke run of each target (docs/fuzzing.md).
+# Then the whole suite once more under ASan + UBSan, every fuzz corpus
+# replayed with a short smoke run of each target (docs/fuzzing.md), and every
+# golden scene cross-built for arm64 and run under qemu on NEON
+# (docs/determinism.md; `make test-cross` runs the whole matrix).
 test: build build-clang build-asan
 	@echo "== gcc =="
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS)
@@ -46,6 +48,8 @@ test: build build-clang build-asan
 	@echo "== clang, ASan + UBSan =="
 	@cd $(ASAN_DIR) && ctest --output-on-failure -j $(JOBS)
 	@$(MAKE) --no-print-directory fuzz-replay
+	@echo "== arm64 (qemu), NEON =="
+	@$(MAKE) --no-print-directory test-a64-neon
 
 # gcc only: the quick loop while developing.
 test-quick: build
@@ -62,6 +66,19 @@ build-asan: setup $(ASAN_DIR)/CMakeCache.txt
 # The whole suite once more under AddressSanitizer and UndefinedBehaviorSanitizer.
 test-asan: build-asan
 	@cd $(ASAN_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The determinism matrix beyond `make test` (docs/determinism.md): the golden
+# scenes (tests/golden/HASHES) on arm64 under qemu with every NEON/SVE/SVE2
+# target and vector length, at -O0/-O1/-O2/-O3/-Os with gcc and clang, and
+# from a program built with a consumer's flags. One leg or a few:
+# `make test-cross LEGS="a64-gcc O0-gcc"` (scripts/test-cross.sh lists them).
+LEGS ?=
+test-cross: setup
+	@JOBS=$(JOBS) scripts/test-cross.sh $(LEGS)
+
+# make test's share of it: every golden on arm64's NEON target, under qemu.
+test-a64-neon: setup
+	@JOBS=$(JOBS) scripts/test-cross.sh a64-neon
 
 bench: build
 	./$(GCC_DIR)/bench/canopy_bench
@@ -134,4 +151,4 @@ format:
 	@clang-format -i $$(git ls-files '*.hpp' '*.cpp')
 
 clean:
-	rm -rf $(GCC_DIR) $(CLANG_DIR) $(ASAN_DIR)
+	rm -rf $(GCC_DIR) $(CLANG_DIR) $(ASAN_DIR) build-a64* build-O* build-cross-logs

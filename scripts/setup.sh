@@ -5,7 +5,12 @@
 set -euo pipefail
 pkgs=(build-essential cmake make pkg-config git clang libclang-rt-14-dev
       libglm-dev libhwy-dev libstb-dev libcli11-dev libtomlplusplus-dev catch2
-      libbenchmark-dev libosmesa6-dev)
+      libbenchmark-dev libosmesa6-dev
+      # arm64 (make test's NEON goldens, make test-cross): the cross compiler,
+      # qemu-user, and the :arm64 builds of the libraries Canopy links
+      # (multiarch; GLM, CLI11 and Catch2 are header-only and serve both).
+      crossbuild-essential-arm64 qemu-user libc6:arm64 libstdc++6:arm64
+      libhwy-dev:arm64 libstb-dev:arm64 libtomlplusplus-dev:arm64)
 missing=()
 for p in "${pkgs[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
@@ -17,5 +22,8 @@ echo "setup: installing ${missing[*]}"
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
+if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  $sudo dpkg --add-architecture arm64
+fi
 $sudo apt-get update -qq
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
