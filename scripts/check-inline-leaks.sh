@@ -43,8 +43,17 @@ objdump -d --no-show-raw-insn "$obj" | awk -v list="$tmp/shared" '
   }
   END { for (s in fp) print s "\t" fp[s] }' | sort >"$tmp/float"
 
+# CLI11's option validators (CLI::Range's comparisons) are shared because the
+# runner runs `canopy render` in-process: they decide which flag values are
+# accepted, never a pixel, so they are listed but do not fail the check.
+grep -E '3CLI' "$tmp/float" | sed 's/^/allowed /' >"$tmp/allowed" || true
+grep -vE '3CLI' "$tmp/float" >"$tmp/float.left" || true
+mv "$tmp/float.left" "$tmp/float"
 shared=$(wc -l <"$tmp/shared")
 echo "$target: $shared weak symbols shared between the consumer's object and the library"
+while read -r _ sym _; do
+  echo "  CLI11 validator (allowed): $(echo "$sym" | c++filt | cut -c1-120)"
+done <"$tmp/allowed"
 if [ -s "$tmp/float" ]; then
   echo "of which the consumer's copy computes with floats (so the library may run it with the consumer's flags):"
   while IFS=$'\t' read -r sym ops; do
