@@ -2,7 +2,7 @@
 # The legs of docs/determinism.md beyond `make test`: every golden scene of
 # every style (tests/golden/HASHES) rendered by canopy_golden on
 #   a64-gcc, a64-clang  arm64 cross builds run under qemu-user, -cpu max at
-#                       SVE vector lengths of 128, 256, 512 and 2048 bits,
+#                       SVE vector lengths of 128, 256, 512, 1024 and 2048 bits,
 #                       every Highway target each CPU runs (SVE2, SVE, NEON,
 #                       the scalar fallback) forced in turn;
 #   O0-gcc ... Os-clang -O0, -O1, -O2, -O3, -Os builds of gcc and clang, every
@@ -23,7 +23,7 @@ all_legs=(a64-gcc a64-clang O0-gcc O1-gcc O2-gcc O3-gcc Os-gcc O0-clang O1-clang
 legs=("$@")
 [ ${#legs[@]} -eq 0 ] && legs=("${all_legs[@]}")
 # qemu -cpu settings: SVE vector length in bytes (qemu-user's default is 64).
-A64_CPUS=${A64_CPUS:-"max,sve-default-vector-length=16 max,sve-default-vector-length=32 max max,sve-default-vector-length=256"}
+A64_CPUS=${A64_CPUS:-"max,sve-default-vector-length=16 max,sve-default-vector-length=32 max max,sve-default-vector-length=128 max,sve-default-vector-length=256"}
 LOG=${LOG:-build-cross-logs}
 mkdir -p "$LOG"
 summary=()
