@@ -36,10 +36,10 @@ demo: build
 
 # Every test, built by gcc and by clang: the golden images are compared by
 # bytes, so passing under both proves both compilers give identical pixels.
-# Then the whole suite once more under ASan + UBSan, every fuzz corpus
-# replayed with a short smoke run of each target (docs/fuzzing.md), and every
-# golden scene cross-built for arm64 and run under qemu on NEON
-# (docs/determinism.md; `make test-cross` runs the whole matrix).
+# Then the whole suite once more under ASan + UBSan, and every fuzz corpus
+# replayed with a short smoke run of each target (docs/fuzzing.md). The arm64
+# and -O legs are `make test-cross` (docs/determinism.md): not in CI until a
+# clean run of .ci/run with them is measured under 45 minutes.
 test: build build-clang build-asan
 	@echo "== gcc =="
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS)
@@ -48,8 +48,6 @@ test: build build-clang build-asan
 	@echo "== clang, ASan + UBSan =="
 	@cd $(ASAN_DIR) && ctest --output-on-failure -j $(JOBS)
 	@$(MAKE) --no-print-directory fuzz-replay
-	@echo "== arm64 (qemu), NEON =="
-	@$(MAKE) --no-print-directory test-a64-neon
 
 # gcc only: the quick loop while developing.
 test-quick: build
@@ -73,11 +71,13 @@ test-asan: build-asan
 # from a program built with a consumer's flags. One leg or a few:
 # `make test-cross LEGS="a64-gcc O0-gcc"` (scripts/test-cross.sh lists them).
 LEGS ?=
-test-cross: setup
+test-cross:
+	@scripts/setup.sh --cross
 	@JOBS=$(JOBS) scripts/test-cross.sh $(LEGS)
 
-# make test's share of it: every golden on arm64's NEON target, under qemu.
-test-a64-neon: setup
+# The quickest arm64 leg: every golden on arm64's NEON target, under qemu.
+test-a64-neon:
+	@scripts/setup.sh --cross
 	@JOBS=$(JOBS) scripts/test-cross.sh a64-neon
 
 bench: build

@@ -12,7 +12,7 @@ void add_mesh_options(CLI::App* sub, MeshSourceArgs& a) {
                     "This material is leaves, every other one bark (repeatable; overrides the name rules)");
     sub->add_flag("--allow-outside-paths", a.allow_outside,
                   "Let the input's references (mtllib, map_Kd, a scene file's paths, #include) name files "
-                  "outside its folder (default: refused; docs/security-inputs.md)");
+                  "outside its folder (default: refused; docs/security.md)");
 }
 
 Result<LoadedMesh> load_mesh(const MeshSourceArgs& a) {

@@ -19,7 +19,7 @@ namespace canopy::cli {
 // Pixel visits a render may make, as a multiple of its pixels. The largest a
 // legitimate tree reaches (every mesh of ../shared/data, the presets, the
 // ABOP grammars and the examples, in every style, at 1024^2 and 2048^2;
-// docs/security-inputs.md) is 14.1, 18x below it; the 80 KB OBJ of one big
+// docs/security.md) is 14.1, 18x below it; the 80 KB OBJ of one big
 // triangle repeated 10 000 times needs 9084, 35x above it.
 inline constexpr double kDefaultMaxWork = 256.0;
 

@@ -7,7 +7,7 @@
 #                       the scalar fallback) forced in turn;
 #   O0-gcc ... Os-clang -O0, -O1, -O2, -O3, -Os builds of gcc and clang, every
 #                       x86-64 target;
-#   a64-neon            a64-gcc's goldens on NEON only (`make test` runs it);
+#   a64-neon            a64-gcc's goldens on NEON only (`make test-a64-neon`, the quickest arm64 leg);
 #   consumer, fastmath  a program built with -O3 -march=native
 #                       -ffp-contract=fast (and -ffast-math) against the
 #                       library, plus scripts/check-inline-leaks.sh on it.
@@ -87,7 +87,7 @@ a64_leg() {
   done
 }
 
-# make test's arm64 leg: the gcc cross build's goldens on NEON only.
+# The quickest arm64 leg (make test-a64-neon): the gcc cross build's goldens on NEON only.
 a64_neon_leg() {
   local dir=build-a64 t0=$SECONDS
   configure "$dir" -DCANOPY_BENCH=OFF -DCMAKE_BUILD_TYPE=Release -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu-gcc.cmake \

@@ -21,7 +21,7 @@ inline constexpr double kSphericalCutoffRadii = 4.2;
 // comparison has no spatial index, so a hostile L-system of a million leaves
 // on thousands of branches would take hours. A pair is a subtraction, a dot
 // product and a compare, so 1e9 is a few seconds; the presets and the meshes
-// of ../shared/data stay below 1e7 (docs/security-inputs.md).
+// of ../shared/data stay below 1e7 (docs/security.md).
 inline constexpr uint64_t kMaxSphericalPairs = 1'000'000'000;
 
 } // namespace canopy::npr::regions::limits

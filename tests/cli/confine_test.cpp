@@ -1,7 +1,7 @@
 // What a mesh, a scene file or an L-system may read: only inside its own
 // folder (symbolic links resolved), unless --allow-outside-paths or the
 // scene key says otherwise; a file that is not of the expected kind is
-// refused before any of it is echoed (docs/security-inputs.md).
+// refused before any of it is echoed (docs/security.md).
 #include <catch2/catch.hpp>
 
 #include <filesystem>

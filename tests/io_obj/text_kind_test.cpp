@@ -1,6 +1,6 @@
 // What the OBJ and MTL readers show of text they did not understand (a short,
 // escaped prefix), and that a file which is not OBJ or MTL text is refused
-// before any of it is quoted (docs/security-inputs.md).
+// before any of it is quoted (docs/security.md).
 #include <catch2/catch.hpp>
 
 #include <string>
