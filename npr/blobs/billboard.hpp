@@ -17,14 +17,23 @@
 namespace canopy::npr::blobs {
 
 struct Billboard {
-    uint32_t id = 0;     // the group's id
-    raster::Rect region; // where the image sits in the frame
-    float depth = 1.0f;  // window depth: the minimum over the group's leaves
+    uint32_t id = 0;           // the group's id
+    raster::Rect region;       // where the image sits in the frame
+    float depth = 1.0f;        // window depth: the minimum over the group's leaves
+    float centre_depth = 1.0f; // window depth of the group's centre (how the blob moves, for metrics)
     raster::ImageRGBA8 image;
     // Optional, per image row: the pixels [span_begin, span_end) hold every
     // pixel of the row with alpha > 0 (empty = look at whole rows). Set by
     // set_spans; composite skips the rest.
     std::vector<int32_t> span_begin, span_end;
+    // Cross-fades (animation, blob_shape.hpp BlobFade): where billboard
+    // `under` (an index into the composited billboards) covers a pixel, this
+    // one's alpha is scaled by 1 - alpha_under * (1 - s). Empty = none.
+    struct FadeUnder {
+        uint32_t under = 0;
+        float s = 1.0f;
+    };
+    std::vector<FadeUnder> fade_under;
 };
 
 // Sets the billboard's row spans from its image's alpha.

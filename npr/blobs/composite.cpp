@@ -1,9 +1,37 @@
 #include "npr/blobs/composite.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace canopy::npr::blobs {
+
+namespace {
+
+// The structure hides the billboard at (x, y).
+bool hidden(const Billboard& b, const raster::GBuffer* structure, int x, int y) {
+    if (!structure) return false;
+    const int sx = x - structure->origin_x, sy = y - structure->origin_y;
+    return sx >= 0 && sy >= 0 && sx < structure->width && sy < structure->height &&
+           !(b.depth < structure->depth[structure->index(sx, sy)]);
+}
+
+// Billboard `b`'s alpha at frame pixel (x, y) (0 outside it).
+float alpha_at(const Billboard& b, int x, int y) {
+    const int bx = x - b.region.x, by = y - b.region.y;
+    if (bx < 0 || by < 0 || bx >= b.image.width || by >= b.image.height) return 0.0f;
+    return float(b.image.at(bx, by)[3]) / 255.0f;
+}
+
+// The cross-fade factor of `b` at (x, y).
+float fade_factor(std::span<const Billboard> all, const Billboard& b, int x, int y) {
+    float f = 1.0f;
+    for (const Billboard::FadeUnder& u : b.fade_under)
+        if (u.under < all.size()) f *= 1.0f - alpha_at(all[u.under], x, y) * (1.0f - u.s);
+    return f;
+}
+
+} // namespace
 
 std::vector<size_t> painter_order(std::span<const Billboard> billboards) {
     std::vector<size_t> order(billboards.size());
@@ -68,23 +96,84 @@ void composite(std::span<const Billboard> billboards, std::span<const size_t> or
                 for (int x = bx0; x < bx1; ++x) {
                     const uint8_t* s = b.image.at(x - b.region.x, y - b.region.y);
                     if (s[3] == 0) continue;
-                    if (structure) {
-                        const int sx = x - structure->origin_x, sy = y - structure->origin_y;
-                        if (sx >= 0 && sy >= 0 && sx < structure->width && sy < structure->height &&
-                            !(b.depth < structure->depth[structure->index(sx, sy)]))
-                            continue;
-                    }
+                    if (hidden(b, structure, x, y)) continue;
                     uint8_t* d = frame.at(x, y);
-                    if (s[3] == 255) {
-                        std::copy(s, s + 4, d);
-                        continue;
+                    float a;
+                    if (b.fade_under.empty()) {
+                        if (s[3] == 255) {
+                            std::copy(s, s + 4, d);
+                            continue;
+                        }
+                        a = float(s[3]) / 255.0f;
+                    } else {
+                        a = float(s[3]) / 255.0f * fade_factor(billboards, b, x, y);
                     }
-                    const float a = float(s[3]) / 255.0f;
                     for (int c = 0; c < 3; ++c)
                         d[c] = raster::to_u8((float(s[c]) * a + float(d[c]) * (1.0f - a)) / 255.0f);
                     d[3] = raster::to_u8(a + float(d[3]) / 255.0f * (1.0f - a));
                 }
             }
+        }
+    });
+}
+
+void trace_composite(std::span<const Billboard> billboards, std::span<const size_t> order,
+                     const raster::GBuffer* structure, int width, int height, CompositeTrace& t,
+                     raster::ThreadPool& pool) {
+    const size_t n = size_t(std::max(width, 0)) * size_t(std::max(height, 0));
+    t.width = width;
+    t.height = height;
+    for (int k = 0; k < 2; ++k) {
+        t.owner[k].assign(n, 0);
+        t.share[k].assign(n, 0.0f);
+    }
+    t.depth.assign(n, std::numeric_limits<float>::infinity());
+    const uint32_t rows = uint32_t(std::max(height, 0));
+    pool.run(rows, [&](uint32_t yy, int) {
+        const int y = int(yy);
+        for (int x = 0; x < width; ++x) {
+            // Up to three layers kept while walking (the third is dropped at the end).
+            uint32_t id[3] = {0, 0, 0};
+            float w[3] = {0, 0, 0}, dep[3] = {0, 0, 0};
+            int m = 0;
+            if (structure) {
+                const int sx = x - structure->origin_x, sy = y - structure->origin_y;
+                if (sx >= 0 && sy >= 0 && sx < structure->width && sy < structure->height) {
+                    const float d = structure->depth[structure->index(sx, sy)];
+                    if (d < std::numeric_limits<float>::infinity()) {
+                        id[0] = kStructureOwner;
+                        w[0] = 1.0f;
+                        dep[0] = d;
+                        m = 1;
+                    }
+                }
+            }
+            for (size_t k : order) {
+                const Billboard& b = billboards[k];
+                float a = alpha_at(b, x, y);
+                if (a == 0.0f || hidden(b, structure, x, y)) continue;
+                if (!b.fade_under.empty()) a *= fade_factor(billboards, b, x, y);
+                for (int i = 0; i < m; ++i) w[i] *= 1.0f - a;
+                // Insert by share (descending), keeping at most three.
+                int at = m < 3 ? m : 2;
+                if (m == 3 && !(a > w[2])) continue;
+                id[at] = b.id;
+                w[at] = a;
+                dep[at] = b.centre_depth;
+                m = std::min(m + 1, 3);
+                for (int i = at; i > 0 && w[i] > w[i - 1]; --i) {
+                    std::swap(id[i], id[i - 1]);
+                    std::swap(w[i], w[i - 1]);
+                    std::swap(dep[i], dep[i - 1]);
+                }
+                // Resort after the scaling above (shares only shrank, order kept).
+            }
+            const size_t i = size_t(y) * size_t(width) + size_t(x);
+            for (int k = 0; k < 2 && k < m; ++k) {
+                t.owner[k][i] = id[k];
+                t.share[k][i] = w[k];
+            }
+            if (m > 0) t.depth[i] = dep[0];
         }
     });
 }

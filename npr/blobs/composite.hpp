@@ -39,4 +39,22 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
 void composite(std::span<const Billboard> billboards, std::span<const size_t> order,
                const raster::GBuffer* structure, raster::ImageRGBA8& frame, raster::ThreadPool& pool);
 
+// Who owns each pixel of a composited frame, for flicker metrics: the two
+// largest contributions (owner id and share of the pixel's colour, in
+// painter's order each layer taking alpha and scaling what is under it by
+// 1 - alpha) and the depth of the largest. Owner 0 = nothing (background),
+// kStructureOwner = the structure branches.
+inline constexpr uint32_t kStructureOwner = 0xffffffffu;
+struct CompositeTrace {
+    int width = 0, height = 0;
+    std::vector<uint32_t> owner[2];
+    std::vector<float> share[2];
+    std::vector<float>
+        depth; // window depth of owner[0] (a blob's centre, the structure's pixel); +inf for none
+};
+
+void trace_composite(std::span<const Billboard> billboards, std::span<const size_t> order,
+                     const raster::GBuffer* structure, int width, int height, CompositeTrace& trace,
+                     raster::ThreadPool& pool);
+
 } // namespace canopy::npr::blobs

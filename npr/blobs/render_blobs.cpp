@@ -7,6 +7,7 @@
 #include <string>
 
 #include "npr/blobs/blend_mask.hpp"
+#include "npr/blobs/blob_shape.hpp"
 #include "npr/blobs/bspline.hpp"
 #include "npr/blobs/composite.hpp"
 #include "npr/blobs/detail.hpp"
@@ -135,19 +136,22 @@ void side_view(const raster::Mesh& blob, const raster::Camera& cam, int w, int h
     raster::shade_phong(cm, g, ls, so, out, one);
 }
 
-BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc, BlobStageTimes& times,
-                    BlobGroupPasses* passes) {
-    BlobOut r;
+// A group drawn alone into `region` and shrink-wrapped, in region pixels.
+struct Wrap {
+    bool on_screen = false;
+    float depth = 1.0f;
+    glm::vec2 centre{0.0f};
+    float radius = 0.0f;
+    ShrinkWrap sw;
+};
+
+// Group render (into sc.group, sc.cov) and, unless `shape_only_coverage`,
+// the shrink-wrap.
+Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, raster::Rect region,
+                  const BlobOptions& opt, bool shrink, Scratch& sc, Wrap& w, raster::WorkBudget* budget) {
     raster::ThreadPool one(1);
-    auto t = Clock::now();
-    const plant::LeafGroup& group = sh.scene.grouping.groups[sh.scene.leafy[k]];
-    const std::vector<uint32_t>& tris = sh.scene.triangles[k];
-    if (region.width <= 0) return r;
     raster::GBuffer& g = sc.group;
-    if (Status s = group_render(sh.tree, tris, region, g, one, sh.budget); !s) {
-        r.status = s;
-        return r;
-    }
+    if (Status s = group_render(tree, tris, region, g, one, budget); !s) return s;
     const int W = region.width, H = region.height;
     const size_t npix = size_t(W) * size_t(H);
     CoverageMask& cov = sc.cov;
@@ -159,15 +163,79 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
         uint8_t* covered = cov.covered.data();
         for (size_t i = 0; i < npix; ++i) covered[i] = id[i] != 0;
     }
-    const float depth = min_depth(g.depth.data(), npix);
+    w.depth = min_depth(g.depth.data(), npix);
+    w.on_screen = std::isfinite(w.depth);
+    if (!w.on_screen || !shrink) return {};
+    w.centre = coverage_centroid(cov);
+    w.radius = enclosing_radius(cov, w.centre);
+    w.sw = shrink_wrap(cov, w.centre, w.radius, opt.control_points, opt.shrink_step, opt.scalar_reference);
+    return {};
+}
+
+// The region of a planned shape: the group's box and the control points'
+// box (interpolated points may leave the group's box), with `pad`.
+raster::Rect planned_region(raster::Rect box, const BlobShape& shape, int pad, int fw, int fh) {
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (const glm::vec2& p : shape.points) {
+        x0 = std::min(x0, p.x);
+        y0 = std::min(y0, p.y);
+        x1 = std::max(x1, p.x);
+        y1 = std::max(y1, p.y);
+    }
+    if (!(x1 >= x0)) return box;
+    int bx0 = std::max(0, int(std::floor(std::max(x0, -1e6f))) - pad);
+    int by0 = std::max(0, int(std::floor(std::max(y0, -1e6f))) - pad);
+    int bx1 = std::min(fw, int(std::ceil(std::min(x1, 1e6f))) + pad + 1);
+    int by1 = std::min(fh, int(std::ceil(std::min(y1, 1e6f))) + pad + 1);
+    if (box.width > 0) {
+        bx0 = std::min(bx0, box.x);
+        by0 = std::min(by0, box.y);
+        bx1 = std::max(bx1, box.x + box.width);
+        by1 = std::max(by1, box.y + box.height);
+    }
+    if (bx1 <= bx0 || by1 <= by0) return raster::Rect{};
+    return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
+}
+
+BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShape* planned, Scratch& sc,
+                    BlobStageTimes& times, BlobGroupPasses* passes) {
+    BlobOut r;
+    raster::ThreadPool one(1);
+    auto t = Clock::now();
+    const plant::LeafGroup& group = sh.scene.grouping.groups[sh.scene.leafy[k]];
+    const std::vector<uint32_t>& tris = sh.scene.triangles[k];
+    if (planned && !planned->visible) return r;
+    if (region.width <= 0) return r;
+    raster::GBuffer& g = sc.group;
+    Wrap w;
+    if (Status s = wrap_group(sh.tree, tris, region, sh.opt, !planned, sc, w, sh.budget); !s) {
+        r.status = s;
+        return r;
+    }
+    const int W = region.width, H = region.height;
+    const size_t npix = size_t(W) * size_t(H);
+    CoverageMask& cov = sc.cov;
+    const glm::vec2 origin(float(region.x), float(region.y));
+    float depth = w.depth;
+    if (planned) {
+        // The shape comes from the keyframes; the pixels (the detail) are this frame's.
+        depth = planned->depth;
+        w.centre = planned->centre - origin;
+        w.sw.points.resize(planned->points.size());
+        for (size_t i = 0; i < planned->points.size(); ++i) w.sw.points[i] = planned->points[i] - origin;
+        w.sw.landed.assign(planned->points.size(), 1);
+        w.sw.steps.assign(planned->points.size(), 0);
+        float rr = 0.0f;
+        for (const glm::vec2& p : w.sw.points) rr = std::max(rr, glm::length(p - w.centre));
+        w.radius = rr;
+    }
     times.group_render += since(t);
-    if (!std::isfinite(depth)) return r; // nothing on screen
+    if (!planned && !w.on_screen) return r; // nothing on screen
 
     // Shrink-wrap and outline.
-    const glm::vec2 centre = coverage_centroid(cov);
-    const float radius = enclosing_radius(cov, centre);
-    const ShrinkWrap sw =
-        shrink_wrap(cov, centre, radius, sh.opt.control_points, sh.opt.shrink_step, sh.opt.scalar_reference);
+    const glm::vec2 centre = w.centre;
+    const float radius = w.radius;
+    const ShrinkWrap& sw = w.sw;
     times.shrink_wrap += since(t);
     const std::vector<glm::vec2> poly =
         bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference);
@@ -176,7 +244,11 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     times.spline += since(t);
 
     // Blob geometry: peaks, height field, mesh at the group's depth.
-    const auto peaks = peak_centres(sw.points, centre);
+    std::array<glm::vec2, 3> peaks;
+    if (planned)
+        for (size_t i = 0; i < 3; ++i) peaks[i] = planned->peaks[i] - origin;
+    else
+        peaks = peak_centres(sw.points, centre);
     double mean_r = 0.0;
     for (const glm::vec2& p : sw.points) mean_r += double(glm::length(p - centre));
     mean_r /= double(std::max<size_t>(sw.points.size(), 1));
@@ -186,7 +258,6 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }
-    const glm::vec2 origin(float(region.x), float(region.y));
     lo = glm::max(lo - 2.0f, glm::vec2(0.0f)) + origin;
     hi = glm::min(hi + 2.0f, glm::vec2(float(W), float(H))) + origin;
     std::array<glm::vec2, 3> fpeaks{peaks[0] + origin, peaks[1] + origin, peaks[2] + origin};
@@ -299,8 +370,16 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, Scratch& sc
     r.billboard.id = group.id;
     r.billboard.region = region;
     r.billboard.depth = depth;
+    {
+        const glm::vec4 c = sh.camera.view_proj() * glm::vec4(glm::vec3(group.centre), 1.0f);
+        r.billboard.centre_depth = c.w > 0.0f ? c.z / c.w * 0.5f + 0.5f : depth;
+    }
     clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image, &r.billboard.span_begin,
                     &r.billboard.span_end);
+    if (planned && planned->alpha < 1.0f) // fading in or out
+        for (size_t i = 3; i < r.billboard.image.pixels.size(); i += 4)
+            r.billboard.image.pixels[i] =
+                raster::to_u8(float(r.billboard.image.pixels[i]) / 255.0f * planned->alpha);
     times.outline += since(t);
 
     r.visible = true;
@@ -406,8 +485,12 @@ Result<BlobFrame> render_blobs(const plant::TreeModel& model, const BlobOptions&
 
 Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& options,
                                const raster::Camera& camera, raster::ThreadPool& pool, BlobPasses* passes,
-                               raster::WorkBudget* budget) {
+                               raster::WorkBudget* budget, const FramePlan* plan, CompositeTrace* trace) {
     if (Status s = validate_blob_options(options); !s) return s.error();
+    if (plan && plan->shapes.size() != scene.leafy.size())
+        return make_error(ErrorKind::Internal, "frame plan: " + std::to_string(plan->shapes.size()) +
+                                                   " shapes for " + std::to_string(scene.leafy.size()) +
+                                                   " groups");
     auto t0 = Clock::now(), t = t0;
     BlobFrame frame;
     const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
@@ -449,8 +532,11 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     const int pad = int(std::ceil(sh.outline.wide)) + 3;
     std::vector<raster::Rect> regions(n);
     std::vector<uint32_t> order_of_work(n);
-    pool.run(uint32_t(n),
-             [&](uint32_t k, int) { regions[k] = screen_rect(tree, vs, scene.triangles[k], pad); });
+    pool.run(uint32_t(n), [&](uint32_t k, int) {
+        regions[k] = screen_rect(tree, vs, scene.triangles[k], pad);
+        if (plan && plan->shapes[k].visible)
+            regions[k] = planned_region(regions[k], plan->shapes[k], pad, camera.width, camera.height);
+    });
     for (size_t k = 0; k < n; ++k) order_of_work[k] = uint32_t(k);
     auto area = [&](uint32_t k) { return int64_t(regions[k].width) * int64_t(regions[k].height); };
     // Each group's per-pixel passes (coverage, shrink-wrap, outline, wash,
@@ -467,16 +553,18 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     pool.run(uint32_t(n + 1), [&](uint32_t j, int worker) {
         if (j == 0) return render_structure();
         const uint32_t k = order_of_work[j - 1];
-        outs[k] = render_blob(sh, k, regions[k], scratch[size_t(worker)], worker_times[size_t(worker)],
-                              passes ? &group_passes[k] : nullptr);
+        outs[k] = render_blob(sh, k, regions[k], plan ? &plan->shapes[k] : nullptr, scratch[size_t(worker)],
+                              worker_times[size_t(worker)], passes ? &group_passes[k] : nullptr);
     });
     if (!structure_status) return structure_status.error();
     frame.times.structure = structure_seconds;
     std::vector<Billboard> billboards;
     std::vector<BlobInfo> infos;
+    std::vector<int64_t> billboard_of(n, -1); // leafy index -> billboard
     for (size_t k = 0; k < n; ++k) {
         if (!outs[k].status) return outs[k].status.error();
         if (!outs[k].visible) continue;
+        billboard_of[k] = int64_t(billboards.size());
         billboards.push_back(std::move(outs[k].billboard));
         infos.push_back(std::move(outs[k].info));
         if (passes) passes->groups.push_back(std::move(group_passes[k]));
@@ -491,12 +579,61 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
         frame.times.outline += w.outline;
     }
     since(t);
-    const std::vector<size_t> order = painter_order(billboards);
+    std::vector<size_t> order;
+    if (plan) {
+        // The animation's order and cross-fades.
+        for (uint32_t k : plan->order)
+            if (k < n && billboard_of[k] >= 0) order.push_back(size_t(billboard_of[k]));
+        if (order.size() != billboards.size())
+            return make_error(ErrorKind::Internal, "frame plan: the order misses a visible blob");
+        for (const BlobFade& f : plan->fades)
+            if (f.front < n && f.under < n && billboard_of[f.front] >= 0 && billboard_of[f.under] >= 0)
+                billboards[size_t(billboard_of[f.front])].fade_under.push_back(
+                    {uint32_t(billboard_of[f.under]), f.s});
+    } else {
+        order = painter_order(billboards);
+    }
     composite(billboards, order, any_structure ? &sg : nullptr, frame.image, pool);
+    if (trace)
+        trace_composite(billboards, order, any_structure ? &sg : nullptr, camera.width, camera.height, *trace,
+                        pool);
     for (size_t k : order) frame.blobs.push_back(infos[k]);
     frame.times.composite = since(t);
     frame.times.total = std::chrono::duration<double>(Clock::now() - t0).count();
     return frame;
+}
+
+Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOptions& options,
+                                           const raster::Camera& camera, raster::ThreadPool& pool) {
+    if (Status s = validate_blob_options(options); !s) return s.error();
+    const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
+    if (!tree.status) return tree.status.error();
+    const VertexScreen vs = vertex_screen(tree, pool);
+    const size_t n = scene.leafy.size();
+    const int pad = int(std::ceil(options.outline_wide_width)) + 3; // the regions render_blobs uses
+    std::vector<BlobShape> out(n);
+    std::vector<Status> status(n);
+    std::vector<Scratch> scratch(size_t(pool.size()));
+    pool.run(uint32_t(n), [&](uint32_t k, int worker) {
+        const raster::Rect region = screen_rect(tree, vs, scene.triangles[k], pad);
+        BlobShape& b = out[k];
+        b.id = scene.grouping.groups[scene.leafy[k]].id;
+        if (region.width <= 0) return;
+        Wrap w;
+        status[k] =
+            wrap_group(tree, scene.triangles[k], region, options, true, scratch[size_t(worker)], w, nullptr);
+        if (!status[k] || !w.on_screen) return;
+        const glm::vec2 origin(float(region.x), float(region.y));
+        const auto peaks = peak_centres(w.sw.points, w.centre);
+        b.visible = true;
+        b.depth = w.depth;
+        b.centre = w.centre + origin;
+        for (const glm::vec2& p : w.sw.points) b.points.push_back(p + origin);
+        for (size_t i = 0; i < 3; ++i) b.peaks[i] = peaks[i] + origin;
+    });
+    for (const Status& s : status)
+        if (!s) return s.error();
+    return out;
 }
 
 } // namespace canopy::npr::blobs

@@ -18,6 +18,8 @@
 #include "core/status.hpp"
 #include "npr/blobs/billboard.hpp"
 #include "npr/blobs/blob_options.hpp"
+#include "npr/blobs/blob_shape.hpp"
+#include "npr/blobs/composite.hpp"
 #include "npr/blobs/group_render.hpp"
 #include "plant/tree_model.hpp"
 #include "raster/camera.hpp"
@@ -78,8 +80,13 @@ Result<BlobFrame> render_blobs(const plant::TreeModel& model, const BlobOptions&
 // per-pixel passes of each group charge its rectangle's pixels, all before
 // that work is done: a tree of many groups each spanning the frame is
 // refused (LimitExceeded) in O(groups + triangles).
+// With a plan (an animation's in-between, npr/animate), the blobs take the
+// plan's shapes, opacity, order and cross-fades instead of shrink-wrapping
+// and sorting; the pixels (group render, detail, wash, mask) are this
+// frame's. With a trace, who owns each pixel is recorded (flicker metrics).
 Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& options,
                                const raster::Camera& camera, raster::ThreadPool& pool,
-                               BlobPasses* passes = nullptr, raster::WorkBudget* budget = nullptr);
+                               BlobPasses* passes = nullptr, raster::WorkBudget* budget = nullptr,
+                               const FramePlan* plan = nullptr, CompositeTrace* trace = nullptr);
 
 } // namespace canopy::npr::blobs

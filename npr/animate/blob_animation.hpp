@@ -1,0 +1,42 @@
+// npr/animate/blob_animation: one frame of a blob-style shot, with paper
+// A's inter-frame coherence (keyframes.hpp) or without it.
+//
+// render_blob_frame(f) needs only the shot and f: the keyframes it uses are
+// computed through the shot's cameras (camera_path.hpp) and kept in a cache
+// that changes the speed, never the bytes, so a frame rendered alone (one
+// shard, a resumed run) is bit-identical to the same frame of a whole run.
+// Coherence::None shrink-wraps every frame afresh (what the paper avoids),
+// for comparison.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "core/status.hpp"
+#include "npr/animate/camera_path.hpp"
+#include "npr/blobs/render_blobs.hpp"
+
+namespace canopy::npr::animate {
+
+enum class Coherence { Keyframes, None };
+
+struct BlobAnimation {
+    Coherence coherence = Coherence::Keyframes;
+    int keyframe_every = 8; // paper: "every nth frame"; 1..limits::kMaxKeyframeEvery
+};
+
+// Keyframe index -> shapes. Frames rendered in ascending order reuse it;
+// keyframes behind the current segment are dropped.
+struct KeyframeCache {
+    std::map<int, std::vector<blobs::BlobShape>> keys;
+    int computed = 0; // keyframes computed so far (for reports)
+};
+
+Status validate_blob_animation(const BlobAnimation& a);
+
+Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const blobs::BlobOptions& options,
+                                           const Shot& shot, const Framing& framing,
+                                           const BlobAnimation& animation, int frame, KeyframeCache& cache,
+                                           raster::ThreadPool& pool, blobs::CompositeTrace* trace = nullptr);
+
+} // namespace canopy::npr::animate
