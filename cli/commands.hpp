@@ -15,5 +15,7 @@ Runner add_lsystem(CLI::App& app);
 Runner add_presets(CLI::App& app);
 Runner add_info(CLI::App& app);
 Runner add_gallery(CLI::App& app);
+Runner add_animate(CLI::App& app);
+Runner add_check_manifests(CLI::App& app);
 
 } // namespace canopy::cli

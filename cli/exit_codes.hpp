@@ -7,7 +7,7 @@ namespace canopy::cli {
 
 enum ExitCode : int {
     kExitOk = 0,
-    kExitDifferent = 1,    // `canopy diff`: the images differ
+    kExitDifferent = 1,    // `canopy diff`: the images differ; `check-manifests`: frames missing
     kExitUsage = 2,        // bad command line
     kExitInvalidInput = 3, // an input file or value is malformed
     kExitLimit = 4,        // an input passes a documented limit

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     CLI::App app{"canopy: painterly trees on a deterministic pure-CPU rasterizer", "canopy"};
     app.set_version_flag("--version", std::string("canopy ") + canopy::version_string());
     app.require_subcommand(1);
-    app.footer("Exit codes: 0 ok, 1 images differ (diff), 2 usage, 3 invalid input, 4 limit exceeded,\n"
+    app.footer("Exit codes: 0 ok, 1 images differ (diff) or frames missing (check-manifests), 2 usage, 3 "
+               "invalid input, 4 limit exceeded,\n"
                "5 file system error, 6 unsupported input, 70 internal error. See docs/cli.md.");
     std::vector<std::pair<CLI::App*, Runner>> runners;
     auto add = [&](Runner (*fn)(CLI::App&)) {
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
         if (subs.size() > before) runners.emplace_back(subs.back(), std::move(r));
     };
     add(add_render);
+    add(add_animate);
+    add(add_check_manifests);
     add(add_lsystem);
     add(add_presets);
     add(add_info);

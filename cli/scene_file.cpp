@@ -18,6 +18,7 @@ Error at(const io::SceneFile& f, const io::SceneValue& v, const std::string& mes
 std::optional<std::string> table_of_group(const std::string& group) {
     if (group == kGroupRender) return std::string();
     if (group == kGroupTree || group == kGroupCamera || group == kGroupOutput) return ascii_lower(group);
+    if (group == kGroupAnimation) return std::string("animate");
     const std::string suffix = " style";
     if (group.size() > suffix.size() &&
         group.compare(group.size() - suffix.size(), suffix.size(), suffix) == 0)
@@ -173,6 +174,27 @@ Result<std::string> layer_edit(const io::SceneFile& f, const std::vector<const i
     return name + ":" + body;
 }
 
+// One [[animate.camera]] table as a --camera-key value "FRAME:key=value,...".
+Result<std::string> camera_edit(const io::SceneFile& f, const std::vector<const io::SceneValue*>& vals) {
+    std::string frame, body;
+    for (const io::SceneValue* v : vals) {
+        if (v->key != "frame" && v->key != "azimuth" && v->key != "elevation" && v->key != "distance")
+            return at(f, *v, "unknown key (known: frame, azimuth, elevation, distance)");
+        if (v->type != io::SceneType::Integer && v->type != io::SceneType::Float)
+            return at(f, *v, std::string("expected a number, got ") + io::scene_type_name(v->type));
+        if (v->key == "frame")
+            frame = v->items[0].text;
+        else
+            body += (body.empty() ? "" : ",") + v->key + "=" + v->items[0].text;
+    }
+    if (frame.empty()) {
+        io::SceneValue where = *vals.front();
+        where.key = "frame";
+        return at(f, where, "every camera key needs a frame");
+    }
+    return body.empty() ? frame : frame + ":" + body;
+}
+
 Status run(const io::SceneFile& f, const io::SceneValue& v, CLI::Option& o) {
     try {
         o.run_callback();
@@ -209,24 +231,31 @@ Status apply_scene(const io::SceneFile& f, CLI::App& render, bool command_line_h
 
     // File values per option, in file order; layers per table.
     std::map<CLI::Option*, std::pair<const io::SceneValue*, std::vector<std::string>>> file_values;
-    std::map<int, std::vector<const io::SceneValue*>> layers;
+    std::map<int, std::vector<const io::SceneValue*>> layers, cameras;
+    const bool animates = by_key.count("animate.camera_key") != 0;
     for (const io::SceneValue& v : f.values) {
         if (v.table == "regions.layers") {
             layers[v.table_index].push_back(&v);
             continue;
         }
+        if (v.table == "animate.camera" && v.table_index >= 0) {
+            if (animates) cameras[v.table_index].push_back(&v);
+            continue;
+        }
+        if (v.table == "animate" && !animates) continue; // for `canopy animate`
         if (v.table_index >= 0)
-            return at(f, v, "unknown table (the only array of tables is [[regions.layers]])");
+            return at(f, v,
+                      "unknown table (the arrays of tables are [[regions.layers]] and [[animate.camera]])");
         const std::string key = v.name();
         auto it = by_key.find(key);
         if (it == by_key.end()) {
             const bool known_table = v.table.empty() || v.table == "tree" || v.table == "camera" ||
                                      v.table == "output" || v.table == "photo" || v.table == "blobs" ||
-                                     v.table == "regions";
+                                     v.table == "regions" || v.table == "animate";
             if (!known_table)
                 return at(f, v,
                           "unknown table [" + v.table +
-                              "] (tables: tree, camera, output, photo, blobs, regions)");
+                              "] (tables: tree, camera, output, photo, blobs, regions, animate)");
             return at(f, v, "unknown key (every key is a flag of `canopy render`; see docs/scenes.md)");
         }
         CLI::Option* o = it->second;
@@ -243,11 +272,16 @@ Status apply_scene(const io::SceneFile& f, CLI::App& render, bool command_line_h
         }
         file_values[o] = {&v, std::move(*t)};
     }
-    std::vector<std::string> layer_edits;
+    std::vector<std::string> layer_edits, camera_edits;
     for (const auto& [index, vals] : layers) {
         auto e = layer_edit(f, vals);
         if (!e) return e.error();
         layer_edits.push_back(*e);
+    }
+    for (const auto& [index, vals] : cameras) {
+        auto e = camera_edit(f, vals);
+        if (!e) return e.error();
+        camera_edits.push_back(*e);
     }
 
     // Apply in file order, so the first bad line is the one reported.
@@ -288,6 +322,15 @@ Status apply_scene(const io::SceneFile& f, CLI::App& render, bool command_line_h
         for (const auto& s : layer_edits) edit->add_result(s);
         for (const auto& s : cli) edit->add_result(s);
         if (Status s = run(f, first, *edit); !s) return s;
+    }
+    if (!camera_edits.empty()) {
+        // The file's keys first, the command line's after them.
+        CLI::Option* keys = by_key["animate.camera_key"];
+        const std::vector<std::string> cli = keys->results();
+        keys->clear();
+        for (const auto& s : camera_edits) keys->add_result(s);
+        for (const auto& s : cli) keys->add_result(s);
+        if (Status s = run(f, *cameras.begin()->second.front(), *keys); !s) return s;
     }
     return {};
 }

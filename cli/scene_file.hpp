@@ -39,6 +39,10 @@ inline constexpr const char* kGroupRender = "Render";
 inline constexpr const char* kGroupTree = "Tree";
 inline constexpr const char* kGroupCamera = "Camera";
 inline constexpr const char* kGroupOutput = "Output";
+// `canopy animate`'s own options: the [animate] table (and [[animate.camera]]
+// tables, one --camera-key each). `canopy render` skips both, so one scene
+// file serves the still and the shot.
+inline constexpr const char* kGroupAnimation = "Animation";
 
 // True when the command line chose a tree (positional file, --preset,
 // --lsystem or --mesh); the caller says so since the positional may be the

@@ -234,6 +234,33 @@ Style blobs_style() {
         if (Status st = io::write_png(ctx.output, f->image); !st) return report(st.error());
         return int(kExitOk);
     };
+    s.animate = [a](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
+        BlobOptions o = a->o;
+        if (a->division_diameter)
+            o.division_diameter = *a->division_diameter;
+        else if (ctx.division_diameter > 0.0)
+            o.division_diameter = ctx.division_diameter;
+        if (ctx.background_set) o.background = ctx.background;
+        if (Status st = finish(*a, o); !st) return st.error();
+        if (Status st = npr::animate::validate_blob_animation(setup.blobs); !st) return st.error();
+        auto scene = npr::blobs::build_blob_scene(
+            *ctx.tree, o, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
+        if (!scene) return scene.error();
+        auto shared = std::make_shared<npr::blobs::BlobScene>(std::move(*scene));
+        auto cache = std::make_shared<npr::animate::KeyframeCache>();
+        raster::ThreadPool* pool = ctx.pool;
+        return FrameRenderer([shared, cache, o, setup, pool](int f) -> Result<AnimFrame> {
+            AnimFrame out;
+            auto fr = npr::animate::render_blob_frame(*shared, o, *setup.shot, *setup.framing, setup.blobs, f,
+                                                      *cache, *pool, setup.trace ? &out.trace : nullptr);
+            if (!fr) return fr.error();
+            out.image = std::move(fr->image);
+            for (const npr::blobs::BlobInfo& b : fr->blobs) out.points[b.id] = b.control_points;
+            out.has_trace = setup.trace;
+            out.keyframes_computed = cache->computed;
+            return out;
+        });
+    };
     return s;
 }
 

@@ -40,6 +40,38 @@ raster::LightSet photo_lights() {
     return s;
 }
 
+Result<plant::TreeMesh> mesh_of(const PhotoArgs& a, const StyleContext& ctx) {
+    plant::MeshOptions mo;
+    mo.sides = a.sides;
+    mo.leaf_thickness = a.leaf_thickness;
+    return plant::mesh_tree(*ctx.tree, mo);
+}
+
+// A mesh from a file is drawn as it is, with its textures; a grown tree is
+// meshed here (or given meshed, `premeshed`).
+Result<raster::ImageRGBA8> photo_image(const PhotoArgs& a, const StyleContext& ctx,
+                                       const plant::TreeMesh* premeshed) {
+    std::optional<plant::TreeMesh> tm;
+    if (!ctx.mesh && !premeshed) {
+        auto m = mesh_of(a, ctx);
+        if (!m) return m.error();
+        tm = std::move(*m);
+        premeshed = &*tm;
+    }
+    raster::ClipMesh cm = raster::transform(ctx.mesh ? *ctx.mesh : premeshed->mesh, ctx.camera, *ctx.pool);
+    raster::ImageRGBA8 img;
+    raster::ShadeOptions so;
+    so.background = ctx.background_set ? ctx.background : glm::vec4(0.86f, 0.89f, 0.92f, 1.0f);
+    raster::LightSet lights = photo_lights();
+    if (!a.key_light.empty()) // checked by number_list(3) while parsing
+        parse_numbers(a.key_light, 3, &lights.lights[0].vector.x);
+    if (a.ambient) lights.ambient = glm::vec3(*a.ambient);
+    raster::DrawOptions draw;
+    draw.budget = ctx.budget;
+    if (Status st = raster::render_phong(cm, draw, lights, so, img, *ctx.pool); !st) return st.error();
+    return img;
+}
+
 } // namespace
 
 Style photo_style() {
@@ -63,31 +95,27 @@ Style photo_style() {
             ->capture_default_str();
     };
     s.render = [args](const StyleContext& ctx) {
-        // A mesh from a file is drawn as it is, with its textures; a grown
-        // tree is meshed here.
-        std::optional<plant::TreeMesh> tm;
-        if (!ctx.mesh) {
-            plant::MeshOptions mo;
-            mo.sides = args->sides;
-            mo.leaf_thickness = args->leaf_thickness;
-            auto m = plant::mesh_tree(*ctx.tree, mo);
-            if (!m) return report(m.error());
-            tm = std::move(*m);
-        }
-        raster::ClipMesh cm = raster::transform(ctx.mesh ? *ctx.mesh : tm->mesh, ctx.camera, *ctx.pool);
-        raster::ImageRGBA8 img;
-        raster::ShadeOptions so;
-        so.background = ctx.background_set ? ctx.background : glm::vec4(0.86f, 0.89f, 0.92f, 1.0f);
-        raster::LightSet lights = photo_lights();
-        if (!args->key_light.empty()) // checked by number_list(3) while parsing
-            parse_numbers(args->key_light, 3, &lights.lights[0].vector.x);
-        if (args->ambient) lights.ambient = glm::vec3(*args->ambient);
-        raster::DrawOptions draw;
-        draw.budget = ctx.budget;
-        if (Status st = raster::render_phong(cm, draw, lights, so, img, *ctx.pool); !st)
-            return report(st.error());
-        if (Status st = io::write_png(ctx.output, img); !st) return report(st.error());
+        auto img = photo_image(*args, ctx, nullptr);
+        if (!img) return report(img.error());
+        if (Status st = io::write_png(ctx.output, *img); !st) return report(st.error());
         return int(kExitOk);
+    };
+    s.animate = [args](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
+        auto tm = std::make_shared<plant::TreeMesh>();
+        if (!ctx.mesh) {
+            auto m = mesh_of(*args, ctx);
+            if (!m) return m.error();
+            *tm = std::move(*m);
+        }
+        return FrameRenderer([args, ctx, setup, tm](int f) -> Result<AnimFrame> {
+            StyleContext c = ctx;
+            c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
+            auto img = photo_image(*args, c, ctx.mesh ? nullptr : tm.get());
+            if (!img) return img.error();
+            AnimFrame out;
+            out.image = std::move(*img);
+            return out;
+        });
     };
     return s;
 }

@@ -232,9 +232,11 @@ Result<RegionOptions> options_from(const RegionArgs& a) {
     return o;
 }
 
-int render(const RegionArgs& a, const StyleContext& ctx) {
+// The style's image of ctx's camera; with `passes`, the passes too.
+Result<raster::ImageRGBA8> region_image(const RegionArgs& a, const StyleContext& ctx,
+                                        npr::regions::RegionPasses* passes) {
     auto o = options_from(a);
-    if (!o) return report(o.error());
+    if (!o) return o.error();
     // A mesh's "leaves" are the modeller's parts, often whole sprays of
     // cards: turning them about their bases tears the crown apart, so they
     // keep their pose unless --facing-rate asks otherwise.
@@ -242,27 +244,25 @@ int render(const RegionArgs& a, const StyleContext& ctx) {
     raster::ImageRGBA8 painting;
     if (!a.painting.empty()) {
         auto img = io::read_image(a.painting);
-        if (!img) return report(img.error());
+        if (!img) return img.error();
         painting = std::move(*img);
         if (a.painting_scale != 1.0) {
             if (painting.width * a.painting_scale > kMaxPaintingSide ||
                 painting.height * a.painting_scale > kMaxPaintingSide)
-                return report(usage("--painting-scale: the scaled painting would exceed " +
-                                    std::to_string(kMaxPaintingSide) + " pixels a side"));
+                return usage("--painting-scale: the scaled painting would exceed " +
+                             std::to_string(kMaxPaintingSide) + " pixels a side");
             painting = scaled(painting, a.painting_scale);
         }
         o->background = &painting;
         o->background_x = int(a.tree_x * painting.width) - ctx.camera.width / 2;
         o->background_y = int(a.tree_y * painting.height) - ctx.camera.height / 2;
     }
-    npr::regions::RegionPasses passes;
     // A mesh from a file is painted with its own triangles.
     npr::regions::SourceMesh source{ctx.mesh, ctx.mesh_triangle_leaf};
     npr::regions::RegionRenderOptions ro;
     ro.budget = ctx.budget;
-    auto f = npr::regions::render_regions(*ctx.tree, *o, ctx.camera, *ctx.pool, source,
-                                          ctx.passes_dir.empty() ? nullptr : &passes, ro);
-    if (!f) return report(f.error());
+    auto f = npr::regions::render_regions(*ctx.tree, *o, ctx.camera, *ctx.pool, source, passes, ro);
+    if (!f) return f.error();
     raster::ImageRGBA8 out = std::move(f->image);
     if (!o->background && ctx.background_set && ctx.background.a > 0.0f) {
         // An opaque --background colour under the tree.
@@ -272,10 +272,17 @@ int render(const RegionArgs& a, const StyleContext& ctx) {
             if (out.pixels[i + 3] == 0)
                 for (int k = 0; k < 4; ++k) out.pixels[i + size_t(k)] = bg[k];
     }
+    return out;
+}
+
+int render(const RegionArgs& a, const StyleContext& ctx) {
+    npr::regions::RegionPasses passes;
+    auto out = region_image(a, ctx, ctx.passes_dir.empty() ? nullptr : &passes);
+    if (!out) return report(out.error());
     for (const auto& p : passes.images)
         if (Status st = io::write_png(ctx.passes_dir + "/regions_" + p.name + ".png", p.image); !st)
             return report(st.error());
-    if (Status st = io::write_png(ctx.output, out); !st) return report(st.error());
+    if (Status st = io::write_png(ctx.output, *out); !st) return report(st.error());
     return int(kExitOk);
 }
 
@@ -343,6 +350,18 @@ Style regions_style() {
             ->capture_default_str();
     };
     s.render = [args](const StyleContext& ctx) { return render(*args, ctx); };
+    s.animate = [args](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
+        if (auto o = options_from(*args); !o) return o.error();
+        return FrameRenderer([args, ctx, setup](int f) -> Result<AnimFrame> {
+            StyleContext c = ctx;
+            c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
+            auto img = region_image(*args, c, nullptr);
+            if (!img) return img.error();
+            AnimFrame out;
+            out.image = std::move(*img);
+            return out;
+        });
+    };
     return s;
 }
 

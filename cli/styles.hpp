@@ -7,12 +7,17 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <glm/glm.hpp>
 
+#include "core/status.hpp"
+#include "npr/animate/blob_animation.hpp"
+#include "npr/animate/camera_path.hpp"
+#include "npr/blobs/composite.hpp"
 #include "plant/presets.hpp"
 #include "plant/tree_model.hpp"
 #include "raster/camera.hpp"
@@ -39,11 +44,34 @@ struct StyleContext {
     raster::WorkBudget* budget = nullptr;         // --max-work: every draw and per-pixel pass charges it
 };
 
+// What `canopy animate` asks of a style: the shot, and for the blob style
+// its coherence; `trace` asks for what the flicker report needs.
+struct AnimSetup {
+    const npr::animate::Shot* shot = nullptr;
+    const npr::animate::Framing* framing = nullptr;
+    npr::animate::BlobAnimation blobs;
+    bool trace = false;
+};
+
+struct AnimFrame {
+    raster::ImageRGBA8 image;
+    std::map<uint32_t, std::vector<glm::vec2>> points; // blob style: control points by group id
+    npr::blobs::CompositeTrace trace;                  // with AnimSetup::trace, blob style
+    bool has_trace = false;
+    int keyframes_computed = 0; // so far in this run (blob style, keyframed)
+};
+
+// Renders frame f of the shot (ascending f is fastest).
+using FrameRenderer = std::function<Result<AnimFrame>(int frame)>;
+
 struct Style {
     std::string name;
     std::string help;
     std::function<void(CLI::App&)> add_options;     // flags on `canopy render`
     std::function<int(const StyleContext&)> render; // returns an exit code
+    // Set up once for a shot (options checked, tree meshed), then one call
+    // per frame: the camera is the shot's at that frame (ctx.camera unused).
+    std::function<Result<FrameRenderer>(const StyleContext&, const AnimSetup&)> animate;
 };
 
 Style photo_style();   // cli/style_photo.cpp

@@ -74,4 +74,8 @@ inline constexpr size_t kMaxSceneTableArray = 256;
 // Warnings kept; later ones are only counted (ObjScene::warnings_dropped).
 inline constexpr size_t kMaxWarnings = 100;
 
+// A shard's manifest: 100 000 frames (npr/animate's kMaxFrames) at about
+// 120 bytes each.
+inline constexpr size_t kMaxManifestBytes = size_t(32) << 20;
+
 } // namespace canopy::io::limits

@@ -5,7 +5,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake make pkg-config git clang libclang-rt-14-dev
       libglm-dev libhwy-dev libstb-dev libcli11-dev libtomlplusplus-dev catch2
-      libbenchmark-dev libosmesa6-dev)
+      libbenchmark-dev libosmesa6-dev parallel)
 missing=()
 for p in "${pkgs[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then

@@ -132,7 +132,8 @@ TEST_CASE("scene-file mistakes name the file, line, column and key", "[cli][scen
         {"[blobs]\nsilhouettes = 1\n", 3, "2:1: blobs.silhouettes: expected true or false, got an integer"},
         {"[tree]\nsteps = 1.5\n", 3, "2:1: tree.steps: expected an integer, got a number"},
         {"[lights]\nx = 1\n", 3,
-         "2:1: lights.x: unknown table [lights] (tables: tree, camera, output, photo, blobs, regions)"},
+         "2:1: lights.x: unknown table [lights] (tables: tree, camera, output, photo, blobs, regions, "
+         "animate)"},
         {"[[regions.layers]]\ncolor = \"#ffffff\"\n", 3,
          "2:1: regions.layers[1].name: every layer needs a name"},
         {"[[regions.layers]]\nname = \"A\"\nglow = 1\n", 3,

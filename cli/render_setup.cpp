@@ -1,0 +1,291 @@
+#include "cli/render_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/exit_codes.hpp"
+#include "cli/scene_file.hpp"
+#include "cli/work_limits.hpp"
+#include "core/text.hpp"
+#include "io/scene_toml.hpp"
+#include "raster/dmath.hpp"
+#include "raster/limits.hpp"
+
+namespace canopy::cli {
+namespace {
+
+bool ends_with(const std::string& s, const char* suffix) {
+    const std::string x(suffix);
+    if (s.size() < x.size()) return false;
+    return ascii_lower(s.substr(s.size() - x.size())) == x;
+}
+
+// Direction toward the camera from azimuth (degrees about +y, 0 = +z) and elevation.
+glm::dvec3 direction_from(double azimuth_deg, double elevation_deg) {
+    double sa, ca, se, ce;
+    dmath::sincos(dmath::radians(azimuth_deg), &sa, &ca);
+    dmath::sincos(dmath::radians(elevation_deg), &se, &ce);
+    return {ce * sa, se, ce * ca};
+}
+
+// Decides the tree source from the positional input and the scene file.
+int resolve_sources(RenderArgs& a, CLI::App& sub) {
+    std::string scene_path;
+    if (ends_with(a.input, ".toml"))
+        scene_path = a.input;
+    else if (ends_with(a.input, ".obj"))
+        a.mesh.file = a.input;
+    else
+        a.source.file = a.input;
+    const bool cli_tree = (!a.input.empty() && scene_path.empty()) || !a.source.preset.empty() ||
+                          !a.lsystem.empty() || !a.mesh.file.empty();
+    if (!scene_path.empty()) {
+        auto scene = io::read_scene_file(scene_path);
+        if (!scene) return report(scene.error());
+        const size_t cli_textures = a.mesh.textures.size();
+        if (Status s = apply_scene(*scene, sub, cli_tree); !s) return report(s.error());
+        // The file's bindings come first (apply_scene): those are confined.
+        a.mesh.scene_textures = a.mesh.textures.size() - std::min(cli_textures, a.mesh.textures.size());
+    }
+    a.source.allow_outside = a.mesh.allow_outside;
+    if (!a.lsystem.empty()) {
+        if (!a.source.file.empty())
+            return report(
+                make_error(ErrorKind::InvalidInput, "two L-system files: '" + quote_input(a.source.file) +
+                                                        "' and --lsystem '" + quote_input(a.lsystem) + "'"));
+        a.source.file = a.lsystem;
+    }
+    int sources = int(!a.source.file.empty()) + int(!a.mesh.file.empty()) + int(!a.source.preset.empty());
+    if (sources > 1)
+        return report(
+            make_error(ErrorKind::InvalidInput, "give one tree: a preset, an L-system file or a mesh, not " +
+                                                    std::to_string(sources)));
+    return kExitOk;
+}
+
+} // namespace
+
+void angles_of(glm::dvec3 dir, double& azimuth, double& elevation) {
+    azimuth = dmath::atan2(dir.x, dir.z) * (180.0 / dmath::kPi);
+    elevation = dmath::atan2(dir.y, std::sqrt(dir.x * dir.x + dir.z * dir.z)) * (180.0 / dmath::kPi);
+}
+
+int list_keys(CLI::App& sub) {
+    for (const CLI::Option* o : sub.get_options()) {
+        const std::string k = scene_key(*o);
+        if (!k.empty()) std::printf("%-28s --%s\n", k.c_str(), o->get_lnames().front().c_str());
+    }
+    std::printf("%-28s --regions-clear-layers + one --regions-layer per table\n", "[[regions.layers]]");
+    if (sub.get_option_no_throw("--camera-key"))
+        std::printf("%-28s one --camera-key per table\n", "[[animate.camera]]");
+    return kExitOk;
+}
+
+int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub, PreparedRender& out) {
+    if (int code = resolve_sources(a, sub); code != kExitOk) return code;
+    auto size = parse_size(a.size, raster::limits::kMaxTargetSize);
+    if (!size)
+        return report(make_error(ErrorKind::InvalidInput, "--size: expected WxH with each side 1 to " +
+                                                              std::to_string(raster::limits::kMaxTargetSize) +
+                                                              ", got '" + quote_input(a.size) + "'"));
+    out.size = *size;
+    out.pool = std::make_unique<raster::ThreadPool>(a.threads);
+    if (a.test_scene) return kExitOk;
+
+    for (const auto& s : styles)
+        if (s.name == a.style) out.style = &s;
+    if (!out.style)
+        return report(
+            make_error(ErrorKind::InvalidInput, "--style: unknown style '" + quote_input(a.style) + "'"));
+
+    StyleContext& ctx = out.ctx;
+    if (!a.background.empty()) {
+        auto bg = parse_color(a.background);
+        if (!bg)
+            return report(make_error(ErrorKind::InvalidInput, "--background: expected #rrggbb, #rrggbbaa or "
+                                                              "'transparent', got '" +
+                                                                  a.background + "'"));
+        ctx.background = *bg;
+        ctx.background_set = true;
+    }
+    // The tree: grown (preset, L-system) or read (mesh).
+    const plant::TreeModel* tree = nullptr;
+    glm::dvec3 dir{0.0, 0.0, 1.0};
+    std::string name;
+    if (!a.mesh.file.empty()) {
+        auto m = load_mesh(a.mesh);
+        if (!m) return report(m.error());
+        out.loaded = std::move(*m);
+        for (const Error& w : out.loaded->scene.warnings)
+            std::fprintf(stderr, "canopy: warning: %s\n", w.to_string().c_str());
+        for (const Error& w : out.loaded->warnings)
+            std::fprintf(stderr, "canopy: warning: %s\n", w.to_string().c_str());
+        tree = &out.loaded->tree.tree;
+        name = a.mesh.file;
+        if (out.loaded->tree.mesh.indices.empty())
+            return report(make_error(ErrorKind::InvalidInput, "the mesh has no triangles", name));
+    } else {
+        auto src = load_tree(a.source);
+        if (!src) return report(src.error());
+        out.grown = std::move(*src);
+        tree = &out.grown->tree.model;
+        dir = out.grown->camera_direction;
+        name = out.grown->name;
+        ctx.preset = out.grown->preset;
+        ctx.division_diameter = out.grown->division_diameter;
+    }
+    const plant::TreeModel& model = *tree;
+    if (!out.loaded && plant::bounds_of(model).empty)
+        return report(make_error(ErrorKind::InvalidInput, name + ": the tree has no geometry"));
+    if (a.azimuth || a.elevation) {
+        // Start from the source's own direction for whichever angle is not given.
+        double az, el;
+        angles_of(dir, az, el);
+        dir = direction_from(a.azimuth.value_or(az), a.elevation.value_or(el));
+    }
+    out.direction = dir;
+    ctx.tree = &model;
+    if (out.loaded) {
+        ctx.mesh = &out.loaded->tree.mesh;
+        ctx.mesh_triangle_leaf = &out.loaded->tree.triangle_leaf;
+        ctx.mesh_triangle_segment = &out.loaded->tree.triangle_segment;
+    }
+    // Frame what is drawn: a mesh's vertices, or segment ends and leaves
+    // padded by the largest leaf and branch.
+    std::vector<glm::vec3>& pts = out.frame_points;
+    float pad = 0.0f;
+    if (out.loaded) {
+        const raster::Mesh& m = out.loaded->tree.mesh;
+        pts.reserve(m.indices.size());
+        for (uint32_t i : m.indices) pts.push_back(m.positions[i]); // only what triangles use
+    } else {
+        for (const auto& seg : model.segments) {
+            pts.emplace_back(seg.start);
+            pts.emplace_back(seg.end);
+            pad = std::max(pad, float(seg.radius_start));
+        }
+        for (const auto& leaf : model.leaves) {
+            pts.emplace_back(leaf.position);
+            pad = std::max(pad, float(leaf.size));
+        }
+        for (const auto& p : model.polygon_points) pts.emplace_back(p);
+    }
+    out.frame_pad = pad;
+    if (Status s = raster::check_frameable(pts, pad); !s)
+        return report(make_error(ErrorKind::InvalidInput, s.error().message, name));
+    ctx.camera = raster::frame_points(pts, pad, -glm::vec3(dir), glm::vec3(0, 1, 0), float(a.fov),
+                                      size->width, size->height, float(a.margin));
+    // The work budget: --max-work times the image's pixels (cli/work_limits.hpp).
+    out.budget =
+        std::make_unique<raster::WorkBudget>(work_budget_pixels(a.max_work, size->width, size->height),
+                                             work_budget_message(a.max_work, size->width, size->height));
+    ctx.budget = out.budget.get();
+    ctx.pool = out.pool.get();
+    ctx.output = a.output;
+    ctx.passes_dir = a.passes;
+    if (!a.passes.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(a.passes, ec);
+        if (ec)
+            return report(make_error(ErrorKind::Io, "cannot create the folder: " + ec.message(), a.passes));
+    }
+    return kExitOk;
+}
+
+void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& styles,
+                        const RenderOptionSet& set) {
+    RenderArgs* args = &a;
+    sub->add_option("input", args->input,
+                    "A scene file (.toml), an L-system (.l) or a mesh (.obj); without it, --preset is drawn");
+
+    std::string preset_help = "Built-in tree (default " + std::string(plant::kDefaultPreset) + "):";
+    for (const auto& p : plant::presets()) preset_help += " " + std::string(p.name);
+    sub->add_option("--preset", args->source.preset, preset_help)->group(kGroupTree);
+    sub->add_option("--lsystem", args->lsystem, "L-system file (.l), as the positional input")
+        ->group(kGroupTree);
+    sub->add_option("--mesh", args->mesh.file, "Mesh file (.obj, with its .mtl), as the positional input")
+        ->group(kGroupTree);
+    sub->add_option("--view-file", args->source.view_file, "cpfg view file (.v) for the L-system")
+        ->group(kGroupTree);
+    sub->add_option("--steps", args->source.steps,
+                    "Derivation steps (default: the grammar's derivation length)")
+        ->check(CLI::Range(0, 1000))
+        ->group(kGroupTree);
+    sub->add_option_function<uint64_t>(
+           "--seed", [args](uint64_t s) { args->source.seed = s; }, "Seed of stochastic productions")
+        ->group(kGroupTree);
+    add_mesh_options(sub, args->mesh);
+    for (const char* n : {"--texture", "--textures-dir", "--leaf-material", "--allow-outside-paths"})
+        sub->get_option(n)->group(kGroupTree);
+
+    std::string style_help = "Style:";
+    for (const auto& s : styles) style_help += " " + s.name + " (" + s.help + ");";
+    sub->add_option("--style", args->style, style_help)->capture_default_str()->group(kGroupRender);
+    sub->add_option("--size", args->size, "Image size as WxH")
+        ->check(size_check(raster::limits::kMaxTargetSize))
+        ->capture_default_str()
+        ->group(kGroupRender);
+    sub->add_option("--threads", args->threads,
+                    "Worker threads; 0 = one per core (output is identical for any count)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, raster::limits::kMaxThreads))
+        ->group(kGroupRender);
+    if (set.stills)
+        sub->add_flag("--test-scene", args->test_scene,
+                      "Draw the built-in lit test scene (a sphere on a floor) instead")
+            ->group(kGroupRender);
+    sub->add_flag("--list-keys", args->list_keys, "Print every scene-file key and its option, then stop");
+    if (set.stills)
+        sub->add_option(
+               "--max-work", args->max_work,
+               "Work budget: pixel visits allowed, as a multiple of the image's pixels (0 = no bound; "
+               "cli/work_limits.hpp)")
+            ->check(CLI::Range(0.0, kMaxMaxWork))
+            ->capture_default_str()
+            ->group(kGroupRender);
+
+    sub->add_option("-o,--output", args->output, set.output_help)
+        ->check(non_empty_path())
+        ->capture_default_str()
+        ->group(kGroupOutput);
+    if (set.stills)
+        sub->add_option("--passes", args->passes, "Folder for the style's intermediate passes")
+            ->group(kGroupOutput);
+    sub->add_option("--background", args->background, "Background colour #rrggbb[aa] or 'transparent'")
+        ->check(color_check())
+        ->group(kGroupOutput);
+
+    sub->add_option_function<double>(
+           "--azimuth", [args](double v) { args->azimuth = v; },
+           "Camera azimuth in degrees about +y (0 = from +z)")
+        ->check(CLI::Range(-360.0, 360.0))
+        ->group(kGroupCamera);
+    sub->add_option_function<double>(
+           "--elevation", [args](double v) { args->elevation = v; }, "Camera elevation in degrees")
+        ->check(CLI::Range(-89.0, 89.0))
+        ->group(kGroupCamera);
+    sub->add_option("--fov", args->fov, "Vertical field of view in degrees")
+        ->check(CLI::Range(5.0, 120.0))
+        ->capture_default_str()
+        ->group(kGroupCamera);
+    sub->add_option("--margin", args->margin, "Framing margin around the tree (1 = touching the frame)")
+        ->check(CLI::Range(0.5, 4.0))
+        ->capture_default_str()
+        ->group(kGroupCamera);
+
+    // Each style's options in a help group of its own, which is also its
+    // table in a scene file ("Blobs style" -> [blobs]).
+    for (const auto& s : styles) {
+        const size_t before = sub->get_options().size();
+        s.add_options(*sub);
+        std::string group = s.name;
+        group[0] = char(group[0] - 'a' + 'A');
+        group += " style";
+        auto opts = sub->get_options();
+        for (size_t i = before; i < opts.size(); ++i) opts[i]->group(group);
+    }
+}
+
+} // namespace canopy::cli

@@ -1,0 +1,86 @@
+// cli/render_setup: what `canopy render` and `canopy animate` share: the
+// options that choose a tree, a style and a camera (with their scene-file
+// keys), and turning them into a loaded tree, a style and a StyleContext.
+//
+// One code path for both commands, so a frame of an animation is drawn
+// exactly as `canopy render` draws a still with the same settings.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <glm/glm.hpp>
+
+#include "cli/mesh_source.hpp"
+#include "cli/options.hpp"
+#include "cli/styles.hpp"
+#include "cli/tree_source.hpp"
+#include "raster/thread_pool.hpp"
+
+namespace canopy::cli {
+
+struct RenderArgs {
+    std::string input; // .l, .obj or .toml
+    std::string lsystem;
+    TreeSourceArgs source;
+    MeshSourceArgs mesh;
+    std::string size = "1024x1024";
+    int threads = 0;
+    std::string output = "canopy.png";
+    std::string style = "photo";
+    std::string passes;
+    std::string background;
+    std::optional<double> azimuth, elevation;
+    double fov = 35.0;
+    double margin = 1.05;
+    bool test_scene = false;
+    bool list_keys = false;
+    double max_work = 256.0; // cli/work_limits.hpp kDefaultMaxWork
+};
+
+// Which of render's options a command takes.
+struct RenderOptionSet {
+    bool stills = true; // --passes, --test-scene, --max-work (render only)
+    std::string output_help =
+        "Output PNG file: replaced atomically; a device or FIFO is written in place; - is "
+        "standard output";
+};
+
+// Registers the tree, render, output, camera and style options on `sub`.
+void add_render_options(CLI::App* sub, RenderArgs& args, const std::vector<Style>& styles,
+                        const RenderOptionSet& set = {});
+
+// Every scene-file key of `sub` with its flag, one per line.
+int list_keys(CLI::App& sub);
+
+// A loaded tree, its style and the context a style renders from. Not
+// movable: the context points into it.
+struct PreparedRender {
+    std::optional<TreeSource> grown;
+    std::optional<LoadedMesh> loaded;
+    const Style* style = nullptr;
+    Size size;
+    std::unique_ptr<raster::ThreadPool> pool;
+    std::unique_ptr<raster::WorkBudget> budget; // a still's (--max-work)
+    StyleContext ctx;                           // camera framed for the still (a render's)
+    glm::dvec3 direction{0.0, 0.0, 1.0}; // toward the camera, as the source and --azimuth/--elevation say
+    std::vector<glm::vec3> frame_points; // what the framing must hold
+    float frame_pad = 0.0f;              // each point grown by this
+
+    PreparedRender() = default;
+    PreparedRender(const PreparedRender&) = delete;
+    PreparedRender& operator=(const PreparedRender&) = delete;
+};
+
+// Reads the scene file (if the input is one), loads the tree, picks the
+// style and frames the camera. Returns an exit code; kExitOk when `out` is
+// ready. Errors are reported on stderr.
+int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub, PreparedRender& out);
+
+// Azimuth and elevation (degrees) of a direction toward the camera.
+void angles_of(glm::dvec3 dir, double& azimuth, double& elevation);
+
+} // namespace canopy::cli

@@ -1,0 +1,15 @@
+#!/bin/bash
+# A Slurm job array: 4 tasks, each renders a quarter of the shot. Submit
+# from the repository root with
+#   sbatch examples/farm/slurm_array.sh
+# `--shard auto` reads SLURM_ARRAY_TASK_ID/_MIN/_MAX; each task writes its
+# frames (atomically) and frames/manifest_I_of_4.toml. When all are done:
+#   canopy check-manifests frames/manifest_*_of_4.toml --verify
+#SBATCH --job-name=canopy-turntable
+#SBATCH --array=0-3
+#SBATCH --cpus-per-task=2
+#SBATCH --output=canopy-%A_%a.log
+set -euo pipefail
+# --skip-existing: a requeued task resumes where it stopped.
+canopy animate examples/farm/turntable.toml --shard auto --skip-existing \
+  --threads "${SLURM_CPUS_PER_TASK:-0}" --quiet
