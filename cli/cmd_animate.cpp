@@ -276,6 +276,7 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
                 obs.image = &fr->image;
                 obs.trace = fr->has_trace ? &fr->trace : nullptr;
                 obs.points = fr->points;
+                obs.rank = fr->rank;
                 anim::observe(meter, obs);
             }
             image = std::move(fr->image);

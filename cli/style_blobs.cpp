@@ -255,7 +255,10 @@ Style blobs_style() {
                                                       *cache, *pool, setup.trace ? &out.trace : nullptr);
             if (!fr) return fr.error();
             out.image = std::move(fr->image);
-            for (const npr::blobs::BlobInfo& b : fr->blobs) out.points[b.id] = b.control_points;
+            for (const npr::blobs::BlobInfo& b : fr->blobs) {
+                out.rank[b.id] = int(out.rank.size());
+                out.points[b.id] = b.control_points;
+            }
             out.has_trace = setup.trace;
             out.keyframes_computed = cache->computed;
             return out;

@@ -56,6 +56,7 @@ struct AnimSetup {
 struct AnimFrame {
     raster::ImageRGBA8 image;
     std::map<uint32_t, std::vector<glm::vec2>> points; // blob style: control points by group id
+    std::map<uint32_t, int> rank;                      // blob style: painter's position by group id
     npr::blobs::CompositeTrace trace;                  // with AnimSetup::trace, blob style
     bool has_trace = false;
     int keyframes_computed = 0; // so far in this run (blob style, keyframed)

@@ -1,6 +1,7 @@
 #include "npr/animate/flicker.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace canopy::npr::animate {
@@ -31,6 +32,27 @@ double near_share(const blobs::CompositeTrace& t, int x, int y, uint32_t id) {
                 if (t.owner[a][k] == id) best = std::max(best, double(t.share[a][k]));
         }
     return best;
+}
+
+// Among the blobs of a pixel (now and before), did two swap their painter's
+// order, or did one appear or vanish from the frame? Changes between blobs
+// that kept their order are occlusion and disocclusion by motion.
+bool swapped(const std::map<uint32_t, int>& now, const std::map<uint32_t, int>& before,
+             std::array<uint32_t, 4> ids) {
+    for (size_t a = 0; a < 4; ++a) {
+        const uint32_t x = ids[a];
+        if (!x || x == blobs::kStructureOwner) continue;
+        auto xn = now.find(x), xb = before.find(x);
+        if (xn == now.end() || xb == before.end()) return true;
+        for (size_t b = a + 1; b < 4; ++b) {
+            const uint32_t y = ids[b];
+            if (!y || y == x || y == blobs::kStructureOwner) continue;
+            auto yn = now.find(y), yb = before.find(y);
+            if (yn == now.end() || yb == before.end()) return true;
+            if ((xn->second < yn->second) != (xb->second < yb->second)) return true;
+        }
+    }
+    return false;
 }
 
 void compare_pixels(FlickerMeter& m, const FrameObservation& obs) {
@@ -77,8 +99,8 @@ void compare_pixels(FlickerMeter& m, const FrameObservation& obs) {
                 if (loss > 0.0) d2 += loss * loss;
             }
             pf.owner_change += 0.5 * d2;
-            const uint32_t now = t.owner[0][i], before = p.trace.owner[0][j];
-            if (now && before && now != blobs::kStructureOwner && before != blobs::kStructureOwner)
+            if (d2 > 0.0 && swapped(obs.rank, p.rank,
+                                    {t.owner[0][i], t.owner[1][i], p.trace.owner[0][j], p.trace.owner[1][j]}))
                 pf.popping += 0.5 * d2;
         }
     pf.luminance = counted ? lum / double(counted) : 0.0;
@@ -105,6 +127,7 @@ void observe(FlickerMeter& m, const FrameObservation& obs) {
     m.prev.frame = obs.frame;
     m.prev.camera = obs.camera;
     m.prev.points = obs.points;
+    m.prev.rank = obs.rank;
     if (obs.trace && obs.image) {
         m.prev.image = *obs.image;
         m.prev.trace = *obs.trace;

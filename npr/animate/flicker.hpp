@@ -16,9 +16,10 @@
 //   hard change of owner counts one pixel; the same change spread over n
 //   frames (a cross-fade) counts 1/n^2 per frame, so popping falls as fades
 //   lengthen, while motion the cameras explain counts 0. Popping sums the
-//   pixels owned by blobs in both frames (one blob taking another's pixels:
-//   order swaps, outlines crossing); owner change sums every pixel (also
-//   outlines moving over the background or the trunk).
+//   pixels where two of the blobs involved swapped their painter's order,
+//   or one appeared or vanished (changes between blobs that kept their
+//   order are occlusion by motion); owner change sums every pixel (also
+//   outlines moving over each other, the background or the trunk).
 // - Luminance change: the mean |Y(f) - Y(f-1)| over reprojected pixels, Y
 //   the Rec. 709 luma of the 8-bit values over 255 (motion-compensated).
 // Only consecutive frames count; metrics are for reports, not the image path.
@@ -43,6 +44,7 @@ struct FrameObservation {
     const raster::ImageRGBA8* image = nullptr;
     const blobs::CompositeTrace* trace = nullptr;      // nullptr: no popping or luminance for this frame
     std::map<uint32_t, std::vector<glm::vec2>> points; // control points by group id
+    std::map<uint32_t, int> rank;                      // painter's position by group id (drawn first = 0)
 };
 
 struct PairFlicker {
@@ -61,6 +63,7 @@ struct FlickerMeter {
         blobs::CompositeTrace trace;
         bool has_trace = false;
         std::map<uint32_t, std::vector<glm::vec2>> points;
+        std::map<uint32_t, int> rank;
     };
     Kept prev, prev2;
     double jitter_sum = 0.0;

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -33,7 +34,37 @@ struct TmpDir {
     ~TmpDir() { fs::remove_all(path); }
 };
 
+// A number after "key" : in a JSON report.
+double json_number(const std::string& json, const std::string& key) {
+    const size_t at = json.find("\"" + key + "\"");
+    if (at == std::string::npos) return -1.0;
+    const size_t colon = json.find(':', at);
+    return std::strtod(json.c_str() + colon + 1, nullptr);
+}
+
 } // namespace
+
+TEST_CASE("keyframes: at least 5x less outline jitter and popping than --coherence none", "[cli][animate]") {
+    // The default turntable (240 frames, one turn), its first 24 frames, small.
+    TmpDir d("anim-flicker");
+    for (const char* c : {"keyframes", "none"})
+        REQUIRE(run_canopy(
+                    std::string("animate --style blobs --size 128x128 --frames 0-23 --quiet --coherence ") +
+                    c + " --report " + d.path + "/" + c + ".json -o " + d.path + "/" + c + "/f_%03d.png") ==
+                0);
+    const std::string k = slurp(d.path + "/keyframes.json"), n = slurp(d.path + "/none.json");
+    const double jk = json_number(k, "outline_jitter_px_per_frame2"),
+                 jn = json_number(n, "outline_jitter_px_per_frame2");
+    const double pk = json_number(k, "popping_px_per_frame"), pn = json_number(n, "popping_px_per_frame");
+    INFO("jitter " << jk << " vs " << jn << ", popping " << pk << " vs " << pn);
+    CHECK(jk >= 0.0);
+    CHECK(jn > 0.5); // without coherence outlines do jump
+    CHECK(jn >= 5.0 * jk);
+    CHECK(pn > 0.0);
+    CHECK(pn >= 5.0 * pk);
+    CHECK(json_number(k, "frame_pairs") == 23);
+    CHECK(k.find("\"pixels\"") != std::string::npos);
+}
 
 TEST_CASE("three shards run by GNU parallel write the whole run's bytes", "[cli][animate]") {
     TmpDir whole("anim-whole"), shards("anim-shards");
