@@ -4,4 +4,4 @@
 set -euo pipefail
 parallel --will-cite --halt now,fail=1 \
   canopy animate examples/farm/turntable.toml --shard {}/3 --threads 1 --quiet ::: 0 1 2
-canopy check-manifests frames/manifest_{0,1,2}_of_3.toml --verify
+canopy check-manifests examples/farm/frames/manifest_{0,1,2}_of_3.toml --verify

@@ -3,8 +3,9 @@
 # from the repository root with
 #   sbatch examples/farm/slurm_array.sh
 # `--shard auto` reads SLURM_ARRAY_TASK_ID/_MIN/_MAX; each task writes its
-# frames (atomically) and frames/manifest_I_of_4.toml. When all are done:
-#   canopy check-manifests frames/manifest_*_of_4.toml --verify
+# frames (atomically) and examples/farm/frames/manifest_I_of_4.toml (the
+# scene file's output path is relative to its folder). When all are done:
+#   canopy check-manifests examples/farm/frames/manifest_*_of_4.toml --verify
 #SBATCH --job-name=canopy-turntable
 #SBATCH --array=0-3
 #SBATCH --cpus-per-task=2
