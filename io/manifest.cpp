@@ -30,9 +30,12 @@ std::string compact(const std::vector<int>& f) {
     for (size_t i = 0; i < f.size();) {
         size_t j = i;
         while (j + 1 < f.size() && f[j + 1] == f[j] + 1) ++j;
-        if (!out.empty()) out += ",";
+        if (!out.empty()) out += ',';
         out += std::to_string(f[i]);
-        if (j > i) out += "-" + std::to_string(f[j]);
+        if (j > i) {
+            out += '-';
+            out += std::to_string(f[j]);
+        }
         i = j + 1;
     }
     return out;
