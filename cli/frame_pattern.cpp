@@ -1,5 +1,7 @@
 #include "cli/frame_pattern.hpp"
 
+#include "core/text.hpp"
+
 namespace canopy::cli {
 namespace {
 
@@ -42,7 +44,7 @@ Status check_frame_pattern(const std::string& pattern) {
     if (!ok || n != 1)
         return make_error(ErrorKind::InvalidInput, "-o: expected a file pattern with one %d or %0Nd (N 1-9), "
                                                    "e.g. frames/frame_%04d.png, got '" +
-                                                       pattern + "'");
+                                                       quote_input(pattern, 256) + "'");
     return {};
 }
 

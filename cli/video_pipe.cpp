@@ -63,7 +63,7 @@ static Result<std::string> codec_for(const std::string& file) {
     if (ends(".webm")) return std::string("-f webm -c:v libvpx-vp9 -pix_fmt yuv420p -b:v 0 -crf 32");
     if (ends(".gif")) return std::string("-f gif -vf split[a][b];[a]palettegen[p];[b][p]paletteuse");
     return make_error(ErrorKind::InvalidInput,
-                      "--video: expected a .mp4, .webm or .gif file, got '" + file + "'");
+                      "--video: expected a .mp4, .webm or .gif file, got '" + quote_input(file, 256) + "'");
 }
 
 Status VideoPipe::check(const std::string& file) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/text.hpp"
 #include "npr/animate/limits.hpp"
 #include "raster/dmath.hpp"
 
@@ -167,7 +168,7 @@ raster::Camera camera_at(const Shot& s, const Framing& fr, double f) {
 
 Result<CameraKey> parse_camera_key(std::string_view text, const View& defaults) {
     const std::string usage =
-        "camera key: expected FRAME:azimuth=A,elevation=E,distance=D, got '" + std::string(text) + "'";
+        "camera key: expected FRAME:azimuth=A,elevation=E,distance=D, got '" + quote_input(text) + "'";
     CameraKey k;
     k.view = defaults;
     const size_t colon = text.find(':');
@@ -193,7 +194,7 @@ Result<CameraKey> parse_camera_key(std::string_view text, const View& defaults) 
         else if (key == "distance")
             k.view.distance = v;
         else
-            return bad("camera key: unknown field '" + std::string(key) +
+            return bad("camera key: unknown field '" + quote_input(key) +
                        "' (known: azimuth, elevation, distance)");
     }
     return k;

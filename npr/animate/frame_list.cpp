@@ -4,6 +4,7 @@
 #include <charconv>
 #include <string>
 
+#include "core/text.hpp"
 #include "npr/animate/limits.hpp"
 
 namespace canopy::npr::animate {
@@ -11,7 +12,7 @@ namespace {
 
 Error item_error(size_t item, std::string_view text, const std::string& what) {
     return make_error(ErrorKind::InvalidInput,
-                      "frame list: item " + std::to_string(item) + " '" + std::string(text) + "': " + what);
+                      "frame list: item " + std::to_string(item) + " '" + quote_input(text) + "': " + what);
 }
 
 // A whole number in [0, 2^31) filling `s` exactly.

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "core/text.hpp"
 #include "npr/animate/limits.hpp"
 
 namespace canopy::npr::animate {
@@ -28,7 +29,7 @@ Result<std::optional<long long>> env_number(const EnvLookup& env, const char* na
     const char* v = env(name);
     if (!v) return std::optional<long long>();
     auto n = whole(v);
-    if (!n) return bad(std::string(name) + ": expected a whole number, got '" + v + "'");
+    if (!n) return bad(std::string(name) + ": expected a whole number, got '" + quote_input(v) + "'");
     return std::optional<long long>(*n);
 }
 
@@ -85,7 +86,7 @@ Result<std::optional<Shard>> from_slurm(const EnvLookup& env) {
 
 Result<Shard> parse_shard(std::string_view text, const EnvLookup& env) {
     const std::string usage =
-        "--shard: expected I/N (0 <= I < N), auto or auto/N, got '" + std::string(text) + "'";
+        "--shard: expected I/N (0 <= I < N), auto or auto/N, got '" + quote_input(text) + "'";
     const size_t slash = text.find('/');
     const std::string_view head = text.substr(0, slash);
     std::optional<long long> n;
@@ -96,7 +97,7 @@ Result<Shard> parse_shard(std::string_view text, const EnvLookup& env) {
     if (head != "auto") {
         auto i = whole(head);
         if (!i || !n) return bad(usage);
-        return checked(*i, *n, "--shard " + std::string(text));
+        return checked(*i, *n, "--shard " + quote_input(text));
     }
     auto slurm = from_slurm(env);
     if (!slurm) return slurm.error();
