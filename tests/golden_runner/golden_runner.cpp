@@ -279,6 +279,11 @@ int main(int argc, char** argv) {
             return 1;
         }
         for (const auto& h : want) { // a golden no leg would check
+            // Frames of `canopy animate` (scene "cli:animate") are checked by
+            // tests/cli_animate through the program; this runner draws
+            // library scenes only, so no leg here checks them yet
+            // (docs/determinism.md).
+            if (h.scene.rfind("cli:", 0) == 0) continue;
             bool rendered = false;
             for (const auto& s : all) rendered |= s.name == h.name;
             if (!rendered) {
