@@ -129,6 +129,19 @@ CLI::Validator blend_check(T npr::blobs::BlendLight::*field) {
     return library_check<T>([field](BlobOptions& o, T v) { o.blend_light.*field = v; });
 }
 
+// The options a render or a shot draws with: the flags, the tree's own
+// division diameter unless one is given, the background; validated.
+Result<BlobOptions> options_for(const BlobArgs& a, const StyleContext& ctx) {
+    BlobOptions o = a.o;
+    if (a.division_diameter)
+        o.division_diameter = *a.division_diameter;
+    else if (ctx.division_diameter > 0.0)
+        o.division_diameter = ctx.division_diameter;
+    if (ctx.background_set) o.background = ctx.background;
+    if (Status st = finish(a, o); !st) return st.error();
+    return o;
+}
+
 } // namespace
 
 Style blobs_style() {
@@ -212,17 +225,12 @@ Style blobs_style() {
             ->check(positive_number());
     };
     s.render = [a](const StyleContext& ctx) {
-        BlobOptions o = a->o;
-        if (a->division_diameter)
-            o.division_diameter = *a->division_diameter;
-        else if (ctx.division_diameter > 0.0)
-            o.division_diameter = ctx.division_diameter;
-        if (ctx.background_set) o.background = ctx.background;
-        if (Status st = finish(*a, o); !st) return report(st.error());
+        auto opts = options_for(*a, ctx);
+        if (!opts) return report(opts.error());
+        const BlobOptions& o = *opts;
         npr::blobs::BlobPasses passes;
         const bool want_passes = !ctx.passes_dir.empty();
         // A mesh from a file is drawn with its own triangles.
-        if (Status st = npr::blobs::validate_blob_options(o); !st) return report(st.error());
         auto scene = npr::blobs::build_blob_scene(
             *ctx.tree, o, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
         if (!scene) return report(scene.error());
@@ -235,13 +243,9 @@ Style blobs_style() {
         return int(kExitOk);
     };
     s.animate = [a](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
-        BlobOptions o = a->o;
-        if (a->division_diameter)
-            o.division_diameter = *a->division_diameter;
-        else if (ctx.division_diameter > 0.0)
-            o.division_diameter = ctx.division_diameter;
-        if (ctx.background_set) o.background = ctx.background;
-        if (Status st = finish(*a, o); !st) return st.error();
+        auto opts = options_for(*a, ctx);
+        if (!opts) return opts.error();
+        BlobOptions o = *opts;
         if (Status st = npr::animate::validate_blob_animation(setup.blobs); !st) return st.error();
         auto scene = npr::blobs::build_blob_scene(
             *ctx.tree, o, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
