@@ -146,8 +146,7 @@ TEST_CASE("obj files: edge-case suites, counted by hand", "[obj][files]") {
 TEST_CASE("obj files: malformed files are refused with file, line and reason", "[obj][files]") {
     const std::string t = "obj-edge-cases/tinyobjloader/models/";
     const std::string a = "obj-edge-cases/assimp/OBJ/";
-    CHECK(refusal(a + "number_formats.obj") ==
-          a + "number_formats.obj:11: v: '3.1+e2' is not a number");
+    CHECK(refusal(a + "number_formats.obj") == a + "number_formats.obj:11: v: '3.1+e2' is not a number");
     CHECK(refusal(t + "test-nan.obj") == t + "test-nan.obj:12: v: 'nan' is not a finite number");
     CHECK(refusal(t + "invalid-face-definition.obj") ==
           t + "invalid-face-definition.obj:15: face needs at least 3 corners, got 1");
