@@ -206,8 +206,8 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     setup.blobs.keyframe_every = a.keyframe_every;
     setup.blobs.coherence = a.coherence == "none" ? anim::Coherence::None : anim::Coherence::Keyframes;
     setup.trace = !a.report.empty();
-    // The work budget bounds one still; a shot's frames are not charged yet.
-    p.ctx.budget = nullptr;
+    // p.ctx.budget (--max-work) is each frame's: the styles charge every
+    // frame, and each blob keyframe, against a fresh copy of it.
     auto renderer = p.style->animate(p.ctx, setup);
     if (!renderer) return report(renderer.error());
 

@@ -237,14 +237,15 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
                       "Draw the built-in lit test scene (a sphere on a floor) instead")
             ->group(kGroupRender);
     sub->add_flag("--list-keys", args->list_keys, "Print every scene-file key and its option, then stop");
-    if (set.stills)
-        sub->add_option(
-               "--max-work", args->max_work,
-               "Work budget: pixel visits allowed, as a multiple of the image's pixels (0 = no bound; "
-               "cli/work_limits.hpp)")
-            ->check(CLI::Range(0.0, kMaxMaxWork))
-            ->capture_default_str()
-            ->group(kGroupRender);
+    sub->add_option("--max-work", args->max_work,
+                    set.stills
+                        ? "Work budget: pixel visits allowed, as a multiple of the image's pixels (0 = "
+                          "no bound; cli/work_limits.hpp)"
+                        : "Work budget of each frame (and of each blob keyframe): pixel visits allowed, "
+                          "as a multiple of a frame's pixels (0 = no bound; cli/work_limits.hpp)")
+        ->check(CLI::Range(0.0, kMaxMaxWork))
+        ->capture_default_str()
+        ->group(kGroupRender);
 
     sub->add_option("-o,--output", args->output, set.output_help)
         ->check(non_empty_path())

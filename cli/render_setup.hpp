@@ -43,7 +43,7 @@ struct RenderArgs {
 
 // Which of render's options a command takes.
 struct RenderOptionSet {
-    bool stills = true; // --passes, --test-scene, --max-work (render only)
+    bool stills = true; // --passes, --test-scene (render only)
     std::string output_help =
         "Output PNG file: replaced atomically; a device or FIFO is written in place; - is "
         "standard output";

@@ -253,10 +253,12 @@ Style blobs_style() {
         auto shared = std::make_shared<npr::blobs::BlobScene>(std::move(*scene));
         auto cache = std::make_shared<npr::animate::KeyframeCache>();
         raster::ThreadPool* pool = ctx.pool;
-        return FrameRenderer([shared, cache, o, setup, pool](int f) -> Result<AnimFrame> {
+        const raster::WorkBudget* budget = ctx.budget;
+        return FrameRenderer([shared, cache, o, setup, pool, budget](int f) -> Result<AnimFrame> {
             AnimFrame out;
-            auto fr = npr::animate::render_blob_frame(*shared, o, *setup.shot, *setup.framing, setup.blobs, f,
-                                                      *cache, *pool, setup.trace ? &out.trace : nullptr);
+            auto fr =
+                npr::animate::render_blob_frame(*shared, o, *setup.shot, *setup.framing, setup.blobs, f,
+                                                *cache, *pool, setup.trace ? &out.trace : nullptr, budget);
             if (!fr) return fr.error();
             out.image = std::move(fr->image);
             for (const npr::blobs::BlobInfo& b : fr->blobs) {

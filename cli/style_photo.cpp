@@ -110,6 +110,11 @@ Style photo_style() {
         return FrameRenderer([args, ctx, setup, tm](int f) -> Result<AnimFrame> {
             StyleContext c = ctx;
             c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
+            // Each frame its own budget: passing never depends on the frames before.
+            std::unique_ptr<raster::WorkBudget> budget;
+            if (ctx.budget)
+                budget = std::make_unique<raster::WorkBudget>(ctx.budget->limit, ctx.budget->message);
+            c.budget = budget.get();
             auto img = photo_image(*args, c, ctx.mesh ? nullptr : tm.get());
             if (!img) return img.error();
             AnimFrame out;

@@ -355,6 +355,11 @@ Style regions_style() {
         return FrameRenderer([args, ctx, setup](int f) -> Result<AnimFrame> {
             StyleContext c = ctx;
             c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
+            // Each frame its own budget: passing never depends on the frames before.
+            std::unique_ptr<raster::WorkBudget> budget;
+            if (ctx.budget)
+                budget = std::make_unique<raster::WorkBudget>(ctx.budget->limit, ctx.budget->message);
+            c.budget = budget.get();
             auto img = region_image(*args, c, nullptr);
             if (!img) return img.error();
             AnimFrame out;

@@ -1,5 +1,6 @@
 #include "npr/animate/blob_animation.hpp"
 
+#include <memory>
 #include <string>
 
 #include "npr/animate/keyframes.hpp"
@@ -18,11 +19,18 @@ Status validate_blob_animation(const BlobAnimation& a) {
 Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const blobs::BlobOptions& options,
                                            const Shot& shot, const Framing& framing,
                                            const BlobAnimation& animation, int frame, KeyframeCache& cache,
-                                           raster::ThreadPool& pool, blobs::CompositeTrace* trace) {
+                                           raster::ThreadPool& pool, blobs::CompositeTrace* trace,
+                                           const raster::WorkBudget* budget) {
     if (Status s = validate_blob_animation(animation); !s) return s.error();
+    // A fresh budget per frame and per keyframe (a null one stays null).
+    auto fresh = [budget]() -> std::unique_ptr<raster::WorkBudget> {
+        if (budget == nullptr) return nullptr;
+        return std::make_unique<raster::WorkBudget>(budget->limit, budget->message);
+    };
+    const auto frame_budget = fresh();
     const raster::Camera camera = camera_at(shot, framing, double(frame));
     if (animation.coherence == Coherence::None)
-        return blobs::render_blobs(scene, options, camera, pool, nullptr, nullptr, nullptr, trace);
+        return blobs::render_blobs(scene, options, camera, pool, nullptr, frame_budget.get(), nullptr, trace);
     const int every = animation.keyframe_every;
     const KeySpan span = key_span(frame, every);
     // Drop keyframes this and later frames no longer need.
@@ -33,8 +41,9 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
         const int k = span.keys[j];
         auto it = cache.keys.find(k);
         if (it == cache.keys.end()) {
-            auto shapes =
-                blobs::blob_shapes(scene, options, camera_at(shot, framing, double(k) * double(every)), pool);
+            const auto key_budget = fresh();
+            auto shapes = blobs::blob_shapes(
+                scene, options, camera_at(shot, framing, double(k) * double(every)), pool, key_budget.get());
             if (!shapes) return shapes.error();
             it = cache.keys.emplace(k, std::move(*shapes)).first;
             ++cache.computed;
@@ -42,7 +51,7 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
         keys[j] = &it->second;
     }
     const blobs::FramePlan plan = plan_frame(keys, span.u);
-    return blobs::render_blobs(scene, options, camera, pool, nullptr, nullptr, &plan, trace);
+    return blobs::render_blobs(scene, options, camera, pool, nullptr, frame_budget.get(), &plan, trace);
 }
 
 } // namespace canopy::npr::animate

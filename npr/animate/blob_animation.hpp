@@ -34,9 +34,15 @@ struct KeyframeCache {
 
 Status validate_blob_animation(const BlobAnimation& a);
 
+// With a `budget` (raster/work_budget.hpp), the frame and each keyframe it
+// computes are charged against fresh budgets of its limit and message, never
+// against one shared by the run: whether a frame passes is the same whichever
+// frames were rendered before it (a shard, a resumed run). `budget` itself
+// is only read.
 Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const blobs::BlobOptions& options,
                                            const Shot& shot, const Framing& framing,
                                            const BlobAnimation& animation, int frame, KeyframeCache& cache,
-                                           raster::ThreadPool& pool, blobs::CompositeTrace* trace = nullptr);
+                                           raster::ThreadPool& pool, blobs::CompositeTrace* trace = nullptr,
+                                           const raster::WorkBudget* budget = nullptr);
 
 } // namespace canopy::npr::animate

@@ -17,6 +17,7 @@
 #include "npr/blobs/group_render.hpp"
 #include "raster/camera.hpp"
 #include "raster/thread_pool.hpp"
+#include "raster/work_budget.hpp"
 
 namespace canopy::npr::blobs {
 
@@ -48,7 +49,9 @@ struct FramePlan {
 // Every leafy group's shape through `camera` (group render, shrink-wrap,
 // peaks, minimum depth: the non-pixel part of render_blobs, the same values
 // it finds), groups in parallel; parallel to scene.leafy.
+// With a `budget`, every group's draw charges it (as render_blobs does).
 Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOptions& options,
-                                           const raster::Camera& camera, raster::ThreadPool& pool);
+                                           const raster::Camera& camera, raster::ThreadPool& pool,
+                                           raster::WorkBudget* budget = nullptr);
 
 } // namespace canopy::npr::blobs

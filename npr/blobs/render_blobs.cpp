@@ -604,7 +604,8 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
 }
 
 Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOptions& options,
-                                           const raster::Camera& camera, raster::ThreadPool& pool) {
+                                           const raster::Camera& camera, raster::ThreadPool& pool,
+                                           raster::WorkBudget* budget) {
     if (Status s = validate_blob_options(options); !s) return s.error();
     const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
     if (!tree.status) return tree.status.error();
@@ -621,7 +622,7 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
         if (region.width <= 0) return;
         Wrap w;
         status[k] =
-            wrap_group(tree, scene.triangles[k], region, options, true, scratch[size_t(worker)], w, nullptr);
+            wrap_group(tree, scene.triangles[k], region, options, true, scratch[size_t(worker)], w, budget);
         if (!status[k] || !w.on_screen) return;
         const glm::vec2 origin(float(region.x), float(region.y));
         const auto peaks = peak_centres(w.sw.points, w.centre);

@@ -71,3 +71,30 @@ TEST_CASE("work budget: a legitimate tree renders the same bytes with and withou
     std::remove(a.c_str());
     std::remove(b.c_str());
 }
+
+TEST_CASE("work budget: canopy animate charges each frame, never the run", "[cli][budget][animate]") {
+    const std::string obj = repeated_leaf("repeated-anim.obj", 1000), dir = tmp("budget-anim");
+    std::filesystem::remove_all(dir);
+    for (const char* style : {"photo", "blobs", "regions"}) {
+        std::string err;
+        INFO(style);
+        // The hostile mesh: refused at the first frame (a blob keyframe is
+        // charged like a frame), nothing written.
+        CHECK(run_canopy("animate " + obj + " --quiet --style " + std::string(style) +
+                             " --size 64x64 --frame-count 4 -o " + dir + "/f_%d.png",
+                         &err) == 4);
+        CHECK(err.find("canopy: the drawing needs more than 256 times the image's 4096 pixels") !=
+              std::string::npos);
+        CHECK(!std::filesystem::exists(dir + "/f_0.png"));
+        // A legitimate tree over 48 frames at a budget each frame passes (a
+        // 48x48 frame of the bush needs 30 to 100 times its pixels: tiny
+        // triangles charge whole pixels) but the run's sum (48 times that)
+        // would not: the budget is per frame.
+        REQUIRE(run_canopy("animate --preset bush --quiet --style " + std::string(style) +
+                               " --size 48x48 --frame-count 48 --max-work 100 -o " + dir + "/g_%d.png",
+                           &err) == 0);
+        CHECK(std::filesystem::exists(dir + "/g_47.png"));
+        std::filesystem::remove_all(dir);
+    }
+    std::remove(obj.c_str());
+}
