@@ -11,7 +11,7 @@ ASAN_DIR  := build-asan
 FUZZ_DIR  := $(ASAN_DIR)
 FUZZ_SECONDS ?= 60
 
-.PHONY: all setup build build-clang build-asan demo test test-quick test-asan test-cross test-a64-neon bench fuzz format clean
+.PHONY: all setup build build-clang build-asan demo test test-quick test-asan test-cross test-a64-neon test-farm bench fuzz format clean
 
 all: build
 
@@ -23,6 +23,13 @@ $(GCC_DIR)/CMakeCache.txt:
 
 build: setup $(GCC_DIR)/CMakeCache.txt
 	@cmake --build $(GCC_DIR) -j $(JOBS)
+
+# Not in CI, not part of `make test` (it installs and starts Slurm, as root):
+# a single-node Slurm on this machine renders a small turntable as a 4-task
+# job array (examples/farm/slurm_array.sh, --shard auto), and every frame
+# must be the bytes of one process (docs/farm.md).
+test-farm: build
+	@CANOPY=$(GCC_DIR)/canopy scripts/test-farm.sh
 
 $(CLANG_DIR)/CMakeCache.txt:
 	@cmake -S . -B $(CLANG_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DCANOPY_BENCH=OFF $(CMAKE_FLAGS) >/dev/null
