@@ -166,13 +166,14 @@ done
 say "slurm $(sinfo -V | cut -d' ' -f2): node $host idle"
 
 # 6. The array job: examples/farm/slurm_array.sh itself, on a small shot.
-shot=(examples/farm/turntable.toml --size "$size" --frame-count "$frames")
+scene=examples/farm/turntable.toml # the script's own; these flags win over it
+shot=(--size "$size" --frame-count "$frames")
 t0=$(date +%s.%N)
 jobid=$(PATH="$(dirname "$canopy"):$PATH" sbatch --parsable --array=0-$((tasks - 1)) --chdir="$root" \
   --output="$tmp/logs/task_%A_%a.log" examples/farm/slurm_array.sh "${shot[@]}" \
   -o "$tmp/frames/frame_%04d.png")
 jobid=${jobid%%;*}
-say "submitted array job $jobid (${tasks} tasks): canopy animate ${shot[*]} --shard auto"
+say "submitted array job $jobid (${tasks} tasks): canopy animate $scene ${shot[*]} --shard auto"
 deadline=$(($(date +%s) + timeout_s))
 while [ -n "$(squeue -h -j "$jobid" 2>>"$noise")" ]; do
   [ "$(date +%s)" -lt "$deadline" ] || die "job $jobid still running after ${timeout_s} s"
@@ -198,7 +199,7 @@ done
 
 # 8. One process, the same shot; every frame compared byte for byte.
 t2=$(date +%s.%N)
-(cd "$root" && "$canopy" animate "${shot[@]}" -o "$tmp/single/frame_%04d.png" --quiet)
+(cd "$root" && "$canopy" animate "$scene" "${shot[@]}" -o "$tmp/single/frame_%04d.png" --quiet)
 t3=$(date +%s.%N)
 say "single process done in $(awk "BEGIN{printf \"%.1f\", $t3 - $t2}") s"
 same=0
