@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/gallery_movies.hpp"
 #include "cli/style_regions.hpp"
 #include "io/image_io.hpp"
 #include "raster/limits.hpp"
@@ -45,7 +46,52 @@ std::string html_escape(const std::string& s) {
 
 using Entries = std::vector<std::pair<std::string, std::string>>;
 
-std::string index_html(const Entries& blobs, const Entries& regions) {
+std::string number(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+// One movie with its flicker figures (npr/animate/flicker.hpp, as
+// `canopy animate --report` writes them).
+std::string movie_html(const GalleryMovie& m, const char* mode) {
+    const npr::animate::FlickerSummary& f = m.flicker;
+    return "<figure><a href=\"" + html_escape(m.file) + "\"><img src=\"" + html_escape(m.file) + "\" alt=\"" +
+           html_escape(mode) + "\"></a><figcaption><b>" + html_escape(mode) + "</b><br><code>" +
+           html_escape(m.command) + "</code><table>" + "<tr><td>outline jitter</td><td>" +
+           number("%.4f", f.jitter) + " px/frame&sup2;</td></tr><tr><td>popping</td><td>" +
+           number("%.2f", f.popping) + " px/frame</td></tr><tr><td>owner change</td><td>" +
+           number("%.1f", f.owner_change) + " px/frame</td></tr><tr><td>luminance change</td><td>" +
+           number("%.5f", f.luminance) + "</td></tr><tr><td>render time</td><td>" +
+           number("%.2f", m.seconds) + " s</td></tr></table></figcaption></figure>\n";
+}
+
+std::string movies_html(const GalleryMovies& mv) {
+    std::string h =
+        "<h2>Animation</h2>\n<p>Dudley &amp; Grimm &sect;5 and the paper's attached movie: a blob "
+        "frame every 8 frames, control points, centres and depth on a cubic B-spline over the "
+        "keyframes, depth swaps cross-faded (Fig. 6), the detail drawn fresh every frame; beside "
+        "each, the same shot with <code>--coherence none</code> (every frame shrink-wrapped and "
+        "sorted afresh). Animated PNGs; the flicker figures are measured with the known camera "
+        "motion (docs/animation.md): outline jitter is the mean second difference of the control "
+        "points, popping the pixels whose blob changes against the reprojected previous frame "
+        "where two blobs swapped order or one appeared, per frame pair.</p>\n";
+    if (!mv.fig6_file.empty())
+        h += "<figure style=\"width:auto\"><a href=\"" + html_escape(mv.fig6_file) +
+             "\"><img style=\"width:auto;max-width:100%\" "
+             "src=\"" +
+             html_escape(mv.fig6_file) + "\" alt=\"Fig. 6\"></a><figcaption>" + html_escape(mv.fig6_caption) +
+             "</figcaption></figure>\n";
+    for (const GalleryMovieRow& r : mv.rows) {
+        h += "<h3>" + html_escape(r.title) + "</h3>\n<section>\n";
+        h += movie_html(r.keyed, "keyframed (paper A coherence)");
+        h += movie_html(r.none, "--coherence none");
+        h += "</section>\n";
+    }
+    return h;
+}
+
+std::string index_html(const Entries& blobs, const Entries& regions, const GalleryMovies& movies) {
     std::string h = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
                     "<title>Canopy gallery</title>\n<style>\n"
                     "body{font-family:sans-serif;margin:2em;background:#f4f4f0;color:#222}\n"
@@ -65,6 +111,7 @@ std::string index_html(const Entries& blobs, const Entries& regions) {
     section("Blobs",
             "Dudley &amp; Grimm, <i>Non-photorealistic rendering of algorithmically generated trees</i>.",
             blobs);
+    h += movies_html(movies);
     section("Colour regions",
             "Akagi et al., <i>Controlling Color Regions of Leaves with Painting Techniques for Landscape "
             "Arts</i>.",
@@ -85,11 +132,15 @@ int run_gallery(const GalleryArgs& a) {
     raster::ThreadPool pool(a.threads);
     Entries blobs;
     if (Status s = write_blob_gallery(a.dir, pool, blobs); !s) return report(s.error());
+    auto movies = write_gallery_movies(a.dir, pool);
+    if (!movies) return report(movies.error());
     auto regions = write_region_gallery(a.dir, pool);
     if (!regions) return report(regions.error());
-    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(blobs, *regions)); !s)
+    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(blobs, *regions, *movies)); !s)
         return report(s.error());
-    std::printf("wrote %zu images and %s/index.html\n", blobs.size() + regions->size(), a.dir.c_str());
+    std::printf("wrote %zu images, %zu movies and %s/index.html\n",
+                blobs.size() + regions->size() + (movies->fig6_file.empty() ? 0 : 1), 2 * movies->rows.size(),
+                a.dir.c_str());
     return kExitOk;
 }
 
