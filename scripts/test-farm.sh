@@ -194,7 +194,8 @@ manifests=()
 for i in $(seq 0 $((tasks - 1))); do manifests+=("$tmp/frames/manifest_${i}_of_${tasks}.toml"); done
 "$canopy" check-manifests "${manifests[@]}" --verify || die "check-manifests"
 for m in "${manifests[@]}"; do
-  say "$(basename "$m"): frames $(grep -c '^frame = ' "$m" || true)"
+  nums=$(sed -n 's/^frame = //p' "$m" | tr '\n' ' ')
+  say "$(basename "$m"): $(echo "$nums" | wc -w) frames: $nums"
 done
 
 # 8. One process, the same shot; every frame compared byte for byte.
