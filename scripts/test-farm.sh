@@ -91,7 +91,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   say "installing ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq >>"$noise"
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" >>"$noise"
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >>"$noise" 2>&1
 fi
 
 # 3. munge: a key if there is none, the daemon if it is not running.
