@@ -62,8 +62,7 @@ std::string movie_html(const GalleryMovie& m, const char* mode) {
            number("%.4f", f.jitter) + " px/frame&sup2;</td></tr><tr><td>popping</td><td>" +
            number("%.2f", f.popping) + " px/frame</td></tr><tr><td>owner change</td><td>" +
            number("%.1f", f.owner_change) + " px/frame</td></tr><tr><td>luminance change</td><td>" +
-           number("%.5f", f.luminance) + "</td></tr><tr><td>render time</td><td>" +
-           number("%.2f", m.seconds) + " s</td></tr></table></figcaption></figure>\n";
+           number("%.5f", f.luminance) + "</td></tr></table></figcaption></figure>\n";
 }
 
 std::string movies_html(const GalleryMovies& mv) {
@@ -141,6 +140,15 @@ int run_gallery(const GalleryArgs& a) {
     std::printf("wrote %zu images, %zu movies and %s/index.html\n",
                 blobs.size() + regions->size() + (movies->fig6_file.empty() ? 0 : 1), 2 * movies->rows.size(),
                 a.dir.c_str());
+    int frames = 0;
+    double seconds = 0.0;
+    for (const GalleryMovieRow& r : movies->rows)
+        for (const GalleryMovie* m : {&r.keyed, &r.none}) {
+            frames += m->frames;
+            seconds += m->seconds;
+        }
+    std::printf("movies: %d frames rendered in %.1f s (%.1f frames/s, encoding apart)\n", frames, seconds,
+                seconds > 0 ? frames / seconds : 0.0);
     return kExitOk;
 }
 

@@ -134,6 +134,7 @@ Result<Run> render_movie(const Subject& s, const anim::Shot& shot, anim::Coheren
     run.movie.file = file;
     run.movie.flicker = anim::summarize(meter);
     run.movie.seconds = seconds;
+    run.movie.frames = shot.frame_count;
     return run;
 }
 

@@ -24,7 +24,9 @@ struct GalleryMovie {
     std::string file;    // an animated PNG in the gallery folder
     std::string command; // the `canopy animate` line that draws the same frames
     npr::animate::FlickerSummary flicker;
-    double seconds = 0.0; // rendering (PNG encoding apart)
+    int frames = 0;
+    double seconds = 0.0; // rendering (PNG encoding apart); printed, not in the page, which stays
+                          // the same bytes run to run
 };
 
 struct GalleryMovieRow {
