@@ -62,6 +62,13 @@ int resolve_sources(RenderArgs& a, CLI::App& sub) {
         return report(
             make_error(ErrorKind::InvalidInput, "give one tree: a preset, an L-system file or a mesh, not " +
                                                     std::to_string(sources)));
+    // A view file belongs to an L-system file: a preset has its own view and
+    // a mesh has none, so one given with them would be ignored in silence.
+    if (!a.source.view_file.empty() && a.source.file.empty())
+        return report(
+            make_error(ErrorKind::InvalidInput,
+                       "--view-file '" + quote_input(a.source.view_file) + "' needs an L-system file (.l); " +
+                           (a.mesh.file.empty() ? "a preset brings its own view" : "a mesh has no view")));
     return kExitOk;
 }
 

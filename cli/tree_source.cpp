@@ -35,6 +35,11 @@ Result<TreeSource> load_tree(const TreeSourceArgs& args) {
     grow.steps = args.steps;
     grow.seed = args.seed;
     if (args.file.empty()) {
+        if (!args.view_file.empty()) // a preset's view is its own: never ignore one in silence
+            return make_error(ErrorKind::InvalidInput,
+                              "--view-file '" + quote_input(args.view_file) +
+                                  "' needs an L-system file (.l); a preset brings its "
+                                  "own view");
         std::string name = args.preset.empty() ? std::string(plant::kDefaultPreset) : args.preset;
         const plant::Preset* p = plant::find_preset(name);
         if (!p) {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -111,6 +112,22 @@ TEST_CASE("a mesh that cannot be framed is refused with a message about the mesh
     }
     std::remove(zero.c_str());
     std::remove(huge.c_str());
+}
+
+TEST_CASE("a view file without an L-system file is refused, not ignored", "[cli]") {
+    // It was read by nobody: `--preset broadleaf --view-file missing.v` drew
+    // the preset with exit 0.
+    const std::string obj = canopy::test::tmp("view-mesh.obj"), png = canopy::test::tmp("view-never.png");
+    { std::ofstream(obj) << "o Leaf\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }
+    std::string err;
+    CHECK(run_canopy("render --preset broadleaf --view-file missing.v -o " + png, &err) == 3);
+    CHECK(err == "canopy: --view-file 'missing.v' needs an L-system file (.l); a preset brings its own view\n");
+    CHECK(run_canopy("render " + obj + " --view-file missing.v -o " + png, &err) == 3);
+    CHECK(err == "canopy: --view-file 'missing.v' needs an L-system file (.l); a mesh has no view\n");
+    CHECK(run_canopy("lsystem --preset bush --view-file missing.v --stats", &err) == 3);
+    CHECK(err == "canopy: --view-file 'missing.v' needs an L-system file (.l); a preset brings its own view\n");
+    CHECK_FALSE(std::filesystem::exists(png));
+    std::remove(obj.c_str());
 }
 
 TEST_CASE("messages quote at most a short, escaped prefix of the input", "[cli]") {
