@@ -2,8 +2,9 @@
 // pixel hashes against tests/golden/HASHES, on each Highway target in turn.
 // One program for every leg of docs/determinism.md: x86-64 and arm64 (under
 // qemu), gcc and clang, -O0 to -O3 and -Os. The library scenes are built as
-// the golden tests build them; the mesh scenes run `canopy render` in-process
-// (the canopy_cli library), so a forced target reaches the CLI's path too.
+// the golden tests build them; the mesh scenes run `canopy render` and the
+// animation frames `canopy animate` in-process (the canopy_cli library), so a
+// forced target reaches the CLI's path too.
 //
 //   canopy_golden [--targets all|best|NAME,NAME...] [--scene SUBSTRING]
 //                 [--golden DIR] [--data DIR] [--list-targets] [--print]
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -147,27 +149,51 @@ bool regions_scene(const char* preset, Image& out) {
 
 // --- `canopy render ARGS -o TMP` in-process, as tests/io_mesh runs it
 
-bool cli_scene(const std::string& args, Image& out) {
-    const std::string png = "/tmp/canopy-golden-" + std::to_string(::getpid()) + ".png";
+// `canopy COMMAND ARGS` in-process; `written` is the file it writes.
+bool cli_run(const std::string& command, const std::string& args, const std::string& written, Image& out) {
     std::vector<std::string> words{"canopy"};
-    std::istringstream ss("render " + args + " -o " + png);
+    std::istringstream ss(command + " " + args);
     for (std::string w; ss >> w;) words.push_back(w);
     std::vector<const char*> argv;
     for (const auto& w : words) argv.push_back(w.c_str());
     CLI::App app{"canopy", "canopy"};
     app.require_subcommand(1);
-    cli::Runner run = cli::add_render(app);
+    cli::Runner run = command == "animate" ? cli::add_animate(app) : cli::add_render(app);
     try {
         app.parse(int(argv.size()), argv.data());
     } catch (const CLI::ParseError& e) {
         return g_error = std::string("bad arguments: ") + e.what(), false;
     }
-    if (int code = run(); code != 0) return g_error = "canopy render exited " + std::to_string(code), false;
-    auto img = io::read_image(png);
-    std::remove(png.c_str());
+    if (int code = run(); code != 0)
+        return g_error = "canopy " + command + " exited " + std::to_string(code), false;
+    auto img = io::read_image(written);
     if (!img) return g_error = img.error().to_string(), false;
     out = std::move(*img);
     return true;
+}
+
+bool cli_scene(const std::string& args, Image& out) {
+    const std::string png = "/tmp/canopy-golden-" + std::to_string(::getpid()) + ".png";
+    const bool ok = cli_run("render", args + " -o " + png, png, out);
+    std::remove(png.c_str());
+    return ok;
+}
+
+// Frame `frame` of tests/cli_animate's golden turntable (scene
+// "cli:animate"), rendered alone: a frame alone is the same frame of a
+// whole run (tests/cli_animate proves it), so each golden is one run.
+bool animate_scene(int frame, Image& out) {
+    const std::string dir = "/tmp/canopy-golden-anim-" + std::to_string(::getpid());
+    char file[32];
+    std::snprintf(file, sizeof file, "/f_%03d.png", frame);
+    const bool ok = cli_run("animate",
+                            "--style blobs --size 128x128 --frame-count 12 --keyframe-every 4 --quiet "
+                            "--threads 1 --frames " +
+                                std::to_string(frame) + " -o " + dir + "/f_%03d.png",
+                            dir + file, out);
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+    return ok;
 }
 
 std::string mesh_args(const char* tree, bool bark) {
@@ -204,6 +230,9 @@ std::vector<Scene> scenes() {
                              return cli_scene(mesh_args(t, bark) + " --style " + style, o);
                          }});
         }
+    for (int f : {0, 5, 11})
+        s.push_back({"anim_blobs_turntable_128_f" + std::to_string(f),
+                     [f](Image& o) { return animate_scene(f, o); }});
     return s;
 }
 
@@ -279,11 +308,6 @@ int main(int argc, char** argv) {
             return 1;
         }
         for (const auto& h : want) { // a golden no leg would check
-            // Frames of `canopy animate` (scene "cli:animate") are checked by
-            // tests/cli_animate through the program; this runner draws
-            // library scenes only, so no leg here checks them yet
-            // (docs/determinism.md).
-            if (h.scene.rfind("cli:", 0) == 0) continue;
             bool rendered = false;
             for (const auto& s : all) rendered |= s.name == h.name;
             if (!rendered) {
