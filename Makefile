@@ -93,7 +93,8 @@ bench: build
 # libFuzzer targets (fuzz/, clang): the library under ASan + UBSan, coverage
 # reaching into it. See docs/fuzzing.md.
 FUZZ_TARGETS := fuzz_obj fuzz_lsystem fuzz_image fuzz_raster fuzz_scene fuzz_render
-FUZZ_FLAGS   := -timeout=25 -rss_limit_mb=2560 -print_final_stats=1
+FUZZ_COMMON  := -rss_limit_mb=2560 -print_final_stats=1
+FUZZ_FLAGS   := -timeout=25 $(FUZZ_COMMON)
 .PHONY: fuzz-build fuzz-replay fuzz-long
 
 fuzz-build: build-asan
@@ -115,14 +116,19 @@ fuzz: fuzz-build
 # $(FUZZ_DIR)/fuzz-long/<target>.log and writes a crash to
 # $(FUZZ_DIR)/artifacts/; at the end one line per target gives its
 # executions, and the exit status is non-zero if any target found something.
+# A unit slower than FUZZ_LONG_TIMEOUT seconds (wall clock) is a finding: the
+# longest legitimate units take about 3 s of CPU under ASan (a ternary tree
+# derived 12 steps), and beside other jobs on 2 cores their wall time
+# reached 34 s, so the nightly run allows 60 s; a hang is still caught.
 FUZZ_LONG_SECONDS ?= 3600
 FUZZ_LONG_JOBS    ?= $(JOBS)
+FUZZ_LONG_TIMEOUT ?= 60
 fuzz-long: fuzz-build
 	@mkdir -p $(FUZZ_DIR)/fuzz-long $(FUZZ_DIR)/artifacts
 	@echo "== $(words $(FUZZ_TARGETS)) targets, $(FUZZ_LONG_SECONDS) s each, $(FUZZ_LONG_JOBS) at a time"
 	@printf '%s\n' $(FUZZ_TARGETS) | xargs -P $(FUZZ_LONG_JOBS) -I{} sh -c ' \
 	  t={}; c=$${t#fuzz_}; mkdir -p $(FUZZ_DIR)/corpus/$$c; \
-	  if $(FUZZ_DIR)/fuzz/$$t $(FUZZ_FLAGS) -max_total_time=$(FUZZ_LONG_SECONDS) \
+	  if $(FUZZ_DIR)/fuzz/$$t -timeout=$(FUZZ_LONG_TIMEOUT) $(FUZZ_COMMON) -max_total_time=$(FUZZ_LONG_SECONDS) \
 	       -artifact_prefix=$(FUZZ_DIR)/artifacts/$$c- $(FUZZ_DIR)/corpus/$$c fuzz/corpus/$$c \
 	       >$(FUZZ_DIR)/fuzz-long/$$t.log 2>&1; \
 	  then echo "$$t: done"; else echo "$$t: FOUND SOMETHING, see $(FUZZ_DIR)/fuzz-long/$$t.log"; exit 1; fi'; \
