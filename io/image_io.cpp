@@ -1,11 +1,11 @@
 #include "io/image_io.hpp"
 
+#include "io/png_encode.hpp"
 #include "io/texture_bind.hpp"
 
 #include <limits>
 
 #include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
 
 namespace canopy::io {
 namespace {
@@ -14,27 +14,21 @@ Error io_error(const std::string& path, const std::string& what) {
     return make_error(ErrorKind::Io, what, path);
 }
 
-void append_bytes(void* ctx, void* data, int size) {
-    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), size_t(size));
-}
-
-Status encode_and_write(const std::string& path, int w, int h, int comp, const uint8_t* pixels) {
-    std::string bytes;
-    if (!stbi_write_png_to_func(append_bytes, &bytes, w, h, comp, pixels, w * comp))
-        return io_error(path, "could not encode PNG");
-    return write_file_atomic(path, bytes);
+Status encode_and_write(const std::string& path, const Result<std::string>& bytes) {
+    if (!bytes) return io_error(path, bytes.error().message);
+    return write_file_atomic(path, *bytes);
 }
 
 } // namespace
 
 Status write_png(const std::string& path, const raster::ImageRGBA8& image) {
     if (image.width <= 0 || image.height <= 0) return io_error(path, "empty image");
-    return encode_and_write(path, image.width, image.height, 4, image.pixels.data());
+    return encode_and_write(path, encode_png(image));
 }
 
 Status write_png(const std::string& path, const raster::ImageGray8& image) {
     if (image.width <= 0 || image.height <= 0) return io_error(path, "empty image");
-    return encode_and_write(path, image.width, image.height, 1, image.pixels.data());
+    return encode_and_write(path, encode_png(image));
 }
 
 Result<raster::ImageRGBA8> read_image(const std::string& path) {

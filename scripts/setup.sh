@@ -4,7 +4,7 @@
 # something is missing.
 set -euo pipefail
 pkgs=(build-essential cmake make pkg-config git clang libclang-rt-14-dev
-      libglm-dev libhwy-dev libstb-dev libcli11-dev libtomlplusplus-dev catch2
+      libglm-dev libhwy-dev libstb-dev libdeflate-dev libcli11-dev libtomlplusplus-dev catch2
       libbenchmark-dev libosmesa6-dev parallel)
 # --cross (make test-cross): also arm64: the cross compiler, qemu-user, and
 # the :arm64 builds of the libraries Canopy links (multiarch; GLM, CLI11 and
@@ -13,7 +13,8 @@ cross=0
 if [ "${1:-}" = "--cross" ]; then
   cross=1
   pkgs+=(crossbuild-essential-arm64 qemu-user libc6:arm64 libstdc++6:arm64
-         libhwy-dev:arm64 libstb-dev:arm64 libtomlplusplus-dev:arm64)
+         libhwy-dev:arm64 libstb-dev:arm64 libdeflate-dev:arm64
+         libtomlplusplus-dev:arm64)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,0 +1,40 @@
+// io/png_encode: 8-bit PNG encoding in memory, with libdeflate.
+//
+// A minimal writer: signature, IHDR, one IDAT holding the zlib stream of the
+// filtered rows (libdeflate_zlib_compress), IEND; CRCs by libdeflate_crc32.
+// No ancillary chunks, no interlacing. The same pixels and options give the
+// same bytes (libdeflate is single-threaded and deterministic for a given
+// version); a different libdeflate version may compress differently, which is
+// why Canopy's determinism contract is the decoded pixels (io::pixel_hash,
+// tests/golden/HASHES), not the file bytes. Thread-safety: pure function.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/status.hpp"
+#include "raster/image.hpp"
+
+namespace canopy::io {
+
+// The PNG row filter applied to every row (PNG spec section 9). One filter
+// for the whole image, not chosen per row: the per-row heuristic costs five
+// passes over the pixels for a few per cent of size.
+enum class PngFilter : uint8_t { None = 0, Sub = 1, Up = 2, Average = 3, Paeth = 4 };
+
+struct PngEncodeOptions {
+    PngFilter filter = PngFilter::Up; // bench/png: fastest for Canopy's renders at a size close to Paeth's
+    int level = 2;                    // libdeflate level, 0 (stored) .. 12; bench/png
+};
+
+// Encodes `height` rows of `width` pixels of `channels` bytes each (1 grey,
+// 2 grey+alpha, 3 RGB, 4 RGBA), rows `stride` bytes apart. ErrorKind::Internal
+// for a size the format cannot hold (a side of 0 or past 2^31 - 1, or an IDAT
+// over 2^31 - 1 bytes) or a bad option.
+Result<std::string> encode_png(const uint8_t* pixels, int width, int height, int channels, size_t stride,
+                               const PngEncodeOptions& options = {});
+
+Result<std::string> encode_png(const raster::ImageRGBA8& image, const PngEncodeOptions& options = {});
+Result<std::string> encode_png(const raster::ImageGray8& image, const PngEncodeOptions& options = {});
+
+} // namespace canopy::io
