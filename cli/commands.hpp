@@ -17,5 +17,7 @@ Runner add_info(CLI::App& app);
 Runner add_gallery(CLI::App& app);
 Runner add_animate(CLI::App& app);
 Runner add_check_manifests(CLI::App& app);
+Runner add_diff(CLI::App& app);
+Runner add_hash(CLI::App& app);
 
 } // namespace canopy::cli

@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
     add(add_render);
     add(add_animate);
     add(add_check_manifests);
+    add(add_diff);
+    add(add_hash);
     add(add_lsystem);
     add(add_presets);
     add(add_info);
