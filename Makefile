@@ -11,7 +11,7 @@ ASAN_DIR  := build-asan
 FUZZ_DIR  := $(ASAN_DIR)
 FUZZ_SECONDS ?= 60
 
-.PHONY: all setup build build-clang build-asan demo test test-quick test-asan test-cross test-a64-neon test-farm bench fuzz format clean
+.PHONY: all setup build build-clang build-asan demo test test-quick test-asan test-cross test-a64-neon test-farm bench fuzz format clean update-goldens
 
 all: build
 
@@ -42,7 +42,7 @@ demo: build
 	@echo "wrote canopy.png"
 
 # Every test, built by gcc and by clang: the golden images are compared by
-# bytes, so passing under both proves both compilers give identical pixels.
+# pixel hash, so passing under both proves both compilers give identical pixels.
 # Then the whole suite once more under ASan + UBSan, and every fuzz corpus
 # replayed with a short smoke run of each target (docs/fuzzing.md). The arm64
 # and -O legs are `make test-cross` (docs/determinism.md): not in CI until a
@@ -89,6 +89,12 @@ test-a64-neon:
 
 bench: build
 	./$(GCC_DIR)/bench/canopy_bench
+
+# Re-render every golden scene, rewrite tests/golden/HASHES (and the PNGs whose
+# pixels moved) and write a heat map of each golden that moved, listed at the
+# end (scripts/update-goldens.sh; heat maps in $(GCC_DIR)/golden-diff/).
+update-goldens: build
+	@BUILD=$(GCC_DIR) scripts/update-goldens.sh
 
 # libFuzzer targets (fuzz/, clang): the library under ASan + UBSan, coverage
 # reaching into it. See docs/fuzzing.md.

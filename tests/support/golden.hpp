@@ -1,7 +1,10 @@
 // tests/support/golden: golden images compared by the SHA-256 of their
 // pixels. tests/golden/HASHES holds every hash (tests/support/hashes.hpp);
 // NAME.png is kept beside it for eyes. Run a test with CANOPY_UPDATE_GOLDEN=1
-// to rewrite both (and say in the commit why the pixels moved). The golden
+// to rewrite both (and say in the commit why the pixels moved), or `make
+// update-goldens` for every golden at once, with a heat map of each that moved.
+// Comparisons are of decoded pixels only, never of PNG bytes, so a different
+// PNG encoder, zlib or libdeflate cannot break them. The golden
 // runner (tests/golden_runner) checks the same HASHES on every SIMD target,
 // arm64 and optimisation level (docs/determinism.md).
 #pragma once
@@ -52,7 +55,12 @@ inline std::string check_golden(const std::string& name, const raster::ImageRGBA
         h->sha256 = hash;
         write_hashes(hashes_file(), all);
         if (lock >= 0) ::close(lock);
-        (void)io::write_png(golden_path(name, ".png"), img);
+        // NAME.png is rewritten only when its pixels moved: it is for eyes,
+        // and re-encoding the same pixels (a new encoder or libdeflate) would
+        // only churn the repository.
+        auto old = io::read_image(golden_path(name, ".png"));
+        if (!old || old->width != img.width || old->height != img.height || old->pixels != img.pixels)
+            (void)io::write_png(golden_path(name, ".png"), img);
         return "";
     }
     const auto all = read_hashes(hashes_file());
