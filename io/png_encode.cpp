@@ -43,7 +43,7 @@ inline uint8_t paeth(int a, int b, int c) {
 // Filters one row of n bytes (bpp bytes a pixel) into out[0..n), `prior` the
 // row above (all zero for the first row).
 // __restrict: the rows never overlap the output, and saying so lets the
-// compiler vectorize the loops (Up went from 6 ms to under 1 ms a 1024² frame).
+// compiler vectorize the loops (Up: 0.3 ms for a 1024² RGBA frame at -O3).
 void filter_row(PngFilter f, const uint8_t* __restrict row, const uint8_t* __restrict prior, size_t n,
                 size_t bpp, uint8_t* __restrict out) {
     switch (f) {
@@ -75,10 +75,11 @@ struct CompressorFree {
 
 // Per-thread buffers reused from one frame to the next: the filtered rows,
 // the compressed stream and the compressor of the last level used. Fresh
-// buffers cost more than the filtering itself (page faults: about 7 ms for
-// the 4 MB of a 1024² frame on the test machine), so a thread that encodes
-// frame after frame keeps them, up to kKeepBytes; larger ones are freed
-// after use. Only the speed depends on this, never the bytes.
+// buffers cost page faults on every frame (about 2 ms for the 4 MB of a
+// 1024² frame on the test machine, a tenth of the whole encoding), so a
+// thread that encodes frame after frame keeps them, up to kKeepBytes (a
+// 1024² frame needs about 8.5 MB); larger ones are freed after use. Only the
+// speed depends on this, never the bytes.
 constexpr size_t kKeepBytes = size_t(24) << 20;
 
 struct Scratch {
@@ -117,17 +118,18 @@ struct Scratch {
 
 thread_local Scratch t_scratch;
 
-} // namespace
-
-Result<std::string> encode_png(const uint8_t* pixels, int width, int height, int channels, size_t stride,
-                               const PngEncodeOptions& options) {
+// Encodes rows of `channels` bytes a pixel; with `drop_alpha` the source has
+// 4 (RGBA) and the file 3 (RGB): each row is packed before it is filtered.
+Result<std::string> encode(const uint8_t* pixels, int width, int height, int channels, size_t stride,
+                           bool drop_alpha, const PngEncodeOptions& options) {
     static const uint8_t kColourType[5] = {0, 0, 4, 2, 6}; // by channels: grey, grey+alpha, RGB, RGBA
     if (width <= 0 || height <= 0) return fail("empty image");
     if (channels < 1 || channels > 4) return fail("unsupported channel count " + std::to_string(channels));
     if (uint8_t(options.filter) > 4) return fail("unknown filter");
     if (options.level < 0 || options.level > 12) return fail("compression level outside 0..12");
+    const size_t src_channels = drop_alpha ? 4 : size_t(channels);
     const size_t row_bytes = size_t(width) * size_t(channels);
-    if (stride < row_bytes) return fail("row stride shorter than a row");
+    if (stride < size_t(width) * src_channels) return fail("row stride shorter than a row");
     const size_t filtered_size = size_t(height) * (row_bytes + 1);
     if (filtered_size / size_t(height) != row_bytes + 1) return fail("image too large");
 
@@ -139,14 +141,25 @@ Result<std::string> encode_png(const uint8_t* pixels, int width, int height, int
     uint8_t* filtered = sc.filtered_buffer(filtered_size);
     libdeflate_compressor* c = sc.compressor_for(options.level);
     if (!filtered || !c) return fail("out of memory");
-    const std::vector<uint8_t> zero_row(
-        options.filter == PngFilter::None || options.filter == PngFilter::Sub ? 0 : row_bytes);
+    // Row 0's "prior" row is all zero; packed RGB rows alternate in `packed`.
+    std::vector<uint8_t> zero_row(row_bytes, 0), packed(drop_alpha ? 2 * row_bytes : 0);
+    const uint8_t* prior = zero_row.data();
     for (int y = 0; y < height; ++y) {
         const uint8_t* row = pixels + size_t(y) * stride;
-        const uint8_t* prior = y > 0 ? row - stride : zero_row.data();
+        if (drop_alpha) {
+            uint8_t* __restrict dst = packed.data() + size_t(y & 1) * row_bytes;
+            const uint8_t* __restrict src = row;
+            for (size_t x = 0; x < size_t(width); ++x) {
+                dst[3 * x] = src[4 * x];
+                dst[3 * x + 1] = src[4 * x + 1];
+                dst[3 * x + 2] = src[4 * x + 2];
+            }
+            row = dst;
+        }
         uint8_t* out = filtered + size_t(y) * (row_bytes + 1);
         out[0] = uint8_t(options.filter);
         filter_row(options.filter, row, prior, row_bytes, size_t(channels), out + 1);
+        prior = row;
     }
     const size_t bound = libdeflate_zlib_compress_bound(c, filtered_size);
     uint8_t* z = sc.out_buffer(bound);
@@ -173,16 +186,31 @@ Result<std::string> encode_png(const uint8_t* pixels, int width, int height, int
     return png;
 }
 
+bool opaque(const raster::ImageRGBA8& image) {
+    uint8_t all = 255;
+    for (size_t i = 3; i < image.pixels.size(); i += 4) all &= image.pixels[i];
+    return all == 255;
+}
+
+} // namespace
+
+Result<std::string> encode_png(const uint8_t* pixels, int width, int height, int channels, size_t stride,
+                               const PngEncodeOptions& options) {
+    return encode(pixels, width, height, channels, stride, false, options);
+}
+
 Result<std::string> encode_png(const raster::ImageRGBA8& image, const PngEncodeOptions& options) {
     if (image.pixels.size() != size_t(image.width) * size_t(image.height) * 4 || image.width <= 0)
         return fail("empty image");
-    return encode_png(image.pixels.data(), image.width, image.height, 4, size_t(image.width) * 4, options);
+    const bool rgb = options.opaque_as_rgb && opaque(image);
+    return encode(image.pixels.data(), image.width, image.height, rgb ? 3 : 4, size_t(image.width) * 4, rgb,
+                  options);
 }
 
 Result<std::string> encode_png(const raster::ImageGray8& image, const PngEncodeOptions& options) {
     if (image.pixels.size() != size_t(image.width) * size_t(image.height) || image.width <= 0)
         return fail("empty image");
-    return encode_png(image.pixels.data(), image.width, image.height, 1, size_t(image.width), options);
+    return encode(image.pixels.data(), image.width, image.height, 1, size_t(image.width), false, options);
 }
 
 } // namespace canopy::io

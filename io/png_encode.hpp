@@ -22,9 +22,12 @@ namespace canopy::io {
 // passes over the pixels for a few per cent of size.
 enum class PngFilter : uint8_t { None = 0, Sub = 1, Up = 2, Average = 3, Paeth = 4 };
 
+// The defaults are the fastest of bench/png on Canopy's renders (docs/benchmarks.md):
+// no filter, libdeflate level 1, opaque images as RGB.
 struct PngEncodeOptions {
-    PngFilter filter = PngFilter::Up; // bench/png: fastest for Canopy's renders at a size close to Paeth's
-    int level = 2;                    // libdeflate level, 0 (stored) .. 12; bench/png
+    PngFilter filter = PngFilter::None;
+    int level = 1;             // libdeflate level, 0 (stored) .. 12
+    bool opaque_as_rgb = true; // an RGBA image whose every alpha is 255 is written as RGB (colour type 2)
 };
 
 // Encodes `height` rows of `width` pixels of `channels` bytes each (1 grey,
@@ -34,6 +37,9 @@ struct PngEncodeOptions {
 Result<std::string> encode_png(const uint8_t* pixels, int width, int height, int channels, size_t stride,
                                const PngEncodeOptions& options = {});
 
+// An opaque RGBA image (every alpha 255) is written as RGB unless
+// options.opaque_as_rgb is false: a quarter fewer bytes to filter and
+// compress, and decoded as RGBA it is the same pixels (alpha 255).
 Result<std::string> encode_png(const raster::ImageRGBA8& image, const PngEncodeOptions& options = {});
 Result<std::string> encode_png(const raster::ImageGray8& image, const PngEncodeOptions& options = {});
 

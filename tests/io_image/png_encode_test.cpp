@@ -133,10 +133,46 @@ TEST_CASE("encode_png: a real render re-encodes to its pixels, the same bytes ev
     CHECK(back->width == golden->width);
     CHECK(back->height == golden->height);
     CHECK(back->rgba == golden->pixels);
-    // The default filter and level: Up, libdeflate level 2 (bench/png).
+    // The defaults: no filter, libdeflate level 1, opaque as RGB (bench/png).
     const io::PngEncodeOptions def;
-    CHECK(def.filter == io::PngFilter::Up);
-    CHECK(def.level == 2);
+    CHECK(def.filter == io::PngFilter::None);
+    CHECK(def.level == 1);
+    CHECK(def.opaque_as_rgb);
+}
+
+TEST_CASE("encode_png: an opaque RGBA image is written as RGB and decodes to the same RGBA pixels",
+          "[io][png]") {
+    const io::PngFilter filters[] = {io::PngFilter::None, io::PngFilter::Sub, io::PngFilter::Up,
+                                     io::PngFilter::Average, io::PngFilter::Paeth};
+    for (int w : {1, 5, 33})
+        for (io::PngFilter f : filters)
+            for (int level : {0, 1, 6}) {
+                INFO("width " << w << " filter " << int(f) << " level " << level);
+                const int h = 7;
+                raster::ImageRGBA8 im(w, h);
+                im.pixels = test_pixels(w, h, 4, uint64_t(w));
+                for (size_t i = 3; i < im.pixels.size(); i += 4) im.pixels[i] = 255;
+                auto png = io::encode_png(im, {f, level});
+                REQUIRE(png.ok());
+                CHECK(uint8_t((*png)[25]) == 2); // RGB
+                int dw = 0, dh = 0, comp = 0;
+                stbi_uc* d = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(png->data()),
+                                                   int(png->size()), &dw, &dh, &comp, 4);
+                REQUIRE(d != nullptr);
+                CHECK(comp == 3);
+                CHECK(std::vector<uint8_t>(d, d + im.pixels.size()) == im.pixels);
+                stbi_image_free(d);
+                auto back = io::decode_texture(*png, "rgb.png");
+                REQUIRE(back.ok());
+                CHECK(back->rgba == im.pixels);
+                // One alpha below 255, or the option off: RGBA.
+                CHECK(uint8_t((*io::encode_png(im, {f, level, false}))[25]) == 6);
+                im.pixels[im.pixels.size() - 1] = 254;
+                auto rgba = io::encode_png(im, {f, level});
+                REQUIRE(rgba.ok());
+                CHECK(uint8_t((*rgba)[25]) == 6);
+                CHECK(io::decode_texture(*rgba, "rgba.png")->rgba == im.pixels);
+            }
 }
 
 TEST_CASE("encode_png: grey images are colour type 0; IHDR says what was written", "[io][png]") {
