@@ -57,7 +57,10 @@ while read -r name scene style size hash; do
     echo "moved: $name ($size), no old image to compare"
   fi
 done <"$golden/HASHES"
+rm -f "$golden/HASHES.lock" # check_golden's lock between suites run side by side
 if [ "$moved" -eq 0 ]; then
+  # Nothing moved: keep the file as it was (the rewrite re-aligns its columns).
+  cp "$out/old/HASHES" "$golden/HASHES"
   echo "update-goldens: no golden moved"
 else
   echo "update-goldens: $moved golden(s) moved; old images in $out/old/, review with git diff $golden/HASHES"
