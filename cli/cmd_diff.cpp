@@ -120,19 +120,22 @@ Runner add_diff(CLI::App& app) {
         "differently\nis equal. Exit 0 equal, 1 different (different sizes included), 2 usage, 3 "
         "corrupt image,\n4 image over the size limit, 5 unreadable file or heat map not written, 6 not "
         "a PNG or JPEG.");
-    sub->add_option("a", a->a, "The first image (PNG or JPEG), e.g. the reference")->required();
-    sub->add_option("b", a->b, "The second image, e.g. the new render")->required();
+    sub->add_option("A", a->a, "The first image (PNG or JPEG), e.g. the reference")->required();
+    sub->add_option("B", a->b, "The second image, e.g. the new render")->required();
     sub->add_option("--tolerance", a->tolerance,
                     "A channel (R, G, B or A) off by at most N counts as the same (0-255)")
         ->check(CLI::Range(0, 255))
+        ->type_name("N")
         ->default_val(0);
     sub->add_option("--max-pixels", a->max_pixels, "Up to K pixels beyond the tolerance still count as equal")
         ->check(CLI::NonNegativeNumber)
+        ->type_name("K")
         ->default_val(0);
     sub->add_option("--heatmap", a->heatmap,
                     "Write a PNG of the differences: unchanged pixels a faded grey of A, differing ones from "
                     "blue (small) through magenta to red (large)")
-        ->check(non_empty_path());
+        ->check(non_empty_path())
+        ->type_name("FILE.png");
     sub->add_flag("--json", a->json,
                   "Print a JSON object instead of a line: pixels, differing_pixels, changed_pixels, "
                   "max_difference, psnr, bounding_box (docs/cli.md)");

@@ -45,7 +45,7 @@ Runner add_hash(CLI::App& app) {
         "width,\nheight and decoded RGBA8 pixels, as in `canopy animate` manifests. A file that cannot "
         "be read\nis reported on stderr and the others are still hashed; the exit code is the first "
         "error's\n(3 corrupt, 4 over the size limit, 5 unreadable, 6 not a PNG or JPEG).");
-    sub->add_option("files", a->files, "Images (PNG or JPEG)")->required();
+    sub->add_option("FILE", a->files, "Images (PNG or JPEG)")->required();
     return [a] { return run_hash(*a); };
 }
 
