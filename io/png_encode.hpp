@@ -6,7 +6,12 @@
 // same bytes (libdeflate is single-threaded and deterministic for a given
 // version); a different libdeflate version may compress differently, which is
 // why Canopy's determinism contract is the decoded pixels (io::pixel_hash,
-// tests/golden/HASHES), not the file bytes. Thread-safety: pure function.
+// tests/golden/HASHES), not the file bytes.
+//
+// Thread-safety: safe from any number of threads at once. Each thread keeps
+// its scratch buffers (the filtered rows, the compressed stream, libdeflate's
+// compressor) for its next frame, up to 24 MB (a 1024² RGBA frame keeps about
+// 8.5 MB); bigger ones are freed after each call.
 #pragma once
 
 #include <cstdint>
