@@ -34,7 +34,7 @@ toml::table size_table(const raster::ImageRGBA8& im) {
     return toml::table{{"width", im.width}, {"height", im.height}};
 }
 
-void print_json(const DiffArgs& a, const raster::ImageRGBA8& ia, const raster::ImageRGBA8& ib,
+void print_json(FILE* to, const DiffArgs& a, const raster::ImageRGBA8& ia, const raster::ImageRGBA8& ib,
                 const io::ImageDiff& d) {
     toml::table root{{"a", a.a},
                      {"b", a.b},
@@ -60,14 +60,14 @@ void print_json(const DiffArgs& a, const raster::ImageRGBA8& ia, const raster::I
     }
     std::ostringstream out;
     out << toml::json_formatter{root};
-    std::printf("%s\n", out.str().c_str());
+    std::fprintf(to, "%s\n", out.str().c_str());
 }
 
-void print_line(const DiffArgs& a, const raster::ImageRGBA8& ia, const raster::ImageRGBA8& ib,
+void print_line(FILE* to, const DiffArgs& a, const raster::ImageRGBA8& ia, const raster::ImageRGBA8& ib,
                 const io::ImageDiff& d) {
     if (!d.same_size) {
-        std::printf("different: %s is %s, %s is %s\n", a.a.c_str(), size_text(ia).c_str(), a.b.c_str(),
-                    size_text(ib).c_str());
+        std::fprintf(to, "different: %s is %s, %s is %s\n", a.a.c_str(), size_text(ia).c_str(), a.b.c_str(),
+                     size_text(ib).c_str());
         return;
     }
     const std::string within =
@@ -77,14 +77,15 @@ void print_line(const DiffArgs& a, const raster::ImageRGBA8& ia, const raster::I
                   within.c_str());
     if (d.equal) {
         if (d.changed == 0)
-            std::printf("equal: %s, identical pixels\n", size_text(ia).c_str());
+            std::fprintf(to, "equal: %s, identical pixels\n", size_text(ia).c_str());
         else
-            std::printf("equal: %s, %s (%lld allowed)\n", size_text(ia).c_str(), counted, a.max_pixels);
+            std::fprintf(to, "equal: %s, %s (%lld allowed)\n", size_text(ia).c_str(), counted, a.max_pixels);
         return;
     }
-    std::printf("different: %s, %s (max difference r %d g %d b %d a %d, PSNR %.2f dB, box %d,%d %dx%d)\n",
-                size_text(ia).c_str(), counted, d.max_diff[0], d.max_diff[1], d.max_diff[2], d.max_diff[3],
-                io::psnr_db(d), d.box.x, d.box.y, d.box.width, d.box.height);
+    std::fprintf(to,
+                 "different: %s, %s (max difference r %d g %d b %d a %d, PSNR %.2f dB, box %d,%d %dx%d)\n",
+                 size_text(ia).c_str(), counted, d.max_diff[0], d.max_diff[1], d.max_diff[2], d.max_diff[3],
+                 io::psnr_db(d), d.box.x, d.box.y, d.box.width, d.box.height);
 }
 
 int run_diff(const DiffArgs& a) {
@@ -102,10 +103,12 @@ int run_diff(const DiffArgs& a) {
             return report(s.error());
         }
     }
+    // With the heat map on standard output (--heatmap -), the report goes to stderr.
+    FILE* to = a.heatmap == "-" ? stderr : stdout;
     if (a.json)
-        print_json(a, *ia, *ib, d);
+        print_json(to, a, *ia, *ib, d);
     else
-        print_line(a, *ia, *ib, d);
+        print_line(to, a, *ia, *ib, d);
     return d.equal ? kExitOk : kExitDifferent;
 }
 
@@ -131,9 +134,11 @@ Runner add_diff(CLI::App& app) {
         ->check(CLI::NonNegativeNumber)
         ->type_name("K")
         ->default_val(0);
-    sub->add_option("--heatmap", a->heatmap,
-                    "Write a PNG of the differences: unchanged pixels a faded grey of A, differing ones from "
-                    "blue (small) through magenta to red (large)")
+    sub->add_option(
+           "--heatmap", a->heatmap,
+           "Write a PNG of the differences: unchanged pixels a faded grey of A, differing ones from "
+           "blue (small) through magenta to red (large); - for standard output (the report then goes to "
+           "stderr)")
         ->check(non_empty_path())
         ->type_name("FILE.png");
     sub->add_flag("--json", a->json,

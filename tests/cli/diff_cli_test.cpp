@@ -15,6 +15,7 @@
 #include "io/image_io.hpp"
 #include "io/manifest.hpp"
 #include "io/png_encode.hpp"
+#include "io/texture_bind.hpp"
 #include "support/cli_run.hpp"
 
 using canopy::test::run_canopy;
@@ -232,6 +233,12 @@ TEST_CASE("canopy diff --heatmap: the exact pixels of a small case", "[cli][diff
         255, 0,   171, 255, // off by 127: between magenta and red
     };
     CHECK(h->pixels == want);
+    // To standard output: the PNG on stdout, the line on stderr.
+    CHECK(run_canopy("diff " + f.a + " " + f.b + " --heatmap -", &err, &out) == 1);
+    CHECK(err.rfind("different: 3x2, 3 of 6 pixels differ", 0) == 0);
+    auto piped = io::decode_texture(out, "stdout");
+    REQUIRE(piped.ok());
+    CHECK(piped->rgba == want);
     // Equal images still get their heat map (all grey) when asked.
     CHECK(run_canopy("diff " + f.a + " " + f.a2 + " --heatmap " + f.heat, &err, &out) == 0);
     auto g = io::read_image(f.heat);
