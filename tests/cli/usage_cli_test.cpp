@@ -121,11 +121,13 @@ TEST_CASE("a view file without an L-system file is refused, not ignored", "[cli]
     { std::ofstream(obj) << "o Leaf\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }
     std::string err;
     CHECK(run_canopy("render --preset broadleaf --view-file missing.v -o " + png, &err) == 3);
-    CHECK(err == "canopy: --view-file 'missing.v' needs an L-system file (.l); a preset brings its own view\n");
+    CHECK(err ==
+          "canopy: --view-file 'missing.v' needs an L-system file (.l); a preset brings its own view\n");
     CHECK(run_canopy("render " + obj + " --view-file missing.v -o " + png, &err) == 3);
     CHECK(err == "canopy: --view-file 'missing.v' needs an L-system file (.l); a mesh has no view\n");
     CHECK(run_canopy("lsystem --preset bush --view-file missing.v --stats", &err) == 3);
-    CHECK(err == "canopy: --view-file 'missing.v' needs an L-system file (.l); a preset brings its own view\n");
+    CHECK(err ==
+          "canopy: --view-file 'missing.v' needs an L-system file (.l); a preset brings its own view\n");
     CHECK_FALSE(std::filesystem::exists(png));
     std::remove(obj.c_str());
 }
