@@ -44,9 +44,10 @@ demo: build
 # Every test, built by gcc and by clang: the golden images are compared by
 # pixel hash, so passing under both proves both compilers give identical pixels.
 # Then the whole suite once more under ASan + UBSan, and every fuzz corpus
-# replayed with a short smoke run of each target (docs/fuzzing.md). The arm64
-# and -O legs are `make test-cross` (docs/determinism.md): not in CI until a
-# clean run of .ci/run with them is measured under 45 minutes.
+# replayed with a short smoke run of each target (docs/fuzzing.md). Last,
+# every golden on arm64's NEON target under qemu (`make test-a64-neon`: one
+# more build, of the library and canopy_golden); the rest of the arm64 and -O
+# legs are `make test-cross` (docs/determinism.md), too long for CI.
 test: build build-clang build-asan
 	@echo "== gcc =="
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS)
@@ -55,6 +56,8 @@ test: build build-clang build-asan
 	@echo "== clang, ASan + UBSan =="
 	@cd $(ASAN_DIR) && ctest --output-on-failure -j $(JOBS)
 	@$(MAKE) --no-print-directory fuzz-replay
+	@echo "== arm64, NEON, under qemu =="
+	@$(MAKE) --no-print-directory test-a64-neon
 
 # gcc only: the quick loop while developing.
 test-quick: build
