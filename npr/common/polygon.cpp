@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace canopy::npr {
 
@@ -41,13 +42,15 @@ void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std
         }
     }
     for (int y = 0; y < height; ++y) {
-        double* const first = xs.data() + start[size_t(y)];
-        double* const last = xs.data() + start[size_t(y) + 1];
-        std::sort(first, last);
+        // By index: with no crossings at all, xs.data() may be null, and
+        // null + 1 is undefined even if never read.
+        const size_t first = start[size_t(y)], last = start[size_t(y) + 1];
+        if (last - first < 2) continue;
+        std::sort(xs.begin() + std::ptrdiff_t(first), xs.begin() + std::ptrdiff_t(last));
         uint8_t* row = mask.data() + size_t(y) * size_t(width);
-        for (const double* k = first; k + 1 < last; k += 2) {
+        for (size_t k = first; k + 1 < last; k += 2) {
             // Pixels whose centre x + 0.5 lies in [xs[k], xs[k+1]).
-            const double lo = std::ceil(k[0] - 0.5), hi = std::ceil(k[1] - 0.5);
+            const double lo = std::ceil(xs[k] - 0.5), hi = std::ceil(xs[k + 1] - 0.5);
             const int x0 = int(std::clamp(lo, 0.0, double(width)));
             const int x1 = int(std::clamp(hi, 0.0, double(width)));
             for (int x = x0; x < x1; ++x) row[x] = 1;
