@@ -5,6 +5,10 @@
 #                       SVE vector lengths of 128, 256, 512, 1024 and 2048 bits,
 #                       every Highway target each CPU runs (SVE2, SVE, NEON,
 #                       the scalar fallback) forced in turn;
+#   a64-clang-sve2      clang built for an SVE2 baseline (-march=armv8-a+sve2):
+#                       Highway 1.0.3 dispatches at run time on arm64 only in
+#                       gcc builds, so this is how clang's SVE and SVE2 code
+#                       is compiled at all; run as the a64 legs are;
 #   O0-gcc ... Os-clang -O0, -O1, -O2, -O3, -Os builds of gcc and clang, every
 #                       x86-64 target;
 #   a64-neon            a64-gcc's goldens on NEON only (`make test-a64-neon`, the quickest arm64 leg);
@@ -18,7 +22,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${JOBS:-$(nproc)}
-all_legs=(a64-gcc a64-clang O0-gcc O1-gcc O2-gcc O3-gcc Os-gcc O0-clang O1-clang O2-clang O3-clang Os-clang
+all_legs=(a64-gcc a64-clang a64-clang-sve2 O0-gcc O1-gcc O2-gcc O3-gcc Os-gcc O0-clang O1-clang O2-clang O3-clang Os-clang
           consumer fastmath)
 legs=("$@")
 [ ${#legs[@]} -eq 0 ] && legs=("${all_legs[@]}")
@@ -66,24 +70,30 @@ run() {
 # HWY_COMPILE_ALL_ATTAINABLE also compiles the fallback target (SCALAR with
 # gcc 12, EMU128 with clang), which arm64 builds otherwise leave out.
 a64_leg() {
-  local cc=$1 dir=build-a64-$1
+  local cc=$1 dir=build-a64-$1 march=""
   [ "$cc" = gcc ] && dir=build-a64
+  if [ "$cc" = clang-sve2 ]; then
+    cc=clang
+    march=" -march=armv8-a+sve2"
+  fi
   local t0=$SECONDS tests=""
   [ "$cc" = gcc ] && tests="test_raster test_raster_dmath"
   configure "$dir" -DCANOPY_BENCH=OFF -DCMAKE_BUILD_TYPE=Release -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-linux-gnu-$cc.cmake \
-    -DCMAKE_CXX_FLAGS=-DHWY_COMPILE_ALL_ATTAINABLE
+    "-DCMAKE_CXX_FLAGS=-DHWY_COMPILE_ALL_ATTAINABLE$march"
+  local leg=a64-$cc${march:+-sve2}
+  [ -n "$march" ] && tests="test_raster test_raster_dmath"
   # shellcheck disable=SC2086
-  build "$dir" canopy_golden $tests || { failed=1; summary+=("FAIL a64-$cc: build"); return; }
-  echo "a64-$cc: built in $((SECONDS - t0)) s"
+  build "$dir" canopy_golden $tests || { failed=1; summary+=("FAIL $leg: build"); return; }
+  echo "$leg: built in $((SECONDS - t0)) s"
   for cpu in $A64_CPUS; do
     local vl=${cpu#*=}
     [ "$vl" = "$cpu" ] && vl=64
-    run "a64-$cc-sve$((vl * 8))" qemu-aarch64 -cpu "$cpu" "$dir/tests/canopy_golden" --targets all
+    run "$leg-sve$((vl * 8))" qemu-aarch64 -cpu "$cpu" "$dir/tests/canopy_golden" --targets all
   done
   # The SIMD-vs-scalar suites of raster/ (every target against the scalar
   # reference, bit for bit), at qemu's default 512-bit SVE.
   for t in $tests; do
-    run "a64-$cc-$t" qemu-aarch64 -cpu max "$dir/tests/$t"
+    run "$leg-$t" qemu-aarch64 -cpu max "$dir/tests/$t"
   done
 }
 
@@ -136,7 +146,7 @@ t_start=$SECONDS
 for leg in "${legs[@]}"; do
   echo "== $leg"
   case $leg in
-  a64-gcc | a64-clang) a64_leg "${leg#a64-}" ;;
+  a64-gcc | a64-clang | a64-clang-sve2) a64_leg "${leg#a64-}" ;;
   a64-neon) a64_neon_leg ;;
   O?-gcc | O?-clang | Os-gcc | Os-clang) opt_leg "${leg%-*}" "${leg#*-}" ;;
   consumer | fastmath) consumer_leg "$leg" ;;
