@@ -45,6 +45,12 @@ void cover_scalar(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) 
             const float z = (t.z[0] + l1 * t.z[1]) + l2 * t.z[2];
             const size_t i = size_t(y - ctx.tile_y) * kTileStride + size_t(x - ctx.tile_x);
             if (!(z < tile.depth[i])) continue;
+            if (!ctx.bary && !t.cutout) {
+                tile.depth[i] = z;
+                tile.id[i] = t.object;
+                tile.prim[i] = t.prim;
+                continue;
+            }
             const float iw = (t.w[0] + l1 * t.w[1]) + l2 * t.w[2];
             const float bu = (t.u[0] + l1 * t.u[1]) + l2 * t.u[2];
             const float bv = (t.v[0] + l1 * t.v[1]) + l2 * t.v[2];
@@ -53,6 +59,7 @@ void cover_scalar(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) 
             tile.depth[i] = z;
             tile.id[i] = t.object;
             tile.prim[i] = t.prim;
+            if (!ctx.bary) continue;
             tile.b1[i] = b1;
             tile.b2[i] = b2;
         }

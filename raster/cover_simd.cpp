@@ -65,10 +65,14 @@ HWY_INLINE void CoverTwoRows(DI di, DF df, DU du, const TriSetup& t, const Cover
         const auto depth = hn::Combine(df, hn::LoadU(dh, tile.depth + i2), hn::LoadU(dh, tile.depth + i));
         const auto pass = hn::And(hn::RebindMask(df, inside), hn::Lt(z, depth));
         if (hn::AllFalse(df, pass)) continue;
-        const auto iw = hn::Add(hn::Add(w0, hn::Mul(l1, w1)), hn::Mul(l2, w2));
-        const auto bu = hn::Add(hn::Add(u0, hn::Mul(l1, u1)), hn::Mul(l2, u2));
-        const auto bv = hn::Add(hn::Add(v0, hn::Mul(l1, v1)), hn::Mul(l2, v2));
-        const auto b1 = hn::Div(bu, iw), b2 = hn::Div(bv, iw);
+        auto b1 = hn::Zero(df), b2 = hn::Zero(df);
+        if (ctx.bary) {
+            const auto iw = hn::Add(hn::Add(w0, hn::Mul(l1, w1)), hn::Mul(l2, w2));
+            const auto bu = hn::Add(hn::Add(u0, hn::Mul(l1, u1)), hn::Mul(l2, u2));
+            const auto bv = hn::Add(hn::Add(v0, hn::Mul(l1, v1)), hn::Mul(l2, v2));
+            b1 = hn::Div(bu, iw);
+            b2 = hn::Div(bv, iw);
+        }
         const auto pv = hn::VecFromMask(df, pass);
         // Only the half's own lanes: on SVE a half vector is a whole register
         // whose lanes past Lanes(dh) hold the other row (LowerHalf is the
@@ -76,15 +80,19 @@ HWY_INLINE void CoverTwoRows(DI di, DF df, DU du, const TriSetup& t, const Cover
         const auto lo = hn::And(hn::MaskFromVec(hn::LowerHalf(dh, pv)), half_lanes);
         const auto hi = hn::And(hn::MaskFromVec(hn::UpperHalf(dh, pv)), half_lanes);
         hn::BlendedStore(hn::LowerHalf(dh, z), lo, dh, tile.depth + i);
-        hn::BlendedStore(hn::LowerHalf(dh, b1), lo, dh, tile.b1 + i);
-        hn::BlendedStore(hn::LowerHalf(dh, b2), lo, dh, tile.b2 + i);
+        if (ctx.bary) {
+            hn::BlendedStore(hn::LowerHalf(dh, b1), lo, dh, tile.b1 + i);
+            hn::BlendedStore(hn::LowerHalf(dh, b2), lo, dh, tile.b2 + i);
+        }
         const auto ulo = hn::RebindMask(duh, lo);
         hn::BlendedStore(object, ulo, duh, tile.id + i);
         hn::BlendedStore(prim, ulo, duh, tile.prim + i);
         if (!two) continue;
         hn::BlendedStore(hn::UpperHalf(dh, z), hi, dh, tile.depth + i2);
-        hn::BlendedStore(hn::UpperHalf(dh, b1), hi, dh, tile.b1 + i2);
-        hn::BlendedStore(hn::UpperHalf(dh, b2), hi, dh, tile.b2 + i2);
+        if (ctx.bary) {
+            hn::BlendedStore(hn::UpperHalf(dh, b1), hi, dh, tile.b1 + i2);
+            hn::BlendedStore(hn::UpperHalf(dh, b2), hi, dh, tile.b2 + i2);
+        }
         const auto uhi = hn::RebindMask(duh, hi);
         hn::BlendedStore(object, uhi, duh, tile.id + i2);
         hn::BlendedStore(prim, uhi, duh, tile.prim + i2);
@@ -150,12 +158,14 @@ void CoverSimd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) {
             const size_t i = row + size_t(x - ctx.tile_x);
             const auto pass = hn::And(hn::RebindMask(df, inside), hn::Lt(z, hn::LoadU(df, tile.depth + i)));
             if (hn::AllFalse(df, pass)) continue;
-            const auto iw = hn::Add(hn::Add(w0, hn::Mul(l1, w1)), hn::Mul(l2, w2));
-            const auto bu = hn::Add(hn::Add(u0, hn::Mul(l1, u1)), hn::Mul(l2, u2));
-            const auto bv = hn::Add(hn::Add(v0, hn::Mul(l1, v1)), hn::Mul(l2, v2));
             hn::BlendedStore(z, pass, df, tile.depth + i);
-            hn::BlendedStore(hn::Div(bu, iw), pass, df, tile.b1 + i);
-            hn::BlendedStore(hn::Div(bv, iw), pass, df, tile.b2 + i);
+            if (ctx.bary) {
+                const auto iw = hn::Add(hn::Add(w0, hn::Mul(l1, w1)), hn::Mul(l2, w2));
+                const auto bu = hn::Add(hn::Add(u0, hn::Mul(l1, u1)), hn::Mul(l2, u2));
+                const auto bv = hn::Add(hn::Add(v0, hn::Mul(l1, v1)), hn::Mul(l2, v2));
+                hn::BlendedStore(hn::Div(bu, iw), pass, df, tile.b1 + i);
+                hn::BlendedStore(hn::Div(bv, iw), pass, df, tile.b2 + i);
+            }
             const auto pu = hn::RebindMask(du, pass);
             hn::BlendedStore(object, pu, du, tile.id + i);
             hn::BlendedStore(prim, pu, du, tile.prim + i);

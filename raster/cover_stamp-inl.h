@@ -88,7 +88,7 @@ HWY_INLINE auto StampRow(D d, hn::Vec<D> v) {
 // vector, all-ones lanes) is set.
 template <int R, int r, class DF, class V>
 HWY_INLINE void StoreStampRow(DF df, V pv, V z, V b1, V b2, uint32_t object, uint32_t prim, TileBuffer& tile,
-                              size_t i, int valid) {
+                              size_t i, int valid, bool bary) {
     if constexpr (r < R) {
         // Rows from `valid` on lie past the box, maybe past the tile: not
         // even a masked store goes there (some CPUs fault on masked-out
@@ -104,8 +104,10 @@ HWY_INLINE void StoreStampRow(DF df, V pv, V z, V b1, V b2, uint32_t object, uin
         const auto m = hn::And(hn::MaskFromVec(StampRow<R, r>(df, pv)), hn::FirstN(dr, hn::Lanes(dr)));
         const size_t at = i + size_t(r) * kTileStride;
         hn::BlendedStore(StampRow<R, r>(df, z), m, dr, tile.depth + at);
-        hn::BlendedStore(StampRow<R, r>(df, b1), m, dr, tile.b1 + at);
-        hn::BlendedStore(StampRow<R, r>(df, b2), m, dr, tile.b2 + at);
+        if (bary) {
+            hn::BlendedStore(StampRow<R, r>(df, b1), m, dr, tile.b1 + at);
+            hn::BlendedStore(StampRow<R, r>(df, b2), m, dr, tile.b2 + at);
+        }
         const auto mu = hn::RebindMask(dur, m);
         hn::BlendedStore(hn::Set(dur, object), mu, dur, tile.id + at);
         hn::BlendedStore(hn::Set(dur, prim), mu, dur, tile.prim + at);
@@ -155,18 +157,22 @@ HWY_INLINE bool CoverStampC(const StampSetup& s, TileBuffer& tile) {
             const auto pass =
                 hn::And(hn::RebindMask(df, inside), hn::Lt(z, LoadStamp<R>(df, tile.depth + i, valid)));
             if (hn::AllFalse(df, pass)) continue;
-            const auto iw = hn::Add(hn::Add(hn::Set(df, pl.w[0]), hn::Mul(l1, hn::Set(df, pl.w[1]))),
-                                    hn::Mul(l2, hn::Set(df, pl.w[2])));
-            const auto bu = hn::Add(hn::Add(hn::Set(df, pl.u[0]), hn::Mul(l1, hn::Set(df, pl.u[1]))),
-                                    hn::Mul(l2, hn::Set(df, pl.u[2])));
-            const auto bv = hn::Add(hn::Add(hn::Set(df, pl.v[0]), hn::Mul(l1, hn::Set(df, pl.v[1]))),
-                                    hn::Mul(l2, hn::Set(df, pl.v[2])));
-            const auto b1 = hn::Div(bu, iw), b2 = hn::Div(bv, iw);
+            auto b1 = hn::Zero(df), b2 = hn::Zero(df);
+            if (s.bary) {
+                const auto iw = hn::Add(hn::Add(hn::Set(df, pl.w[0]), hn::Mul(l1, hn::Set(df, pl.w[1]))),
+                                        hn::Mul(l2, hn::Set(df, pl.w[2])));
+                const auto bu = hn::Add(hn::Add(hn::Set(df, pl.u[0]), hn::Mul(l1, hn::Set(df, pl.u[1]))),
+                                        hn::Mul(l2, hn::Set(df, pl.u[2])));
+                const auto bv = hn::Add(hn::Add(hn::Set(df, pl.v[0]), hn::Mul(l1, hn::Set(df, pl.v[1]))),
+                                        hn::Mul(l2, hn::Set(df, pl.v[2])));
+                b1 = hn::Div(bu, iw);
+                b2 = hn::Div(bv, iw);
+            }
             const auto pv = hn::VecFromMask(df, pass);
-            StoreStampRow<R, 0>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
-            StoreStampRow<R, 1>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
-            StoreStampRow<R, 2>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
-            StoreStampRow<R, 3>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid);
+            StoreStampRow<R, 0>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid, s.bary);
+            StoreStampRow<R, 1>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid, s.bary);
+            StoreStampRow<R, 2>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid, s.bary);
+            StoreStampRow<R, 3>(df, pv, z, b1, b2, s.object, s.prim, tile, i, valid, s.bary);
         }
         return true;
     }

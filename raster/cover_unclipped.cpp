@@ -127,6 +127,7 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
         st.prim = prim;
         st.object = mesh.object_of(tri);
         st.tri = pin;
+        st.bary = ctx.bary;
         if (CoverStamp(st, tile)) return;
     }
     if ((xb - xa + 1) * (yb - ya + 1) > kSmallBox) {
@@ -185,12 +186,13 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
             const float z = (pl.z[0] + l1 * pl.z[1]) + l2 * pl.z[2];
             const size_t i = row + size_t(x - ctx.tile_x);
             if (!(z < tile.depth[i])) continue;
-            const float iw = (pl.w[0] + l1 * pl.w[1]) + l2 * pl.w[2];
-            const float bu = (pl.u[0] + l1 * pl.u[1]) + l2 * pl.u[2];
-            const float bv = (pl.v[0] + l1 * pl.v[1]) + l2 * pl.v[2];
             tile.depth[i] = z;
             tile.id[i] = object;
             tile.prim[i] = prim;
+            if (!ctx.bary) continue;
+            const float iw = (pl.w[0] + l1 * pl.w[1]) + l2 * pl.w[2];
+            const float bu = (pl.u[0] + l1 * pl.u[1]) + l2 * pl.u[2];
+            const float bv = (pl.v[0] + l1 * pl.v[1]) + l2 * pl.v[2];
             tile.b1[i] = bu / iw;
             tile.b2[i] = bv / iw;
         }

@@ -60,6 +60,7 @@ struct CoverContext {
     const Mesh* mesh;
     int tile_x, tile_y; // tile origin in region pixels
     int width, height;  // pixels of this tile inside the region
+    bool bary = true;   // DrawOptions::barycentrics: compute and store b1, b2
 };
 
 // The scalar reference: covers one triangle in one tile.
@@ -179,6 +180,7 @@ struct StampSetup {
     int x, y, w, h;       // the box in tile pixels, w <= 4
     uint32_t prim, object;
     PlaneInputs tri; // the planes, made once a pixel centre is inside
+    bool bary;       // CoverContext::bary
 };
 
 // Where a triangle goes. Most need no clipping: they are binned by index
@@ -302,10 +304,12 @@ bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, c
 struct TileSink {
     virtual ~TileSink() = default;
     // Every triangle is covered: `tile` holds the tile's G-buffer. Its depth
-    // and prim are exact everywhere; id, b1 and b2 only where prim != 0.
-    virtual void covered(const TileBuffer& tile, int x, int y, int w, int h) const = 0;
+    // and prim are exact everywhere; id, b1 and b2 only where prim != 0 (b1
+    // and b2 not at all without DrawOptions::barycentrics). `worker` is the
+    // pool worker covering it.
+    virtual void covered(const TileBuffer& tile, int x, int y, int w, int h, int worker) const = 0;
     // No triangle touches the tile: every pixel is empty.
-    virtual void empty(int x, int y, int w, int h) const = 0;
+    virtual void empty(int x, int y, int w, int h, int worker) const = 0;
 };
 // A cleared draw of all of opt's triangles, tile by tile into `sink`, which
 // sees every tile of the region once. Needs the triangles to fit one batch

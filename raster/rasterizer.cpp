@@ -186,24 +186,27 @@ uint32_t tile_box(int x0, int y0, int x1, int y1) {
     return uint32_t(x0 / t) | uint32_t(y0 / t) << 8 | uint32_t(x1 / t) << 16 | uint32_t(y1 / t) << 24;
 }
 
-void load_tile(const GBuffer& g, int tx, int ty, int w, int h, detail::TileBuffer& t) {
+// With `bary` false, b1 and b2 are neither read nor written.
+void load_tile(const GBuffer& g, int tx, int ty, int w, int h, bool bary, detail::TileBuffer& t) {
     for (int y = 0; y < h; ++y) {
         size_t src = g.index(tx, ty + y);
         size_t dst = size_t(y) * detail::kTileStride;
         std::copy_n(&g.depth[src], w, &t.depth[dst]);
         std::copy_n(&g.id[src], w, &t.id[dst]);
         std::copy_n(&g.prim[src], w, &t.prim[dst]);
+        if (!bary) continue;
         std::copy_n(&g.b1[src], w, &t.b1[dst]);
         std::copy_n(&g.b2[src], w, &t.b2[dst]);
     }
 }
 
-void clear_gbuffer_tile(GBuffer& g, int tx, int ty, int w, int h) {
+void clear_gbuffer_tile(GBuffer& g, int tx, int ty, int w, int h, bool bary) {
     for (int y = 0; y < h; ++y) {
         const size_t i = g.index(tx, ty + y);
         std::fill_n(&g.depth[i], w, std::numeric_limits<float>::infinity());
         std::fill_n(&g.id[i], w, 0u);
         std::fill_n(&g.prim[i], w, 0u);
+        if (!bary) continue;
         std::fill_n(&g.b1[i], w, 0.0f);
         std::fill_n(&g.b2[i], w, 0.0f);
     }
@@ -222,7 +225,8 @@ void copy_covered(const T* src, const uint32_t* prim, int n, T* dst) {
     for (int i = 0; i < n; ++i) dst[i] = prim[i] != 0 ? src[i] : T(0);
 }
 
-void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, bool cleared, GBuffer& g) {
+void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, bool cleared, bool bary,
+                GBuffer& g) {
     for (int y = 0; y < h; ++y) {
         size_t dst = g.index(tx, ty + y);
         size_t src = size_t(y) * detail::kTileStride;
@@ -230,10 +234,12 @@ void store_tile(const detail::TileBuffer& t, int tx, int ty, int w, int h, bool 
         std::copy_n(&t.prim[src], w, &g.prim[dst]);
         if (cleared) {
             copy_covered(&t.id[src], &t.prim[src], w, &g.id[dst]);
+            if (!bary) continue;
             copy_covered(&t.b1[src], &t.prim[src], w, &g.b1[dst]);
             copy_covered(&t.b2[src], &t.prim[src], w, &g.b2[dst]);
         } else {
             std::copy_n(&t.id[src], w, &g.id[dst]);
+            if (!bary) continue;
             std::copy_n(&t.b1[src], w, &g.b1[dst]);
             std::copy_n(&t.b2[src], w, &g.b2[dst]);
         }
@@ -418,9 +424,9 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                 const int w = std::min(limits::kTileSize, region.width - tx);
                 const int h = std::min(limits::kTileSize, region.height - ty);
                 if (sink)
-                    sink->empty(tx, ty, w, h);
+                    sink->empty(tx, ty, w, h, worker);
                 else
-                    clear_gbuffer_tile(*out, tx, ty, w, h);
+                    clear_gbuffer_tile(*out, tx, ty, w, h, opt.barycentrics);
                 return;
             }
             auto& buf = buffers[size_t(worker)];
@@ -431,10 +437,11 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
             ctx.tile_y = int(t / uint32_t(tiles_x)) * limits::kTileSize;
             ctx.width = std::min(limits::kTileSize, region.width - ctx.tile_x);
             ctx.height = std::min(limits::kTileSize, region.height - ctx.tile_y);
+            ctx.bary = opt.barycentrics;
             if (clear && first)
                 clear_tile(ctx.height, *buf);
             else
-                load_tile(*out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, *buf);
+                load_tile(*out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, ctx.bary, *buf);
             for (uint32_t c = 0; c < nchunks; ++c) {
                 const Chunk& ch = chunks[c];
                 const uint32_t k0 = ch.offset[t], k1 = ch.offset[t + 1];
@@ -443,9 +450,10 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                                         opt.scalar_reference);
             }
             if (sink)
-                sink->covered(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height);
+                sink->covered(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, worker);
             else
-                store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, *out);
+                store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, ctx.bary,
+                           *out);
         });
     }
     return {};
@@ -469,5 +477,55 @@ Status draw_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileSink& si
 }
 
 } // namespace detail
+
+namespace {
+
+// rasterize_tiles' adapter from the internal tile buffer to the public view.
+struct ConsumerSink final : detail::TileSink {
+    const TileConsumer* consumer = nullptr;
+    bool bary = true;
+    void covered(const detail::TileBuffer& t, int x, int y, int w, int h, int worker) const override {
+        TileView v;
+        v.x = x;
+        v.y = y;
+        v.width = w;
+        v.height = h;
+        v.stride = detail::kTileStride;
+        v.depth = t.depth;
+        v.id = t.id;
+        v.prim = t.prim;
+        if (bary) {
+            v.b1 = t.b1;
+            v.b2 = t.b2;
+        }
+        v.worker = worker;
+        consumer->consume(v);
+    }
+    void empty(int x, int y, int w, int h, int worker) const override {
+        TileView v;
+        v.x = x;
+        v.y = y;
+        v.width = w;
+        v.height = h;
+        v.worker = worker;
+        consumer->consume(v);
+    }
+};
+
+} // namespace
+
+Status rasterize_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileConsumer& consumer,
+                       ThreadPool& pool) {
+    const uint64_t total =
+        opt.triangles.empty() && cm.mesh ? cm.mesh->triangle_count() : opt.triangles.size();
+    if (total > limits::kBatchTriangles)
+        return make_error(ErrorKind::LimitExceeded, "rasterize_tiles: " + std::to_string(total) +
+                                                        " triangles, more than one batch (" +
+                                                        std::to_string(limits::kBatchTriangles) + ")");
+    ConsumerSink sink;
+    sink.consumer = &consumer;
+    sink.bary = opt.barycentrics;
+    return detail::draw_tiles(cm, opt, sink, pool);
+}
 
 } // namespace canopy::raster

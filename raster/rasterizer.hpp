@@ -74,6 +74,11 @@ struct DrawOptions {
     // Charged with the draw's pixel work before any pixel is covered; the draw
     // fails with LimitExceeded past its limit (raster/work_budget.hpp). nullptr = unbounded.
     WorkBudget* budget = nullptr;
+    // Compute and store the barycentrics (GBuffer::b1, b2). A pass that needs
+    // only depth, ids and triangles (the colour-region style) turns them off
+    // and skips two divisions and two stores per pixel: depth, id and prim
+    // are the same bytes either way; b1 and b2 are then not written at all.
+    bool barycentrics = true;
 };
 
 // Clears `out` to the region's size and draws into it.
@@ -82,5 +87,33 @@ Status rasterize(const ClipMesh& mesh, const DrawOptions& options, GBuffer& out,
 // Draws into `out` as it is (depth test against what is there), e.g. to
 // draw several subsets into one buffer. `out` must already have the region's size.
 Status rasterize_into(const ClipMesh& mesh, const DrawOptions& options, GBuffer& out, ThreadPool& pool);
+
+// One tile of a draw that keeps no G-buffer (rasterize_tiles), in region
+// pixels, rows `stride` elements apart. `prim` is exact everywhere (0 =
+// empty); `id`, and `b1`/`b2` with DrawOptions::barycentrics, only where
+// prim != 0. All pointers are null for a tile no triangle touched (every
+// pixel empty). `worker` is the pool worker (0 .. pool.size() - 1) that
+// covered it, for per-worker accumulators.
+struct TileView {
+    int x = 0, y = 0, width = 0, height = 0;
+    size_t stride = 0;
+    const float* depth = nullptr;
+    const uint32_t* id = nullptr;
+    const uint32_t* prim = nullptr;
+    const float* b1 = nullptr;
+    const float* b2 = nullptr;
+    int worker = 0;
+};
+struct TileConsumer {
+    virtual ~TileConsumer() = default;
+    // Called once per tile of the region, concurrently for different tiles.
+    virtual void consume(const TileView& tile) const = 0;
+};
+// A cleared draw whose tiles go to `consumer` while they are in cache,
+// instead of into a G-buffer that a second pass then reads back: the same
+// values rasterize() would store there. The triangles must fit one batch
+// (limits::kBatchTriangles), else LimitExceeded (use rasterize).
+Status rasterize_tiles(const ClipMesh& mesh, const DrawOptions& options, const TileConsumer& consumer,
+                       ThreadPool& pool);
 
 } // namespace canopy::raster

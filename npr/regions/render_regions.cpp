@@ -12,6 +12,7 @@
 #include "npr/regions/synthesis.hpp"
 #include "plant/mesher.hpp"
 #include "raster/gbuffer.hpp"
+#include "raster/limits.hpp"
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
 
@@ -62,6 +63,47 @@ raster::ImageRGBA8 resolve(const raster::GBuffer& g, const std::vector<uint32_t>
     });
     return img;
 }
+
+// The frame straight from the rasterizer's tiles, while they are in cache:
+// the same bytes as rasterize + resolve (+ the palette branches), without a
+// G-buffer written and read back. An untouched tile stays transparent (the
+// image starts so). With `counts`, each worker counts its leaves' pixels.
+struct ResolveTiles final : raster::TileConsumer {
+    const std::vector<uint32_t>* table = nullptr;
+    const BranchPaint* branches = nullptr;
+    raster::ImageRGBA8* img = nullptr;
+    std::vector<std::vector<uint32_t>>* counts = nullptr; // [worker][leaf]
+    bool scalar = false;
+
+    void consume(const raster::TileView& v) const override {
+        if (!v.prim) return;
+        uint32_t ids[raster::limits::kTileSize];
+        const size_t nl = table->size() - 1;
+        for (int r = 0; r < v.height; ++r) {
+            const uint32_t* prim = v.prim + size_t(r) * v.stride;
+            const uint32_t* id = v.id + size_t(r) * v.stride;
+            // A tile's id is kept only where a triangle was drawn.
+            for (int j = 0; j < v.width; ++j) ids[j] = prim[j] != 0 ? id[j] : 0u;
+            uint8_t* out = img->at(v.x, v.y + r);
+            resolve_ids(ids, size_t(v.width), table->data(), uint32_t(table->size()), out, scalar);
+            if (branches) {
+                const size_t nt = branches->front.size();
+                for (int j = 0; j < v.width; ++j) {
+                    if (ids[j] != branches->id) continue;
+                    const size_t t = size_t((prim[j] & ~raster::kBackFaceBit) - 1);
+                    if (t >= nt) continue;
+                    std::memcpy(out + 4 * size_t(j),
+                                (prim[j] & raster::kBackFaceBit) ? &branches->back[t] : &branches->front[t], 4);
+                }
+            }
+            if (counts) {
+                std::vector<uint32_t>& c = (*counts)[size_t(v.worker)];
+                for (int j = 0; j < v.width; ++j)
+                    if (ids[j] >= 1 && ids[j] <= nl) ++c[ids[j] - 1];
+            }
+        }
+    }
+};
 
 glm::vec3 rgb(Rgb8 c) {
     return glm::vec3(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
@@ -280,12 +322,11 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     const uint32_t branch_id = geo.branch_id;
     frame.triangles = geo.mesh.triangle_count();
     raster::ClipMesh cm = raster::transform(geo.mesh, camera, pool);
-    raster::GBuffer own;
-    raster::GBuffer& g = render.gbuffer ? *render.gbuffer : own;
     raster::DrawOptions dopt;
     dopt.scalar_reference = scalar;
     dopt.budget = render.budget;
-    if (Status s = raster::rasterize(cm, dopt, g, pool); !s) return s.error();
+    // Only the photoreal bark is shaded (and so interpolated).
+    dopt.barycentrics = options.branches == BranchStyle::Photoreal;
 
     // Leaves (and transparent empties) by table; then branches.
     std::vector<uint32_t> table(nl + 1);
@@ -294,6 +335,38 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     BranchPaint paint;
     if (options.branches == BranchStyle::Palette)
         paint = branch_paint(geo.mesh, branch_id, options, frame.light);
+
+    // Most frames need nothing of the G-buffer but this one lookup: resolved
+    // tile by tile as the rasterizer finishes each.
+    if (!passes && options.branches != BranchStyle::Photoreal &&
+        frame.triangles <= raster::limits::kBatchTriangles) {
+        raster::ImageRGBA8 img(camera.width, camera.height);
+        std::vector<std::vector<uint32_t>> counts;
+        if (render.trace_leaves) counts.assign(size_t(pool.size()), std::vector<uint32_t>(nl, 0));
+        ResolveTiles tiles;
+        tiles.table = &table;
+        tiles.branches = options.branches == BranchStyle::Palette ? &paint : nullptr;
+        tiles.img = &img;
+        tiles.counts = render.trace_leaves ? &counts : nullptr;
+        tiles.scalar = scalar;
+        if (Status s = raster::rasterize_tiles(cm, dopt, tiles, pool); !s) return s.error();
+        if (render.trace_leaves) {
+            frame.leaf_layer = dominant_layers(masks, nl);
+            frame.leaf_colour = colours;
+            frame.leaf_pixels.assign(nl, 0);
+            for (const auto& c : counts)
+                for (size_t i = 0; i < nl; ++i) frame.leaf_pixels[i] += c[i];
+        }
+        if (options.background)
+            frame.cut_pixels = over_background(img, options, frame.image);
+        else
+            frame.image = std::move(img);
+        return frame;
+    }
+
+    raster::GBuffer own;
+    raster::GBuffer& g = render.gbuffer ? *render.gbuffer : own;
+    if (Status s = raster::rasterize(cm, dopt, g, pool); !s) return s.error();
     raster::ImageRGBA8 img =
         resolve(g, table, pool, scalar, options.branches == BranchStyle::Palette ? &paint : nullptr);
     if (options.branches == BranchStyle::Photoreal) {

@@ -56,10 +56,11 @@ struct RegionFrame {
 
 struct RegionRenderOptions {
     bool scalar_reference = false; // scalar kernels instead of SIMD (tests)
-    // When given, the frame's G-buffer (five planes, 20 MB at 1024x1024) is
-    // drawn into this one and left there, so a caller rendering frame after
-    // frame keeps its memory mapped instead of faulting in a fresh one each
-    // time (several ms a frame). The bytes do not depend on it.
+    // When a frame needs a G-buffer (passes, photoreal branches; a plain
+    // frame is resolved tile by tile without one), it is drawn into this one
+    // when given, so a caller rendering frame after frame keeps its memory
+    // mapped instead of faulting in a fresh one each time (several ms a
+    // frame). The bytes do not depend on it.
     raster::GBuffer* gbuffer = nullptr;
     // Charged by the frame's draws (raster/work_budget.hpp); nullptr = unbounded.
     raster::WorkBudget* budget = nullptr;

@@ -52,10 +52,51 @@ TEST_CASE("prepared geometry (and a reused G-buffer) gives the full frame's byte
         REQUIRE(reused);
         CHECK(full->image.pixels == prepared->image.pixels);
         CHECK(full->image.pixels == reused->image.pixels);
+        // A plain frame is resolved tile by tile; one with passes draws
+        // into the G-buffer given.
+        if (longitude == 50.0) CHECK(scratch.width == 0);
+        RegionPasses ps;
+        REQUIRE(render_regions(*geo, v, s.camera, pool, &ps, reuse));
         CHECK(scratch.width == 96);
+        CHECK(ps.images.back().image.pixels == full->image.pixels);
         CHECK(full->triangles == prepared->triangles);
         CHECK(full->triangles == geo->mesh.triangle_count());
     }
+}
+
+// The tile-by-tile frame (no G-buffer) against the G-buffer's: a frame
+// with passes takes the G-buffer path, and its "composite" is the frame.
+TEST_CASE("a frame resolved tile by tile is the G-buffer frame's bytes, leaf pixel counts included",
+          "[regions]") {
+    const Scene& s = scene();
+    auto o = region_preset("oil");
+    REQUIRE(o);
+    for (BranchStyle b : {BranchStyle::Palette, BranchStyle::Hidden})
+        for (int threads : {1, 3})
+            for (bool scalar : {false, true}) {
+                RegionOptions v = *o;
+                v.branches = b;
+                raster::ThreadPool pool(threads);
+                RegionRenderOptions ro;
+                ro.trace_leaves = true;
+                ro.scalar_reference = scalar;
+                auto tiles = render_regions(s.model, v, s.camera, pool, nullptr, ro);
+                RegionPasses ps;
+                auto gbuf = render_regions(s.model, v, s.camera, pool, &ps, ro);
+                REQUIRE(tiles);
+                REQUIRE(gbuf);
+                REQUIRE(ps.images.back().name == "composite");
+                CHECK(ps.images.back().image.pixels == tiles->image.pixels);
+                CHECK(gbuf->image.pixels == tiles->image.pixels);
+                CHECK(gbuf->leaf_pixels == tiles->leaf_pixels);
+                CHECK(gbuf->leaf_layer == tiles->leaf_layer);
+                size_t covered = 0, opaque = 0;
+                for (uint32_t n : tiles->leaf_pixels) covered += n;
+                for (size_t i = 3; i < tiles->image.pixels.size(); i += 4) opaque += tiles->image.pixels[i] != 0;
+                CHECK(covered > 500);   // the crown fills much of the 96x96 frame
+                CHECK(covered <= opaque); // leaves, plus branches when drawn
+                if (b == BranchStyle::Hidden) CHECK(covered == opaque);
+            }
 }
 
 TEST_CASE("prepared geometry refuses another eye, facing rate or branch style", "[regions]") {
