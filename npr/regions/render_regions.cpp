@@ -93,7 +93,8 @@ struct ResolveTiles final : raster::TileConsumer {
                     const size_t t = size_t((prim[j] & ~raster::kBackFaceBit) - 1);
                     if (t >= nt) continue;
                     std::memcpy(out + 4 * size_t(j),
-                                (prim[j] & raster::kBackFaceBit) ? &branches->back[t] : &branches->front[t], 4);
+                                (prim[j] & raster::kBackFaceBit) ? &branches->back[t] : &branches->front[t],
+                                4);
                 }
             }
             if (counts) {

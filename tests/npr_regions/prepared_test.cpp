@@ -92,8 +92,9 @@ TEST_CASE("a frame resolved tile by tile is the G-buffer frame's bytes, leaf pix
                 CHECK(gbuf->leaf_layer == tiles->leaf_layer);
                 size_t covered = 0, opaque = 0;
                 for (uint32_t n : tiles->leaf_pixels) covered += n;
-                for (size_t i = 3; i < tiles->image.pixels.size(); i += 4) opaque += tiles->image.pixels[i] != 0;
-                CHECK(covered > 500);   // the crown fills much of the 96x96 frame
+                for (size_t i = 3; i < tiles->image.pixels.size(); i += 4)
+                    opaque += tiles->image.pixels[i] != 0;
+                CHECK(covered > 500);     // the crown fills much of the 96x96 frame
                 CHECK(covered <= opaque); // leaves, plus branches when drawn
                 if (b == BranchStyle::Hidden) CHECK(covered == opaque);
             }
