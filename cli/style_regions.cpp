@@ -238,6 +238,7 @@ struct RegionExtras {
     AnimFrame* trace = nullptr;
     std::atomic<bool>* warned = nullptr; // a tree cut off by its painting is said once per shot
     raster::GBuffer* gbuffer = nullptr;  // kept from frame to frame (the same bytes, no page faults)
+    const npr::regions::RegionShading* shading = nullptr; // the shot's, when its shading tree stays
 };
 
 Result<raster::ImageRGBA8> region_image(const RegionArgs& a, const StyleContext& ctx,
@@ -270,6 +271,7 @@ Result<raster::ImageRGBA8> region_image(const RegionArgs& a, const StyleContext&
     ro.budget = ctx.budget;
     ro.shading_tree = extras.shading_tree;
     ro.gbuffer = extras.gbuffer;
+    ro.shading = extras.shading;
     ro.trace_leaves = extras.trace != nullptr;
     auto f = npr::regions::render_regions(*ctx.tree, *o, ctx.camera, *ctx.pool, source, passes, ro);
     if (!f) return f.error();
@@ -384,38 +386,49 @@ Style regions_style() {
         // One G-buffer for the shot: frames are drawn one after another, and a
         // fresh 20 MB buffer a frame (at 1024x1024) costs its page faults.
         auto gbuffer = std::make_shared<raster::GBuffer>();
-        return FrameRenderer([args, ctx, setup, motion, warned, gbuffer](int f) -> Result<AnimFrame> {
-            StyleContext c = ctx;
-            c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
-            // Each frame its own budget: passing never depends on the frames before.
-            std::unique_ptr<raster::WorkBudget> budget;
-            if (ctx.budget)
-                budget = std::make_unique<raster::WorkBudget>(ctx.budget->limit, ctx.budget->message);
-            c.budget = budget.get();
-            AnimFrame out;
-            RegionExtras ex;
-            ex.trace = setup.trace ? &out : nullptr;
-            // Under wind: the tree (and a source mesh) in this frame's pose;
-            // the SLFs on the rest pose unless asked otherwise.
-            plant::TreeModel posed;
-            raster::Mesh posed_mesh;
-            if (motion->moving) {
-                const plant::TreePose pose = npr::animate::pose_at_frame(*motion, f);
-                posed = plant::posed_tree(*ctx.tree, pose);
-                c.tree = &posed;
-                if (ctx.mesh) {
-                    plant::pose_mesh(*ctx.mesh, motion->source_skin, pose, posed_mesh, ctx.pool);
-                    c.mesh = &posed_mesh;
+        // The SLFs' clusters and spherical sums, once for the shot when the
+        // tree they are evaluated on does not move: a still tree, or wind
+        // with the SLFs on the rest pose (most of a frame's preparation).
+        std::shared_ptr<const npr::regions::RegionShading> shading;
+        if (!motion->moving || setup.slf_rest_pose) {
+            auto sh = npr::regions::prepare_region_shading(*ctx.tree);
+            if (!sh) return sh.error();
+            shading = std::make_shared<const npr::regions::RegionShading>(std::move(*sh));
+        }
+        return FrameRenderer(
+            [args, ctx, setup, motion, warned, gbuffer, shading](int f) -> Result<AnimFrame> {
+                StyleContext c = ctx;
+                c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
+                // Each frame its own budget: passing never depends on the frames before.
+                std::unique_ptr<raster::WorkBudget> budget;
+                if (ctx.budget)
+                    budget = std::make_unique<raster::WorkBudget>(ctx.budget->limit, ctx.budget->message);
+                c.budget = budget.get();
+                AnimFrame out;
+                RegionExtras ex;
+                ex.trace = setup.trace ? &out : nullptr;
+                // Under wind: the tree (and a source mesh) in this frame's pose;
+                // the SLFs on the rest pose unless asked otherwise.
+                plant::TreeModel posed;
+                raster::Mesh posed_mesh;
+                if (motion->moving) {
+                    const plant::TreePose pose = npr::animate::pose_at_frame(*motion, f);
+                    posed = plant::posed_tree(*ctx.tree, pose);
+                    c.tree = &posed;
+                    if (ctx.mesh) {
+                        plant::pose_mesh(*ctx.mesh, motion->source_skin, pose, posed_mesh, ctx.pool);
+                        c.mesh = &posed_mesh;
+                    }
+                    if (setup.slf_rest_pose) ex.shading_tree = ctx.tree;
                 }
-                if (setup.slf_rest_pose) ex.shading_tree = ctx.tree;
-            }
-            ex.warned = warned.get();
-            ex.gbuffer = gbuffer.get();
-            auto img = region_image(*args, c, nullptr, ex);
-            if (!img) return img.error();
-            out.image = std::move(*img);
-            return out;
-        });
+                ex.warned = warned.get();
+                ex.gbuffer = gbuffer.get();
+                ex.shading = shading.get();
+                auto img = region_image(*args, c, nullptr, ex);
+                if (!img) return img.error();
+                out.image = std::move(*img);
+                return out;
+            });
     };
     return s;
 }

@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -197,6 +198,13 @@ int main(int argc, char** argv) {
                 ba.coherence = style == "blobs-none" ? anim::Coherence::None : anim::Coherence::Keyframes;
                 const double cpu0 = cpu_seconds();
                 const auto t0 = Clock::now();
+                // Once per shot, as canopy animate makes it (in the run's time).
+                std::optional<npr::regions::RegionShading> region_shading;
+                if (style == "regions" || style == "regions-wind") {
+                    auto sh = npr::regions::prepare_region_shading(model);
+                    if (!sh) return 1;
+                    region_shading = std::move(*sh);
+                }
                 for (int f = 0; f < frames; ++f) {
                     const auto tf = Clock::now();
                     raster::ImageRGBA8 img;
@@ -228,7 +236,8 @@ int main(int argc, char** argv) {
                     } else if (style == "regions" || style == "regions-wind") {
                         const raster::Camera cam = anim::camera_at(shot, framing, double(f));
                         npr::regions::RegionRenderOptions ro;
-                        ro.gbuffer = &region_gbuffer; // as canopy animate keeps one for the shot
+                        ro.gbuffer = &region_gbuffer;  // as canopy animate keeps one for the shot
+                        ro.shading = &*region_shading; // and the SLFs' fixed part (still or rest-pose tree)
                         plant::TreeModel posed;
                         const plant::TreeModel* drawn = &model;
                         if (style == "regions-wind") {

@@ -6,6 +6,8 @@
 //             raster, lookup and branches
 //   reused    prepared, drawing into one G-buffer kept from frame to frame
 //   prepare   prepare_region_geometry alone (facing, clusters, meshing)
+//   prepare/s the same with the shot's shading made once (canopy animate's way)
+//   shading   prepare_region_shading alone (clusters, spherical sums, centre, age)
 //   slf light, colours, transform, raster: stages of a prepared frame
 // Wall-clock medians; the first run of each is dropped (caches, allocator).
 #include <algorithm>
@@ -107,6 +109,25 @@ int main(int argc, char** argv) {
                       [&] {
                           auto g = npr::regions::prepare_region_geometry(t->model, *o, cam);
                           return g ? true : fail(g.error());
+                      }),
+              runs);
+        // As canopy animate prepares a frame: the SLFs' clusters and
+        // spherical sums made once for the shot (prepare_region_shading).
+        auto shading = npr::regions::prepare_region_shading(t->model);
+        if (!shading) return fail(shading.error()), 1;
+        print("prepare/s", threads,
+              measure(runs,
+                      [&] {
+                          auto g = npr::regions::prepare_region_geometry(t->model, *o, cam, {}, nullptr,
+                                                                         &*shading);
+                          return g ? true : fail(g.error());
+                      }),
+              runs);
+        print("shading", threads,
+              measure(runs,
+                      [&] {
+                          auto s = npr::regions::prepare_region_shading(t->model);
+                          return s ? true : fail(s.error());
                       }),
               runs);
         // Stages of a prepared frame.

@@ -222,9 +222,36 @@ Result<raster::Mesh> source_geometry(const plant::TreeModel& model, SourceMesh s
     return m;
 }
 
+namespace {
+
+// The spherical SLF compares every leaf with every cluster of each generation.
+Status check_pairs(size_t nl, const plant::Clusters& clusters) {
+    uint64_t pairs = 0;
+    for (const auto& level : clusters.levels) pairs += uint64_t(nl) * uint64_t(level.size());
+    if (pairs > limits::kMaxSphericalPairs)
+        return make_error(ErrorKind::LimitExceeded,
+                          "regions: " + std::to_string(nl) + " leaves against their clusters make " +
+                              std::to_string(pairs) +
+                              " leaf-cluster pairs for the spherical shading, more than " +
+                              std::to_string(limits::kMaxSphericalPairs) + " (npr/regions/limits.hpp)");
+    return {};
+}
+
+} // namespace
+
+Result<RegionShading> prepare_region_shading(const plant::TreeModel& tree) {
+    RegionShading s;
+    s.leaves = tree.leaves.size();
+    s.clusters = region_clusters(tree);
+    if (Status st = check_pairs(s.leaves, s.clusters); !st) return st.error();
+    s.fixed = slf_fixed(tree, s.clusters);
+    return s;
+}
+
 Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, const RegionOptions& options,
                                                const raster::Camera& camera, SourceMesh source,
-                                               const plant::TreeModel* shading_tree) {
+                                               const plant::TreeModel* shading_tree,
+                                               const RegionShading* shading) {
     if (Status s = validate_region_options(options); !s) return s.error();
     const size_t nl = model.leaves.size();
     if (nl >= 0x7ffffff0u) return make_error(ErrorKind::LimitExceeded, "regions: too many leaves");
@@ -241,17 +268,18 @@ Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, co
     plant::TreeModel shading_faced;
     if (shading_tree) shading_faced = face_leaves(*shading_tree, geo.eye, options.facing_rate);
     const plant::TreeModel& shaded = shading_tree ? shading_faced : geo.faced;
-    geo.clusters = region_clusters(shaded);
-    // The spherical SLF compares every leaf with every cluster of each generation.
-    uint64_t pairs = 0;
-    for (const auto& level : geo.clusters.levels) pairs += uint64_t(nl) * uint64_t(level.size());
-    if (pairs > limits::kMaxSphericalPairs)
-        return make_error(ErrorKind::LimitExceeded,
-                          "regions: " + std::to_string(nl) + " leaves against their clusters make " +
-                              std::to_string(pairs) +
-                              " leaf-cluster pairs for the spherical shading, more than " +
-                              std::to_string(limits::kMaxSphericalPairs) + " (npr/regions/limits.hpp)");
-    geo.slf_basis = slf_basis(shaded, geo.clusters, camera);
+    if (shading) {
+        if (shading->leaves != nl || shading->fixed.leaves != nl)
+            return make_error(ErrorKind::InvalidInput, "regions: the prepared shading has " +
+                                                           std::to_string(shading->leaves) +
+                                                           " leaves, the tree " + std::to_string(nl));
+        geo.clusters = shading->clusters;
+        geo.slf_basis = slf_basis(shading->fixed, shaded, geo.clusters, camera);
+    } else {
+        geo.clusters = region_clusters(shaded);
+        if (Status s = check_pairs(nl, geo.clusters); !s) return s.error();
+        geo.slf_basis = slf_basis(shaded, geo.clusters, camera);
+    }
     // Geometry: leaf i = object i + 1, every branch = object nl + 1.
     geo.branch_id = uint32_t(nl) + 1;
     if (source.given()) {
@@ -277,7 +305,7 @@ Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, co
 Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,
                                    const raster::Camera& camera, raster::ThreadPool& pool, SourceMesh source,
                                    RegionPasses* passes, const RegionRenderOptions& render) {
-    auto geo = prepare_region_geometry(model, options, camera, source, render.shading_tree);
+    auto geo = prepare_region_geometry(model, options, camera, source, render.shading_tree, render.shading);
     if (!geo) return geo.error();
     return render_regions(*geo, options, camera, pool, passes, render);
 }
@@ -285,7 +313,7 @@ Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOp
 Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,
                                    const raster::Camera& camera, raster::ThreadPool& pool,
                                    RegionPasses* passes, const RegionRenderOptions& render) {
-    auto geo = prepare_region_geometry(model, options, camera, {}, render.shading_tree);
+    auto geo = prepare_region_geometry(model, options, camera, {}, render.shading_tree, render.shading);
     if (!geo) return geo.error();
     return render_regions(*geo, options, camera, pool, passes, render);
 }

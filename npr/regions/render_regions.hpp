@@ -54,6 +54,20 @@ struct RegionFrame {
     std::vector<uint32_t> leaf_pixels;
 };
 
+// What a tree's SLFs need that no camera changes (slf.hpp SlfFixed): its
+// clusters and the fixed part of the basis, most of a frame's preparation.
+// Made once by prepare_region_shading for a shot whose shading tree stays
+// the same (a still tree, or wind with the SLFs on the rest pose).
+struct RegionShading {
+    size_t leaves = 0;
+    plant::Clusters clusters;
+    SlfFixed fixed;
+};
+
+// The shading of `shading_tree` (the drawn tree, or RegionRenderOptions::
+// shading_tree); refuses a tree whose leaf-cluster pairs pass the limit.
+Result<RegionShading> prepare_region_shading(const plant::TreeModel& shading_tree);
+
 struct RegionRenderOptions {
     bool scalar_reference = false; // scalar kernels instead of SIMD (tests)
     // When a frame needs a G-buffer (passes, photoreal branches; a plain
@@ -71,6 +85,11 @@ struct RegionRenderOptions {
     // rest pose keeps every leaf's colour region still while it sways.
     // nullptr = the drawn tree (the frame's own pose).
     const plant::TreeModel* shading_tree = nullptr;
+    // prepare_region_shading of that tree (shading_tree, else the drawn
+    // one), made once for the shot; nullptr = made for this frame. The bytes
+    // are the same; a shading of another leaf count is refused, of another
+    // tree with as many leaves is the caller's mistake.
+    const RegionShading* shading = nullptr;
 };
 
 // What a frame needs that depends only on the eye, the facing rate and the
@@ -96,10 +115,12 @@ struct RegionGeometry {
 // (facing); bark is one object as usual.
 using SourceMesh = npr::SourceMesh;
 
-// With `shading_tree` (RegionRenderOptions), clusters and SLFs come from it.
+// With `shading_tree` (RegionRenderOptions), clusters and SLFs come from
+// it; with `shading`, from that (prepare_region_shading of the shading tree).
 Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, const RegionOptions& options,
                                                const raster::Camera& camera, SourceMesh source = {},
-                                               const plant::TreeModel* shading_tree = nullptr);
+                                               const plant::TreeModel* shading_tree = nullptr,
+                                               const RegionShading* shading = nullptr);
 
 // A frame from prepared geometry: the same bytes as render_regions(model,
 // ...) for the same options and camera. The camera's eye, the facing rate

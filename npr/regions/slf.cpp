@@ -81,13 +81,18 @@ std::vector<float> slf_diffuse(const plant::TreeModel& model, glm::dvec3 light, 
     return out;
 }
 
-std::array<std::vector<glm::dvec3>, kGenerations> spherical_normals(const plant::TreeModel& model,
-                                                                    const plant::Clusters& clusters) {
-    std::array<std::vector<glm::dvec3>, kGenerations> out;
+namespace {
+
+// N_g per generation and leaf (eqs. 2-3): the unit normal, or the raw sum
+// where it is too short to normalise (marked in `fallback`).
+void spherical_sums(const plant::TreeModel& model, const plant::Clusters& clusters,
+                    std::array<std::vector<glm::dvec3>, kGenerations>& out,
+                    std::array<std::vector<uint8_t>, kGenerations>& fallback) {
     const size_t n = model.leaves.size();
     const double cut = limits::kSphericalCutoffRadii;
     for (int g = 0; g < kGenerations; ++g) {
         out[size_t(g)].resize(n);
+        fallback[size_t(g)].assign(n, 0);
         const auto& level = clusters.levels[size_t(g)];
         for (size_t i = 0; i < n; ++i) {
             const glm::dvec3 p = model.leaves[i].position;
@@ -100,9 +105,35 @@ std::array<std::vector<glm::dvec3>, kGenerations> spherical_normals(const plant:
                 sum += v * cluster_weight(std::sqrt(d2) / c.radius);
             }
             double len = glm::length(sum);
-            out[size_t(g)][i] = len > 1e-12 ? sum / len : seen_normal(model.leaves[i], p + sum);
+            if (len > 1e-12) {
+                out[size_t(g)][i] = sum / len;
+            } else {
+                out[size_t(g)][i] = sum;
+                fallback[size_t(g)][i] = 1;
+            }
         }
     }
+}
+
+// The fallback of a vanishing sum: the blade normal seen from p + sum.
+void resolve_fallbacks(const plant::TreeModel& model,
+                       const std::array<std::vector<uint8_t>, kGenerations>& fb,
+                       std::array<std::vector<glm::dvec3>, kGenerations>& out) {
+    for (int g = 0; g < kGenerations; ++g)
+        for (size_t i = 0; i < fb[size_t(g)].size(); ++i)
+            if (fb[size_t(g)][i])
+                out[size_t(g)][i] =
+                    seen_normal(model.leaves[i], model.leaves[i].position + out[size_t(g)][i]);
+}
+
+} // namespace
+
+std::array<std::vector<glm::dvec3>, kGenerations> spherical_normals(const plant::TreeModel& model,
+                                                                    const plant::Clusters& clusters) {
+    std::array<std::vector<glm::dvec3>, kGenerations> out;
+    std::array<std::vector<uint8_t>, kGenerations> fallback;
+    spherical_sums(model, clusters, out, fallback);
+    resolve_fallbacks(model, fallback, out);
     return out;
 }
 
@@ -179,18 +210,33 @@ SlfGenerations slf_view(const plant::TreeModel& model, const plant::Clusters& cl
                                [&](const plant::Leaf& l) { return view_depth(camera, l.position); });
 }
 
-SlfBasis slf_basis(const plant::TreeModel& model, const plant::Clusters& clusters,
+SlfFixed slf_fixed(const plant::TreeModel& model, const plant::Clusters& clusters) {
+    SlfFixed f;
+    f.leaves = model.leaves.size();
+    spherical_sums(model, clusters, f.spherical, f.fallback);
+    f.centre = slf_centre(model, clusters);
+    f.age = slf_age(model, clusters);
+    return f;
+}
+
+SlfBasis slf_basis(const SlfFixed& fixed, const plant::TreeModel& faced, const plant::Clusters& clusters,
                    const raster::Camera& camera) {
     SlfBasis b;
-    b.leaves = model.leaves.size();
+    b.leaves = faced.leaves.size();
     const glm::dvec3 eye(camera.eye);
     b.seen.resize(b.leaves);
-    for (size_t i = 0; i < b.leaves; ++i) b.seen[i] = seen_normal(model.leaves[i], eye);
-    b.spherical = spherical_normals(model, clusters);
-    b.centre = slf_centre(model, clusters);
-    b.age = slf_age(model, clusters);
-    b.view = slf_view(model, clusters, camera);
+    for (size_t i = 0; i < b.leaves; ++i) b.seen[i] = seen_normal(faced.leaves[i], eye);
+    b.spherical = fixed.spherical;
+    resolve_fallbacks(faced, fixed.fallback, b.spherical);
+    b.centre = fixed.centre;
+    b.age = fixed.age;
+    b.view = slf_view(faced, clusters, camera);
     return b;
+}
+
+SlfBasis slf_basis(const plant::TreeModel& model, const plant::Clusters& clusters,
+                   const raster::Camera& camera) {
+    return slf_basis(slf_fixed(model, clusters), model, clusters, camera);
 }
 
 SlfTable slfs_for_light(const SlfBasis& b, glm::dvec3 light) {

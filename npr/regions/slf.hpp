@@ -85,6 +85,27 @@ struct SlfBasis {
 SlfBasis slf_basis(const plant::TreeModel& model, const plant::Clusters& clusters,
                    const raster::Camera& camera);
 
+// The part of the basis no camera changes. Leaves turn toward the eye about
+// their bases (facing.hpp), so their positions, path lengths and clusters
+// stay, and with them the spherical sums (but for the rare leaf whose sum
+// vanishes, which falls back to its blade normal), centre and age. A shot
+// whose shading tree stays the same (a still tree, or wind with the SLFs on
+// the rest pose) makes it once instead of every frame.
+struct SlfFixed {
+    size_t leaves = 0;
+    // [g - 1][leaf]: N_g / |N_g|, or where fallback[g - 1][leaf] the raw sum
+    // N_g (|N_g| <= 1e-12), whose normal depends on the leaf's facing.
+    std::array<std::vector<glm::dvec3>, kGenerations> spherical;
+    std::array<std::vector<uint8_t>, kGenerations> fallback;
+    SlfGenerations centre, age;
+};
+SlfFixed slf_fixed(const plant::TreeModel& model, const plant::Clusters& clusters);
+
+// The basis of `faced` (the tree as faced for `camera`) from the fixed part
+// of the same leaves: the same values as slf_basis(faced, clusters, camera).
+SlfBasis slf_basis(const SlfFixed& fixed, const plant::TreeModel& faced, const plant::Clusters& clusters,
+                   const raster::Camera& camera);
+
 // The five SLFs under `light`: the same values as compute_slfs.
 SlfTable slfs_for_light(const SlfBasis& basis, glm::dvec3 light);
 

@@ -5,6 +5,9 @@
 #include "npr/regions/palette.hpp"
 #include "npr/regions/render_regions.hpp"
 #include "plant/presets.hpp"
+#include "plant/wind.hpp"
+
+#include <cmath>
 
 using namespace canopy;
 using namespace canopy::npr::regions;
@@ -132,4 +135,79 @@ TEST_CASE("prepared geometry refuses another eye, facing rate or branch style", 
     auto g = prepare_region_geometry(s.model, bad, s.camera);
     REQUIRE_FALSE(g);
     CHECK(g.error().message == "regions: facing rate must be in [0, 1], got 2.000000");
+}
+
+// A shading prepared once for the shot (prepare_region_shading) against one
+// made every frame: the same bytes for every eye of a turntable, facing rate
+// and branch style, still and in wind with the SLFs on the rest pose.
+TEST_CASE("a shot's prepared shading gives every frame's bytes", "[regions][shading]") {
+    const Scene& s = scene();
+    auto o = region_preset("paper");
+    REQUIRE(o);
+    // The broadleaf, and its first leaf alone: a one-leaf cluster's spherical
+    // sum vanishes, and its fallback normal follows the leaf's facing.
+    plant::TreeModel one = s.model;
+    one.leaves.resize(1);
+    raster::ThreadPool pool(2);
+    const plant::TreeModel* trees[] = {&s.model, &one};
+    for (const plant::TreeModel* tree : trees) {
+        auto shading = prepare_region_shading(*tree);
+        REQUIRE(shading);
+        CHECK(shading->leaves == tree->leaves.size());
+        size_t fallbacks = 0;
+        for (const auto& g : shading->fixed.fallback)
+            for (uint8_t f : g) fallbacks += f;
+        CHECK(fallbacks == (tree == &one ? 4u : 0u));
+        plant::WindParams wind;
+        wind.strength = 1.5;
+        auto rig = plant::rig_tree(*tree, wind);
+        REQUIRE(rig);
+        const plant::TreeModel posed = plant::posed_tree(*tree, plant::pose_at(*rig, 0.7));
+        for (double azimuth : {0.0, 100.0, 230.0})
+            for (double rate : {0.0, 0.6, 1.0}) {
+                INFO("leaves " << tree->leaves.size() << ", azimuth " << azimuth << ", facing rate " << rate);
+                RegionOptions v = *o;
+                v.facing_rate = rate;
+                const double a = azimuth * 3.14159265358979 / 180.0;
+                const auto b = plant::bounds_of(s.model);
+                const raster::Camera cam = raster::frame_bounds(
+                    glm::vec3(b.min), glm::vec3(b.max),
+                    glm::vec3(float(std::sin(a)), 0.2f, float(std::cos(a))), {0, 1, 0}, 35.0f, 96, 96);
+                RegionRenderOptions each, once;
+                once.shading = &*shading;
+                RegionPasses p1, p2; // every SLF's pass, so a change in any shows
+                auto a1 = render_regions(*tree, v, cam, pool, &p1, each);
+                auto a2 = render_regions(*tree, v, cam, pool, &p2, once);
+                REQUIRE(a1);
+                REQUIRE(a2);
+                CHECK(a1->image.pixels == a2->image.pixels);
+                REQUIRE(p1.images.size() == p2.images.size());
+                for (size_t k = 0; k < p1.images.size(); ++k) {
+                    INFO(p1.images[k].name);
+                    CHECK(p1.images[k].image.pixels == p2.images[k].image.pixels);
+                }
+                // In wind, the SLFs on the rest pose.
+                each.shading_tree = once.shading_tree = tree;
+                p1.images.clear();
+                p2.images.clear();
+                auto w1 = render_regions(posed, v, cam, pool, &p1, each);
+                auto w2 = render_regions(posed, v, cam, pool, &p2, once);
+                REQUIRE(w1);
+                REQUIRE(w2);
+                CHECK(w1->image.pixels == w2->image.pixels);
+                for (size_t k = 0; k < p1.images.size(); ++k) {
+                    INFO(p1.images[k].name);
+                    CHECK(p1.images[k].image.pixels == p2.images[k].image.pixels);
+                }
+            }
+    }
+    // A shading of another tree's leaf count is refused.
+    auto shading = prepare_region_shading(one);
+    REQUIRE(shading);
+    RegionRenderOptions wrong;
+    wrong.shading = &*shading;
+    auto e = render_regions(s.model, *o, s.camera, pool, nullptr, wrong);
+    REQUIRE_FALSE(e);
+    CHECK(e.error().message ==
+          "regions: the prepared shading has 1 leaves, the tree " + std::to_string(s.model.leaves.size()));
 }
