@@ -140,15 +140,21 @@ void CoverSimd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) {
     const auto u0 = hn::Set(df, t.u[0]), u1 = hn::Set(df, t.u[1]), u2 = hn::Set(df, t.u[2]);
     const auto v0 = hn::Set(df, t.v[0]), v1 = hn::Set(df, t.v[1]), v2 = hn::Set(df, t.v[2]);
     const auto object = hn::Set(du, t.object), prim = hn::Set(du, t.prim);
+    // One vector to the next: n pixels right (n <= 16, so |n a 256| < 2^30
+    // by fits_int32's overrun bound; every sum is an edge value it bounds).
+    const auto step0 = hn::Set(di, int32_t(n) * t.a[0] * limits::kSubpixel);
+    const auto step1 = hn::Set(di, int32_t(n) * t.a[1] * limits::kSubpixel);
+    const auto step2 = hn::Set(di, int32_t(n) * t.a[2] * limits::kSubpixel);
+    const int64_t X0 = int64_t(xa) * limits::kSubpixel + limits::kSubpixel / 2;
 
     for (int y = ya; y <= yb; ++y) {
         const int64_t Y = int64_t(y) * limits::kSubpixel + limits::kSubpixel / 2;
         const size_t row = size_t(y - ctx.tile_y) * kTileStride;
-        for (int x = xa; x <= xb; x += n) {
-            const int64_t X = int64_t(x) * limits::kSubpixel + limits::kSubpixel / 2;
-            const auto e0 = hn::Add(hn::Set(di, int32_t(t.a[0] * X + t.b[0] * Y + t.c[0])), s0);
-            const auto e1 = hn::Add(hn::Set(di, int32_t(t.a[1] * X + t.b[1] * Y + t.c[1])), s1);
-            const auto e2 = hn::Add(hn::Set(di, int32_t(t.a[2] * X + t.b[2] * Y + t.c[2])), s2);
+        auto e0 = hn::Add(hn::Set(di, int32_t(t.a[0] * X0 + t.b[0] * Y + t.c[0])), s0);
+        auto e1 = hn::Add(hn::Set(di, int32_t(t.a[1] * X0 + t.b[1] * Y + t.c[1])), s1);
+        auto e2 = hn::Add(hn::Set(di, int32_t(t.a[2] * X0 + t.b[2] * Y + t.c[2])), s2);
+        for (int x = xa; x <= xb;
+             x += n, e0 = hn::Add(e0, step0), e1 = hn::Add(e1, step1), e2 = hn::Add(e2, step2)) {
             auto inside = hn::And(hn::And(hn::Gt(e0, t0), hn::Gt(e1, t1)),
                                   hn::And(hn::Gt(e2, t2), hn::Lt(lane, hn::Set(di, xb - x + 1))));
             if (hn::AllFalse(di, inside)) continue;
@@ -156,19 +162,25 @@ void CoverSimd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) {
             const auto l2 = hn::Mul(hn::ConvertTo(df, e2), inv_area);
             const auto z = hn::Add(hn::Add(z0, hn::Mul(l1, z1)), hn::Mul(l2, z2));
             const size_t i = row + size_t(x - ctx.tile_x);
-            const auto pass = hn::And(hn::RebindMask(df, inside), hn::Lt(z, hn::LoadU(df, tile.depth + i)));
+            const auto old_depth = hn::LoadU(df, tile.depth + i);
+            const auto pass = hn::And(hn::RebindMask(df, inside), hn::Lt(z, old_depth));
             if (hn::AllFalse(df, pass)) continue;
-            hn::BlendedStore(z, pass, df, tile.depth + i);
+            // The tile row is padded for the vector (kTileStride) and the
+            // buffer is this worker's: a blend written back whole is the
+            // masked store's bytes, and cheaper than one on some CPUs.
+            hn::StoreU(hn::IfThenElse(pass, z, old_depth), df, tile.depth + i);
             if (ctx.bary) {
                 const auto iw = hn::Add(hn::Add(w0, hn::Mul(l1, w1)), hn::Mul(l2, w2));
                 const auto bu = hn::Add(hn::Add(u0, hn::Mul(l1, u1)), hn::Mul(l2, u2));
                 const auto bv = hn::Add(hn::Add(v0, hn::Mul(l1, v1)), hn::Mul(l2, v2));
-                hn::BlendedStore(hn::Div(bu, iw), pass, df, tile.b1 + i);
-                hn::BlendedStore(hn::Div(bv, iw), pass, df, tile.b2 + i);
+                hn::StoreU(hn::IfThenElse(pass, hn::Div(bu, iw), hn::LoadU(df, tile.b1 + i)), df,
+                           tile.b1 + i);
+                hn::StoreU(hn::IfThenElse(pass, hn::Div(bv, iw), hn::LoadU(df, tile.b2 + i)), df,
+                           tile.b2 + i);
             }
             const auto pu = hn::RebindMask(du, pass);
-            hn::BlendedStore(object, pu, du, tile.id + i);
-            hn::BlendedStore(prim, pu, du, tile.prim + i);
+            hn::StoreU(hn::IfThenElse(pu, object, hn::LoadU(du, tile.id + i)), du, tile.id + i);
+            hn::StoreU(hn::IfThenElse(pu, prim, hn::LoadU(du, tile.prim + i)), du, tile.prim + i);
         }
     }
 }

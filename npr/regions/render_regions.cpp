@@ -79,14 +79,16 @@ struct ResolveTiles final : raster::TileConsumer {
         if (!v.prim) return;
         uint32_t ids[raster::limits::kTileSize];
         const size_t nl = table->size() - 1;
+        // Without palette branches no id is watched (0 never reaches the pass).
+        const uint32_t watch = branches ? branches->id : 0u;
         for (int r = 0; r < v.height; ++r) {
             const uint32_t* prim = v.prim + size_t(r) * v.stride;
             const uint32_t* id = v.id + size_t(r) * v.stride;
-            // A tile's id is kept only where a triangle was drawn.
-            for (int j = 0; j < v.width; ++j) ids[j] = prim[j] != 0 ? id[j] : 0u;
             uint8_t* out = img->at(v.x, v.y + r);
-            resolve_ids(ids, size_t(v.width), table->data(), uint32_t(table->size()), out, scalar);
-            if (branches) {
+            // A tile's id is kept only where a triangle was drawn.
+            const bool branch_row = resolve_tile_row(id, prim, size_t(v.width), table->data(),
+                                                     uint32_t(table->size()), out, ids, watch, scalar);
+            if (branches && branch_row) {
                 const size_t nt = branches->front.size();
                 for (int j = 0; j < v.width; ++j) {
                     if (ids[j] != branches->id) continue;

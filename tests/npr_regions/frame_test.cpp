@@ -86,6 +86,57 @@ TEST_CASE("resolve_ids: every SIMD target gives the scalar bytes", "[regions][si
     CHECK(targets.size() >= 2);
 }
 
+TEST_CASE("resolve_tile_row: every SIMD target gives the scalar bytes, ids and watched flag",
+          "[regions][simd]") {
+    // Rows of 1 to 70 pixels (vector bodies and scalar tails); prim 0 (not
+    // drawn) on about a third, ids beyond the table on about a quarter.
+    std::vector<uint32_t> id(70), prim(70), table(300);
+    for (size_t i = 0; i < table.size(); ++i) table[i] = uint32_t(i * 2654435761u);
+    uint64_t x = 777;
+    const auto next = [&] {
+        x = x * 6364136223846793005ull + 1442695040888963407ull;
+        return uint32_t(x >> 33);
+    };
+    size_t watched_rows = 0, rows = 0;
+    for (size_t n = 1; n <= id.size(); ++n)
+        for (int rep = 0; rep < 4; ++rep) {
+            for (size_t i = 0; i < n; ++i) {
+                id[i] = next() % 400;
+                prim[i] = next() % 3 == 0 ? 0u : next() | 1u;
+            }
+            const uint32_t watch = rep == 3 ? 0u : 250u + uint32_t(rep);
+            std::vector<uint8_t> want(n * 4, 7);
+            std::vector<uint32_t> want_ids(n, 99);
+            const bool want_seen =
+                resolve_tile_row_scalar(id.data(), prim.data(), n, table.data(), uint32_t(table.size()),
+                                        want.data(), want_ids.data(), watch);
+            for (size_t i = 0; i < n; ++i) {
+                CHECK(want_ids[i] == (prim[i] ? id[i] : 0u));
+                if (want_ids[i] < table.size())
+                    CHECK(std::memcmp(&want[4 * i], &table[want_ids[i]], 4) == 0);
+                else
+                    CHECK(want[4 * i] == 7);
+            }
+            ++rows;
+            watched_rows += want_seen;
+            for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+                hwy::SetSupportedTargetsForTest(target);
+                INFO("target " << hwy::TargetName(target) << ", n " << n << ", rep " << rep);
+                std::vector<uint8_t> got(n * 4, 7);
+                std::vector<uint32_t> got_ids(n, 99);
+                const bool seen = resolve_tile_row(id.data(), prim.data(), n, table.data(),
+                                                   uint32_t(table.size()), got.data(), got_ids.data(), watch);
+                CHECK(seen == want_seen);
+                CHECK(got == want);
+                CHECK(got_ids == want_ids);
+            }
+            hwy::SetSupportedTargetsForTest(0);
+        }
+    // Both answers of the watched flag occur.
+    CHECK(watched_rows > 20);
+    CHECK(watched_rows < rows);
+}
+
 TEST_CASE("passes: each SLF per generation, each layer mask, the composite", "[regions]") {
     RegionPasses passes;
     auto img = frame("oil", 2, false, &passes);
