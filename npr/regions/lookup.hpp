@@ -20,8 +20,10 @@ void resolve_ids_scalar(const uint32_t* id, size_t n, const uint32_t* table, uin
                         uint8_t* out_rgba);
 
 // A row of a rasterizer tile (raster::TileView), whose id is valid only
-// where prim != 0: ids_out[i] = prim[i] != 0 ? id[i] : 0, resolved as
-// resolve_ids does. Returns whether some ids_out[i] == `watch` (the palette
+// where prim != 0: ids_out[i] = prim[i] != 0 ? id[i] : 0, and where prim[i]
+// != 0 the pixel resolved as resolve_ids does; pixels nothing was drawn on
+// are left as they are (a frame starts transparent, so the sky costs no
+// lookup). Returns whether some ids_out[i] == `watch` (the palette
 // branches' id, painted apart), so rows without one skip that pass.
 bool resolve_tile_row(const uint32_t* id, const uint32_t* prim, size_t n, const uint32_t* table,
                       uint32_t table_size, uint8_t* out_rgba, uint32_t* ids_out, uint32_t watch,

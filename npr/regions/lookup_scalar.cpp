@@ -17,7 +17,7 @@ bool resolve_tile_row_scalar(const uint32_t* id, const uint32_t* prim, size_t n,
         const uint32_t v = prim[i] != 0 ? id[i] : 0u;
         ids_out[i] = v;
         seen |= v == watch;
-        if (v < table_size) std::memcpy(out_rgba + 4 * i, &table[v], 4);
+        if (prim[i] != 0 && v < table_size) std::memcpy(out_rgba + 4 * i, &table[v], 4);
     }
     return seen;
 }

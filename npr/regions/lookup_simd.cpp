@@ -47,7 +47,7 @@ bool ResolveTileRow(const uint32_t* id, const uint32_t* prim, size_t n, const ui
             const auto v = hn::IfThenElseZero(drawn, hn::LoadU(du, id + i));
             hn::StoreU(v, du, ids_out + i);
             seen |= !hn::AllFalse(du, hn::Eq(v, watched));
-            const auto inside = hn::Lt(v, limit);
+            const auto inside = hn::And(drawn, hn::Lt(v, limit));
             if (hn::AllFalse(du, inside)) continue;
             const auto index = hn::BitCast(di, hn::IfThenElseZero(inside, v));
             hn::BlendedStore(hn::GatherIndex(du, table, index), inside, du, out + i);

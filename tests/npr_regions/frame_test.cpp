@@ -112,7 +112,7 @@ TEST_CASE("resolve_tile_row: every SIMD target gives the scalar bytes, ids and w
                                         want.data(), want_ids.data(), watch);
             for (size_t i = 0; i < n; ++i) {
                 CHECK(want_ids[i] == (prim[i] ? id[i] : 0u));
-                if (want_ids[i] < table.size())
+                if (prim[i] != 0 && want_ids[i] < table.size())
                     CHECK(std::memcmp(&want[4 * i], &table[want_ids[i]], 4) == 0);
                 else
                     CHECK(want[4 * i] == 7);
