@@ -253,61 +253,93 @@ Result<RegionShading> prepare_region_shading(const plant::TreeModel& tree) {
 Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, const RegionOptions& options,
                                                const raster::Camera& camera, SourceMesh source,
                                                const plant::TreeModel* shading_tree,
-                                               const RegionShading* shading) {
+                                               const RegionShading* shading, raster::ThreadPool* pool) {
     if (Status s = validate_region_options(options); !s) return s.error();
     const size_t nl = model.leaves.size();
     if (nl >= 0x7ffffff0u) return make_error(ErrorKind::LimitExceeded, "regions: too many leaves");
+    if (shading_tree && shading_tree->leaves.size() != nl)
+        return make_error(ErrorKind::InvalidInput, "regions: the shading tree has " +
+                                                       std::to_string(shading_tree->leaves.size()) +
+                                                       " leaves, the drawn one " + std::to_string(nl));
+    if (shading && (shading->leaves != nl || shading->fixed.leaves != nl))
+        return make_error(ErrorKind::InvalidInput, "regions: the prepared shading has " +
+                                                       std::to_string(shading->leaves) +
+                                                       " leaves, the tree " + std::to_string(nl));
     RegionGeometry geo;
     geo.eye = glm::dvec3(camera.eye);
     geo.view = camera.view;
     geo.facing_rate = options.facing_rate;
     geo.branches = options.branches;
-    geo.faced = face_leaves(model, geo.eye, options.facing_rate);
-    if (shading_tree && shading_tree->leaves.size() != nl)
-        return make_error(ErrorKind::InvalidInput, "regions: the shading tree has " +
-                                                       std::to_string(shading_tree->leaves.size()) +
-                                                       " leaves, the drawn one " + std::to_string(nl));
-    plant::TreeModel shading_faced;
-    if (shading_tree) shading_faced = face_leaves(*shading_tree, geo.eye, options.facing_rate);
-    const plant::TreeModel& shaded = shading_tree ? shading_faced : geo.faced;
-    if (shading) {
-        if (shading->leaves != nl || shading->fixed.leaves != nl)
-            return make_error(ErrorKind::InvalidInput, "regions: the prepared shading has " +
-                                                           std::to_string(shading->leaves) +
-                                                           " leaves, the tree " + std::to_string(nl));
-        geo.clusters = shading->clusters;
-        geo.slf_basis = slf_basis(shading->fixed, shaded, geo.clusters, camera);
-    } else {
-        geo.clusters = region_clusters(shaded);
-        if (Status s = check_pairs(nl, geo.clusters); !s) return s.error();
-        geo.slf_basis = slf_basis(shaded, geo.clusters, camera);
-    }
     // Geometry: leaf i = object i + 1, every branch = object nl + 1.
     geo.branch_id = uint32_t(nl) + 1;
-    if (source.given()) {
-        auto m = source_geometry(model, source, geo.eye, options.facing_rate,
+
+    // Two independent halves: the drawn tree faced and meshed, and the SLF
+    // basis of the shading tree. With two workers they run side by side.
+    const bool side_by_side = pool && pool->size() > 1;
+    Status geometry_status, shading_status;
+    const auto geometry = [&] {
+        geo.faced = face_leaves(model, geo.eye, options.facing_rate);
+        if (source.given()) {
+            auto m = source_geometry(model, source, geo.eye, options.facing_rate,
+                                     options.branches == BranchStyle::Hidden ? 0u : geo.branch_id);
+            if (!m) {
+                geometry_status = m.error();
+                return;
+            }
+            geo.mesh = std::move(*m);
+            return;
+        }
+        plant::MeshOptions mo;
+        mo.leaf_thickness = 0.0;
+        mo.texture_size = options.branches == BranchStyle::Photoreal ? 128 : 0;
+        mo.leaf_object.resize(nl);
+        for (size_t i = 0; i < nl; ++i) mo.leaf_object[i] = uint32_t(i) + 1;
+        mo.segment_object.assign(model.segments.size(),
                                  options.branches == BranchStyle::Hidden ? 0u : geo.branch_id);
-        if (!m) return m.error();
-        geo.mesh = std::move(*m);
-        return geo;
+        auto tm = plant::mesh_tree(geo.faced, mo);
+        if (!tm) {
+            geometry_status = tm.error();
+            return;
+        }
+        geo.mesh = std::move(tm->mesh);
+    };
+    const auto shade = [&] {
+        // The shading tree as faced (face_leaves is a pure function, so a
+        // copy of its own beside the meshing gives the same leaves).
+        plant::TreeModel own;
+        const plant::TreeModel* shaded = &geo.faced;
+        if (shading_tree || side_by_side) {
+            own = face_leaves(shading_tree ? *shading_tree : model, geo.eye, options.facing_rate);
+            shaded = &own;
+        }
+        if (shading) {
+            geo.clusters = shading->clusters;
+            geo.slf_basis = slf_basis(shading->fixed, *shaded, geo.clusters, camera);
+            return;
+        }
+        geo.clusters = region_clusters(*shaded);
+        if (Status s = check_pairs(nl, geo.clusters); !s) {
+            shading_status = s;
+            return;
+        }
+        geo.slf_basis = slf_basis(*shaded, geo.clusters, camera);
+    };
+    if (side_by_side) {
+        pool->run(2, [&](uint32_t k, int) { k == 0 ? geometry() : shade(); });
+    } else {
+        geometry();
+        shade();
     }
-    plant::MeshOptions mo;
-    mo.leaf_thickness = 0.0;
-    mo.texture_size = options.branches == BranchStyle::Photoreal ? 128 : 0;
-    mo.leaf_object.resize(nl);
-    for (size_t i = 0; i < nl; ++i) mo.leaf_object[i] = uint32_t(i) + 1;
-    mo.segment_object.assign(model.segments.size(),
-                             options.branches == BranchStyle::Hidden ? 0u : geo.branch_id);
-    auto tm = plant::mesh_tree(geo.faced, mo);
-    if (!tm) return tm.error();
-    geo.mesh = std::move(tm->mesh);
+    if (!shading_status) return shading_status.error();
+    if (!geometry_status) return geometry_status.error();
     return geo;
 }
 
 Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,
                                    const raster::Camera& camera, raster::ThreadPool& pool, SourceMesh source,
                                    RegionPasses* passes, const RegionRenderOptions& render) {
-    auto geo = prepare_region_geometry(model, options, camera, source, render.shading_tree, render.shading);
+    auto geo =
+        prepare_region_geometry(model, options, camera, source, render.shading_tree, render.shading, &pool);
     if (!geo) return geo.error();
     return render_regions(*geo, options, camera, pool, passes, render);
 }
@@ -315,7 +347,8 @@ Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOp
 Result<RegionFrame> render_regions(const plant::TreeModel& model, const RegionOptions& options,
                                    const raster::Camera& camera, raster::ThreadPool& pool,
                                    RegionPasses* passes, const RegionRenderOptions& render) {
-    auto geo = prepare_region_geometry(model, options, camera, {}, render.shading_tree, render.shading);
+    auto geo =
+        prepare_region_geometry(model, options, camera, {}, render.shading_tree, render.shading, &pool);
     if (!geo) return geo.error();
     return render_regions(*geo, options, camera, pool, passes, render);
 }

@@ -117,10 +117,13 @@ using SourceMesh = npr::SourceMesh;
 
 // With `shading_tree` (RegionRenderOptions), clusters and SLFs come from
 // it; with `shading`, from that (prepare_region_shading of the shading tree).
+// With a `pool` of two or more workers, the meshing and the SLF basis are
+// made side by side; the geometry is the same either way.
 Result<RegionGeometry> prepare_region_geometry(const plant::TreeModel& model, const RegionOptions& options,
                                                const raster::Camera& camera, SourceMesh source = {},
                                                const plant::TreeModel* shading_tree = nullptr,
-                                               const RegionShading* shading = nullptr);
+                                               const RegionShading* shading = nullptr,
+                                               raster::ThreadPool* pool = nullptr);
 
 // A frame from prepared geometry: the same bytes as render_regions(model,
 // ...) for the same options and camera. The camera's eye, the facing rate
