@@ -99,10 +99,19 @@ struct ResolveTiles final : raster::TileConsumer {
                                 4);
                 }
             }
-            if (counts) {
+            if (counts) { // by runs: a leaf covers whole spans of a row
                 std::vector<uint32_t>& c = (*counts)[size_t(v.worker)];
-                for (int j = 0; j < v.width; ++j)
-                    if (ids[j] >= 1 && ids[j] <= nl) ++c[ids[j] - 1];
+                uint32_t cur = ids[0], run = 0;
+                for (int j = 0; j < v.width; ++j) {
+                    if (ids[j] == cur) {
+                        ++run;
+                        continue;
+                    }
+                    if (cur >= 1 && cur <= nl) c[cur - 1] += run;
+                    cur = ids[j];
+                    run = 1;
+                }
+                if (cur >= 1 && cur <= nl) c[cur - 1] += run;
             }
         }
     }
