@@ -4,7 +4,8 @@
 //   prepared  render_regions(geometry, ...): the mesh prepared once (the eye
 //             and facing rate fixed), then per frame SLFs, colours, transform,
 //             raster, lookup and branches
-//   reused    prepared, drawing into one G-buffer kept from frame to frame
+//   reused    prepared, with a G-buffer kept from frame to frame (which a plain
+//             frame no longer draws into: it is resolved tile by tile)
 //   prepare   prepare_region_geometry alone (facing, clusters, meshing)
 //   prepare/s the same with the shot's shading made once (canopy animate's way)
 //   shading   prepare_region_shading alone (clusters, spherical sums, centre, age)
