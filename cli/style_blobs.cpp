@@ -2,6 +2,8 @@
 // with photoreal detail showing through, composited with the trunk. Every
 // BlobOptions field is a flag here (and a [blobs] key, io/style_blobs_toml).
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -175,7 +177,7 @@ Style blobs_style() {
             ->capture_default_str();
         app.add_option(
                "--blend-light", a->blend_light,
-               "blobs: blend light direction X,Y,Z relative to the viewer (default 0.7,0.7,1: up right)")
+               "blobs: blend light direction X,Y,Z relative to the viewer (default 1,1,0.35: right and up)")
             ->check(number_list(3))
             ->check(library_check<std::string>([](BlobOptions& b, const std::string& t) {
                 parse_numbers(t, 3, &b.blend_light.direction.x);
@@ -460,16 +462,43 @@ Status write_blob_gallery(const std::string& dir, raster::ThreadPool& pool,
             !s)
             return s;
     }
-    BlobOptions below = base;
-    below.blend_light.direction = {-0.7f, -0.7f, 1.0f};
-    if (Status s = shot(*tree, base, "blobs_fig9_above_right.png",
-                        "Fig. 9a: blend light above and right of the viewer");
-        !s)
-        return s;
-    if (Status s = shot(*tree, below, "blobs_fig9_below_left.png",
-                        "Fig. 9b: blend light below and left of the viewer");
-        !s)
-        return s;
+    {
+        // Fig. 9: the default light (right and up) and its mirror image;
+        // the captions give how far apart the two frames are.
+        BlobOptions above = base, below = base;
+        below.blend_light.direction.x = -above.blend_light.direction.x;
+        below.blend_light.direction.y = -above.blend_light.direction.y;
+        above.division_diameter = below.division_diameter = tree->division;
+        auto a = npr::blobs::render_blobs(tree->grown.model, above, tree->camera, pool);
+        if (!a) return a.error();
+        auto b = npr::blobs::render_blobs(tree->grown.model, below, tree->camera, pool);
+        if (!b) return b.error();
+        // Mean |a - b| over R, G, B of the pixels either frame draws (not
+        // the background, which the corner pixel shows).
+        double sum = 0.0;
+        size_t drawn = 0;
+        const auto& pa = a->image.pixels;
+        const auto& pb = b->image.pixels;
+        const auto background = [&](const std::vector<uint8_t>& p, size_t i) {
+            return std::memcmp(&p[i], &pa[0], 4) == 0;
+        };
+        for (size_t i = 0; i < pa.size(); i += 4) {
+            if (background(pa, i) && background(pb, i)) continue;
+            ++drawn;
+            for (size_t c = 0; c < 3; ++c) sum += std::abs(int(pa[i + c]) - int(pb[i + c])) / 3.0;
+        }
+        char diff[96];
+        std::snprintf(diff, sizeof diff,
+                      " (the two differ by %.1f/255 on average over the tree's %zu pixels)",
+                      drawn ? sum / double(drawn) : 0.0, drawn);
+        if (Status s = io::write_png(dir + "/blobs_fig9_above_right.png", a->image); !s) return s;
+        entries.emplace_back("blobs_fig9_above_right.png",
+                             std::string("Fig. 9a: blend light above and right of the viewer (the default)") +
+                                 diff);
+        if (Status s = io::write_png(dir + "/blobs_fig9_below_left.png", b->image); !s) return s;
+        entries.emplace_back("blobs_fig9_below_left.png",
+                             std::string("Fig. 9b: blend light below and left of the viewer") + diff);
+    }
     const std::pair<float, const char*> tones[] = {
         {-1.0f, "black"}, {0.0f, "the leaf average"}, {1.0f, "white"}};
     for (int i = 0; i < 3; ++i) {

@@ -24,11 +24,18 @@ enum class TextureMapping : uint8_t { PerLeaf, PerFace };
 // photoreal detail.
 struct BlendLight {
     // Direction toward the light in VIEW space (x right, y up, z toward the
-    // viewer): the paper places it "relative to the view point".
-    glm::vec3 direction{0.7f, 0.7f, 1.0f}; // up and to the right, in front
-    float strength = 1.0f;                 // scales both shares below
-    float diffuse = 0.7f;                  // paper: 70 % diffuse
-    float ambient = 0.0f;                  // paper: 0 % ambient
+    // viewer): the paper places it "relative to the view point", "to the
+    // right and up" (§5, Fig. 9a). Mostly to the side, so the blob's slopes
+    // toward it take the wash and the slopes away the leaves; a light in
+    // front of the viewer (0.7, 0.7, 1) lit every blob about the same, and
+    // moving it below and left changed a frame by only 5/255 on average.
+    glm::vec3 direction{1.0f, 1.0f, 0.35f};
+    // Scales both shares below; the paper lets the user choose it. At 2 the
+    // slopes facing the light reach a mask of 1 (all wash) with the paper's
+    // 70 % diffuse, where 1 capped every pixel at 70 % wash.
+    float strength = 2.0f;
+    float diffuse = 0.7f; // paper: 70 % diffuse
+    float ambient = 0.0f; // paper: 0 % ambient
 };
 
 // The scene lights the style defaults to: a warm key from up-right-front
