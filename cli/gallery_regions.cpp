@@ -3,6 +3,7 @@
 // 3-11 re-rendered, so a reader can hold our output against the paper's.
 // The style itself (flags, stills, animation) is cli/style_regions.cpp.
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -319,14 +320,28 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
             for (const auto& n : ps.images)
                 if (n.name.rfind(name, 0) == 0) {
                     const char id = k + 1 < pal.size() ? pal[k + 1].id : '?';
-                    CANOPY_TRY(write(n.image,
-                                     "regions_fig9_mask_" + std::string(1, char(id - 'A' + 'a')) + ".png",
-                                     std::string("Fig. 9: mask ") + id + " (" + paper->layers[k].name + ")"));
+                    char share[64] = "";
+                    if (k + 1 < ps.shares.dominant.size())
+                        std::snprintf(share, sizeof share, ", %.1f %% of the foliage",
+                                      100.0 * ps.shares.dominant[k + 1]);
+                    CANOPY_TRY(write(
+                        n.image, "regions_fig9_mask_" + std::string(1, char(id - 'A' + 'a')) + ".png",
+                        std::string("Fig. 9: mask ") + id + " (" + paper->layers[k].name + share + ")"));
                 }
         }
         on_canvas(f->image);
+        // Each colour's share: the leaves' pixels it dominates.
+        std::string shares;
+        for (size_t k = 0; k < ps.shares.dominant.size() && k < pal.size(); ++k) {
+            char one[32];
+            std::snprintf(one, sizeof one, "%s%c %.1f %%", k ? ", " : "", pal[k].id,
+                          100.0 * ps.shares.dominant[k]);
+            shares += one;
+        }
         CANOPY_TRY(write(f->image, "regions_fig9_synthesis.png",
-                         "Fig. 9: the synthesis, layers B-I over A Ground Color"));
+                         "Fig. 9: the synthesis, layers B-I over A Ground Color (each colour's share of the "
+                         "foliage: " +
+                             shares + ")"));
     }
 
     // Fig. 7: one region's edge, hard (oil) and soft (watercolour).

@@ -305,6 +305,18 @@ int render(const RegionArgs& a, const StyleContext& ctx) {
     for (const auto& p : passes.images)
         if (Status st = io::write_png(ctx.passes_dir + "/regions_" + p.name + ".png", p.image); !st)
             return report(st.error());
+    if (!ctx.passes_dir.empty() && !passes.shares.covers.empty()) {
+        // What each paint takes of the foliage (synthesis.hpp paint_shares).
+        auto o = options_from(a);
+        if (!o) return report(o.error());
+        std::printf(
+            "regions: each paint's share of the foliage (of its composite / of the pixels it dominates)\n");
+        for (size_t k = 0; k < passes.shares.covers.size(); ++k) {
+            const std::string name = k == 0 ? "base colour" : o->layers[k - 1].name;
+            std::printf("  %-2zu %-22s %6.2f %% / %6.2f %%\n", k, name.c_str(),
+                        100.0 * passes.shares.covers[k], 100.0 * passes.shares.dominant[k]);
+        }
+    }
     if (Status st = io::write_png(ctx.output, *out); !st) return report(st.error());
     return int(kExitOk);
 }

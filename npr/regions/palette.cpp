@@ -33,23 +33,30 @@ RegionOptions paper() {
     o.base_color = kPaper[0].rgb;
     o.facing_rate = 0.36;
     auto& L = o.layers;
-    // B-F: Table 1 (first SLF W1..W4, second SLF on generation 1, contrast points).
-    L.push_back(layer(kPaper[1], {0.82f, 0.63f}));
+    // B-F: Table 1's SLFs and weights (first SLF W1..W4, second SLF on
+    // generation 1); G-I: ours (Table 1 has no columns for them). The
+    // contrast points are ours: the table's (as its garbled text reads) let
+    // F cover almost every leaf and buried B, C, D and the ground colour
+    // (0 % of the foliage each). These clip E-I to smaller areas (§4.3: "the
+    // function of contrast controlling is useful for clipping a small area
+    // like E-I") and leave each of the nine colours at least 4 % of the
+    // default tree's foliage at 512x512 (canopy render --style regions
+    // --regions-preset paper --passes DIR prints the shares).
+    L.push_back(layer(kPaper[1], {0.45f, 0.40f}));
     L.back().weight(Slf::Spherical, 0.78f, 0.40f, 0.20f, 0.11f).weight(Slf::Age, 0.31f, 0, 0, 0);
-    L.push_back(layer(kPaper[2], {0.62f, 0.38f}));
+    L.push_back(layer(kPaper[2], {0.30f, 0.25f}));
     L.back().weight(Slf::Age, 0.45f, 0.24f, 0.73f, 0.0f).weight(Slf::Centre, 0.6f, 0.3f, 0, 0);
-    L.push_back(layer(kPaper[3], {0.46f, 0.87f}));
+    L.push_back(layer(kPaper[3], {0.82f, 0.86f}));
     L.back().weight(Slf::Spherical, 0.0f, 0.52f, 1.0f, 0.0f).weight(Slf::View, 0.26f, 0, 0, 0);
-    L.push_back(layer(kPaper[4], {0.82f, 0.63f}));
+    L.push_back(layer(kPaper[4], {0.50f, 0.46f}));
     L.back().weight(Slf::Centre, 0.37f, 0.54f, 0.32f, 0.11f).weight(Slf::Age, 0.31f, 0, 0, 0);
-    L.push_back(layer(kPaper[5], {0.01f, 0.64f}));
+    L.push_back(layer(kPaper[5], {0.72f, 0.78f}));
     L.back().weight(Slf::Spherical, 1.0f, 0.0f, 0.0f, 0.10f).weight(Slf::Centre, 0.43f, 0, 0, 0);
-    // G-I: ours (Table 1 has no columns for them).
     L.push_back(layer(kPaper[6], {0.42f, 0.36f}));
     L.back().weight(Slf::Spherical, 0.3f, 0.5f, 0.2f, 0.0f).weight(Slf::Diffuse, 0.2f, 0, 0, 0);
-    L.push_back(layer(kPaper[7], {0.56f, 0.64f}));
+    L.push_back(layer(kPaper[7], {0.70f, 0.75f}));
     L.back().weight(Slf::Spherical, 0.6f, 0.4f, 0.1f, 0.0f).weight(Slf::Age, 0.3f, 0.1f, 0, 0);
-    L.push_back(layer(kPaper[8], {0.74f, 0.8f}));
+    L.push_back(layer(kPaper[8], {0.84f, 0.9f}));
     L.back().weight(Slf::Spherical, 0.5f, 0.3f, 0.2f, 0.0f).weight(Slf::Age, 0.25f, 0.1f, 0, 0);
     return o;
 }

@@ -471,6 +471,10 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
             grey_pass("mask_" + std::to_string(k + 1) + "_" + name, masks[k]);
         }
         passes->images.push_back({"composite", img});
+        std::vector<uint32_t> pixels(nl, 0);
+        for (uint32_t id : g.id)
+            if (id >= 1 && id <= nl) ++pixels[id - 1];
+        passes->shares = paint_shares(masks, pixels);
     }
 
     if (render.trace_leaves) {

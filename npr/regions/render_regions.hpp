@@ -18,6 +18,7 @@
 #include "npr/common/source_mesh.hpp"
 #include "npr/regions/region_options.hpp"
 #include "npr/regions/slf.hpp"
+#include "npr/regions/synthesis.hpp"
 #include "plant/clusters.hpp"
 #include "plant/tree_model.hpp"
 #include "raster/camera.hpp"
@@ -39,6 +40,9 @@ struct RegionPasses {
         raster::ImageRGBA8 image;
     };
     std::vector<Named> images;
+    // Each paint's share of the frame's foliage (synthesis.hpp; index 0 =
+    // the base colour, k = layer k).
+    PaintShares shares;
 };
 
 struct RegionFrame {

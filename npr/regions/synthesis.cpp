@@ -87,6 +87,35 @@ std::vector<uint8_t> dominant_layers(const std::vector<std::vector<float>>& mask
     return out;
 }
 
+PaintShares paint_shares(const std::vector<std::vector<float>>& masks,
+                         const std::vector<uint32_t>& leaf_pixels) {
+    const size_t paints = masks.size() + 1, nl = leaf_pixels.size();
+    PaintShares s;
+    s.covers.assign(paints, 0.0);
+    s.dominant.assign(paints, 0.0);
+    const std::vector<uint8_t> dom = dominant_layers(masks, nl);
+    double total = 0.0;
+    for (size_t i = 0; i < nl; ++i) {
+        const double px = leaf_pixels[i];
+        if (px == 0.0) continue;
+        total += px;
+        double through = 1.0;
+        for (size_t k = masks.size(); k-- > 0;) {
+            const double a = masks[k][i];
+            s.covers[k + 1] += px * a * through;
+            through *= 1.0 - a;
+        }
+        s.covers[0] += px * through;
+        s.dominant[dom[i]] += px;
+    }
+    if (total > 0.0)
+        for (size_t k = 0; k < paints; ++k) {
+            s.covers[k] /= total;
+            s.dominant[k] /= total;
+        }
+    return s;
+}
+
 Status validate_layers(std::span<const RegionLayer> layers) {
     if (layers.size() > limits::kMaxLayers)
         return make_error(ErrorKind::LimitExceeded, "regions: " + std::to_string(layers.size()) +

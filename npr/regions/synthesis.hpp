@@ -43,6 +43,17 @@ std::vector<uint32_t> leaf_colours(const RegionOptions& options, const SlfTable&
 // lower). What "a leaf changes layer" means in the wind's stability figures.
 std::vector<uint8_t> dominant_layers(const std::vector<std::vector<float>>& masks, size_t leaves);
 
+// How much of the foliage each paint takes (index 0 = the base colour, k =
+// layer k), weighting each leaf by its pixels: `covers` sums the paint's
+// share of the leaf's composite (as dominant_layers weighs it), `dominant`
+// counts the pixels of leaves it dominates. Both sum to 1 over the paints
+// (0 everywhere without foliage). A report, not part of the image.
+struct PaintShares {
+    std::vector<double> covers, dominant;
+};
+PaintShares paint_shares(const std::vector<std::vector<float>>& masks,
+                         const std::vector<uint32_t>& leaf_pixels);
+
 // Checks ranges: weights >= 0 and finite, contrast points and opacity
 // finite, opacity in [0, 1], at most limits::kMaxLayers layers. Messages
 // name the layer and field.
