@@ -11,7 +11,7 @@ ASAN_DIR  := build-asan
 FUZZ_DIR  := $(ASAN_DIR)
 FUZZ_SECONDS ?= 60
 
-.PHONY: all setup build build-clang build-asan demo test test-quick test-install test-asan test-cross test-a64-neon test-farm bench fuzz format clean update-goldens
+.PHONY: all setup build build-clang build-asan demo test test-quick test-install test-gallery-page test-asan test-cross test-a64-neon test-farm bench fuzz format clean update-goldens
 
 all: build
 
@@ -46,7 +46,8 @@ demo: build
 # Then the whole suite once more under ASan + UBSan, and every fuzz corpus
 # replayed with a short smoke run of each target (docs/fuzzing.md). The gcc
 # build is also installed into a temporary prefix and a small program built
-# against it both ways a user would (`make test-install`). Last,
+# against it both ways a user would (`make test-install`), and the gallery's
+# page opened in headless Chromium (`make test-gallery-page`). Last,
 # every golden on arm64's NEON target under qemu (`make test-a64-neon`: one
 # more build, of the library and canopy_golden); the rest of the arm64 and -O
 # legs are `make test-cross` (docs/determinism.md), too long for CI.
@@ -55,6 +56,8 @@ test: build build-clang build-asan
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS)
 	@echo "== install =="
 	@BUILD=$(GCC_DIR) JOBS=$(JOBS) scripts/test-install.sh
+	@echo "== gallery page, headless Chromium =="
+	@BUILD=$(GCC_DIR) JOBS=$(JOBS) scripts/test-gallery-page.sh
 	@echo "== clang =="
 	@cd $(CLANG_DIR) && ctest --output-on-failure -j $(JOBS)
 	@echo "== clang, ASan + UBSan =="
@@ -66,6 +69,12 @@ test: build build-clang build-asan
 # gcc only: the quick loop while developing.
 test-quick: build
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# canopy gallery into a temporary folder, its index.html opened in headless
+# Chromium: fails when any image on the page does not load; a screenshot of
+# the page goes to build/gallery-page.png (scripts/test-gallery-page.sh).
+test-gallery-page: build
+	@BUILD=$(GCC_DIR) JOBS=$(JOBS) scripts/test-gallery-page.sh
 
 # `cmake --install` of the gcc build into a temporary prefix, then
 # tests/install_consumer built against it through find_package(Canopy CONFIG)

@@ -5,7 +5,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake make pkg-config git clang libclang-rt-14-dev
       libglm-dev libhwy-dev libstb-dev libdeflate-dev libcli11-dev libtomlplusplus-dev catch2
-      libbenchmark-dev libosmesa6-dev parallel)
+      libbenchmark-dev libosmesa6-dev parallel chromium)
 # --cross (make test-cross): also arm64: the cross compiler, qemu-user, and
 # the :arm64 builds of the libraries Canopy links (multiarch; GLM, CLI11 and
 # Catch2 are header-only and serve both).
