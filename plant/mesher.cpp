@@ -235,7 +235,10 @@ void mesh_chain(const TreeModel& m, const MeshOptions& o, const uint32_t* chain,
     }
 }
 
-void mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& em,
+// Returns whether the blade's fan turns the way its normal points (every
+// triangle from the base has a non-negative area seen from the front): then
+// a solid leaf is closed with its faces outward (TreeMesh::closed_leaves).
+bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& em,
                std::vector<glm::dvec3>& pts) {
     const Leaf& l = m.leaves[li];
     pts.clear();
@@ -273,8 +276,10 @@ void mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
     auto position = [&](size_t v) { return v < mcount ? pts[v] + nrm * half : pts[v - mcount] - nrm * half; };
     auto normal = [&](size_t v) { return v < mcount ? nrm : -nrm; };
     std::vector<uint32_t> tris;
+    bool outward = true;
     for (size_t i = 1; i + 1 < mcount; ++i) {
         tris.insert(tris.end(), {0u, static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1)});
+        outward = outward && glm::dot(glm::cross(pts[i] - pts[0], pts[i + 1] - pts[0]), nrm) >= 0.0;
     }
     if (solid) {
         const uint32_t mm = static_cast<uint32_t>(mcount);
@@ -309,6 +314,7 @@ void mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
             em.tri(v0, v1, v2, object, kLeafMaterial, e);
         }
     }
+    return outward;
 }
 
 } // namespace
@@ -341,7 +347,9 @@ Result<TreeMesh> mesh_tree(const TreeModel& model, const MeshOptions& options) {
                    p.chain_begin[c + 1] - p.chain_begin[c], p.sides, cs, sn, em);
     out.branch_triangles = mesh.triangle_count();
     std::vector<glm::dvec3> scratch;
-    for (uint32_t li : p.leaves) mesh_leaf(model, options, li, em, scratch);
+    bool outward = true;
+    for (uint32_t li : p.leaves) outward = mesh_leaf(model, options, li, em, scratch) && outward;
+    out.closed_leaves = options.leaf_thickness > 0.0 && outward;
     out.leaf_triangles = mesh.triangle_count() - out.branch_triangles;
 
     raster::Material bark, leaf;

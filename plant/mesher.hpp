@@ -66,6 +66,11 @@ struct TreeMesh {
     std::vector<MeshElement> triangle_element; // per triangle
     size_t branch_triangles = 0;
     size_t leaf_triangles = 0;
+    // Every leaf is a closed solid with its faces outward (solid leaves, each
+    // blade's fan from its base turning the way its normal points). Then no
+    // back face of a leaf is ever seen (from outside every leaf): a draw of
+    // leaves may cull them and give the same pixels for half the triangles.
+    bool closed_leaves = false;
 };
 
 inline constexpr uint16_t kBarkMaterial = 0;

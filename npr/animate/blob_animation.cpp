@@ -78,6 +78,7 @@ blobs::BlobScene posed_blob_scene(const blobs::BlobScene& rest, const plant::Mes
     s.mesh.triangle_element = rest.mesh.triangle_element;
     s.mesh.branch_triangles = rest.mesh.branch_triangles;
     s.mesh.leaf_triangles = rest.mesh.leaf_triangles;
+    s.mesh.closed_leaves = rest.mesh.closed_leaves; // a pose moves each leaf rigidly
     plant::pose_mesh(rest.mesh.mesh, skin, pose, s.mesh.mesh, pool);
     s.leaf_colour = rest.leaf_colour;
     s.bark_colour = rest.bark_colour;

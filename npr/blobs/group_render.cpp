@@ -160,8 +160,9 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
 }
 
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
-                    raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget) {
+                    raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget, bool closed) {
     raster::DrawOptions d;
+    d.cull = closed ? raster::Cull::Back : raster::Cull::None;
     d.budget = budget;
     d.region = region;
     d.triangles = triangles;

@@ -55,8 +55,11 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
                          const std::vector<uint32_t>& triangles, int pad);
 
 // Draws `triangles` alone into `region`: ids and depth of that group only
-// (charging `budget`, raster/work_budget.hpp).
+// (charging `budget`, raster/work_budget.hpp). With `closed` (the group's
+// triangles are leaves of a mesh with TreeMesh::closed_leaves) back faces
+// are culled: the same pixels, half the triangles.
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
-                    raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr);
+                    raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr,
+                    bool closed = false);
 
 } // namespace canopy::npr::blobs

@@ -147,11 +147,12 @@ struct Wrap {
 
 // Group render (into sc.group, sc.cov) and, unless `shape_only_coverage`,
 // the shrink-wrap.
-Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, raster::Rect region,
-                  const BlobOptions& opt, bool shrink, Scratch& sc, Wrap& w, raster::WorkBudget* budget) {
+Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
+                  raster::Rect region, const BlobOptions& opt, bool shrink, Scratch& sc, Wrap& w,
+                  raster::WorkBudget* budget) {
     raster::ThreadPool one(1);
     raster::GBuffer& g = sc.group;
-    if (Status s = group_render(tree, tris, region, g, one, budget); !s) return s;
+    if (Status s = group_render(tree, tris, region, g, one, budget, closed); !s) return s;
     const int W = region.width, H = region.height;
     const size_t npix = size_t(W) * size_t(H);
     CoverageMask& cov = sc.cov;
@@ -208,7 +209,9 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     if (region.width <= 0) return r;
     raster::GBuffer& g = sc.group;
     Wrap w;
-    if (Status s = wrap_group(sh.tree, tris, region, sh.opt, !planned, sc, w, sh.budget); !s) {
+    if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.opt, !planned, sc, w,
+                              sh.budget);
+        !s) {
         r.status = s;
         return r;
     }
@@ -621,8 +624,8 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
         b.id = scene.grouping.groups[scene.leafy[k]].id;
         if (region.width <= 0) return;
         Wrap w;
-        status[k] =
-            wrap_group(tree, scene.triangles[k], region, options, true, scratch[size_t(worker)], w, budget);
+        status[k] = wrap_group(tree, scene.triangles[k], scene.mesh.closed_leaves, region, options, true,
+                               scratch[size_t(worker)], w, budget);
         if (!status[k] || !w.on_screen) return;
         const glm::vec2 origin(float(region.x), float(region.y));
         const auto peaks = peak_centres(w.sw.points, w.centre);

@@ -170,6 +170,33 @@ TEST_CASE("mesher: leaves are closed double-sided solids", "[mesher]") {
     CHECK(pf.mesh.uvs[2] == glm::vec2(0.5f, 1.0f));
 }
 
+TEST_CASE("mesher: closed_leaves only when every leaf is a solid facing outward", "[mesher]") {
+    MeshOptions o;
+    o.texture_size = 0;
+    CHECK(mesh(grow("F~lF~l"), o).closed_leaves);
+    // The turtle takes a polygon's normal from its winding (Newell), so a
+    // square drawn either way round faces the way its fan turns.
+    CHECK(mesh(grow("{f+(90)f+(90)f}"), o).closed_leaves);
+    CHECK(mesh(grow("F~l{f-(90)f-(90)f}"), o).closed_leaves);
+    // A concave blade whose fan from the base folds back: (0,0) (2,0) (2,2)
+    // (1,0.5) (0,2) seen from its normal, the triangle (0,0) (2,2) (1,0.5)
+    // turns the other way, so part of the back sheet faces the front.
+    TreeModel c = grow("F~l");
+    Leaf leaf;
+    leaf.shape = LeafShape::Polygon;
+    leaf.first_point = 0;
+    leaf.point_count = 5;
+    leaf.size = 2.0;
+    c.polygon_points = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {1, 0.5, 0}, {0, 2, 0}};
+    leaf.position = c.polygon_points[0];
+    c.leaves.push_back(leaf);
+    CHECK_FALSE(mesh(c, o).closed_leaves);
+    c.polygon_points[3] = {1, 1.5, 0}; // now a star from the base
+    CHECK(mesh(c, o).closed_leaves);
+    o.leaf_thickness = 0.0; // one two-sided sheet: both faces are seen
+    CHECK_FALSE(mesh(grow("F~lF~l"), o).closed_leaves);
+}
+
 TEST_CASE("mesher: object ids from a grouping; thin branches can be left out", "[mesher]") {
     TreeModel m = grow("!(4)F~l[!(1)F[~l]F~l]!(3)F[!(0.5)F~l~l]!(1)F~l");
     Grouping g = group_leaves(m, 2.0);
