@@ -25,8 +25,13 @@ Texel sample_bilinear(const Texture& tex, float u, float v) {
     const float x0f = std::floor(fu), y0f = std::floor(fv);
     const float fx = fu - x0f, fy = fv - y0f;
     const int64_t x0 = int64_t(x0f), y0 = int64_t(y0f);
-    const int xa = wrap_index(x0, tex.width, tex.wrap), xb = wrap_index(x0 + 1, tex.width, tex.wrap);
-    const int ya = wrap_index(y0, tex.height, tex.wrap), yb = wrap_index(y0 + 1, tex.height, tex.wrap);
+    // Both texels inside the texture (the common case): no wrapping to do,
+    // which the general rule would also give (it costs two integer divisions).
+    const bool in_x = x0 >= 0 && x0 + 1 < tex.width, in_y = y0 >= 0 && y0 + 1 < tex.height;
+    const int xa = in_x ? int(x0) : wrap_index(x0, tex.width, tex.wrap);
+    const int xb = in_x ? int(x0) + 1 : wrap_index(x0 + 1, tex.width, tex.wrap);
+    const int ya = in_y ? int(y0) : wrap_index(y0, tex.height, tex.wrap);
+    const int yb = in_y ? int(y0) + 1 : wrap_index(y0 + 1, tex.height, tex.wrap);
     const uint8_t* p00 = &tex.rgba[(size_t(ya) * size_t(tex.width) + size_t(xa)) * 4];
     const uint8_t* p10 = &tex.rgba[(size_t(ya) * size_t(tex.width) + size_t(xb)) * 4];
     const uint8_t* p01 = &tex.rgba[(size_t(yb) * size_t(tex.width) + size_t(xa)) * 4];
