@@ -15,6 +15,10 @@ void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8
     const uint8_t ob[3] = {raster::to_u8(oc[0]), raster::to_u8(oc[1]), raster::to_u8(oc[2])};
     float unit[256]; // float(c) / 255.0f, the same division, done once per value
     for (int c = 0; c < 256; ++c) unit[c] = float(c) / 255.0f;
+    // Where no ink falls (most of the inside) the mix is to_u8(unit[c] * 1 +
+    // oc * 0): one table lookup per byte, the same value.
+    uint8_t plain[256];
+    for (int c = 0; c < 256; ++c) plain[c] = raster::to_u8(unit[c] * (1.0f - 0.0f) + 0.0f);
     for (int y = 0; y < H; ++y) {
         int first = W, last = -1; // pixels drawn in this row (a superset of alpha > 0)
         for (int x = 0; x < W; ++x) {
@@ -23,7 +27,14 @@ void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8
             uint8_t* o = &out.pixels[i * 4];
             if (inside[i]) {
                 const uint8_t* c = &combined.pixels[i * 4];
-                for (int ch = 0; ch < 3; ++ch) o[ch] = raster::to_u8(unit[c[ch]] * (1.0f - k) + oc[ch] * k);
+                if (k == 0.0f) {
+                    o[0] = plain[c[0]];
+                    o[1] = plain[c[1]];
+                    o[2] = plain[c[2]];
+                } else {
+                    for (int ch = 0; ch < 3; ++ch)
+                        o[ch] = raster::to_u8(unit[c[ch]] * (1.0f - k) + oc[ch] * k);
+                }
                 o[3] = 255;
             } else if (k > 0.0f) {
                 std::copy(ob, ob + 3, o);

@@ -160,8 +160,10 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
 }
 
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
-                    raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget, bool closed) {
+                    raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget, bool closed,
+                    bool barycentrics) {
     raster::DrawOptions d;
+    d.barycentrics = barycentrics;
     d.cull = closed ? raster::Cull::Back : raster::Cull::None;
     d.budget = budget;
     d.region = region;

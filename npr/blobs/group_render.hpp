@@ -57,9 +57,10 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
 // Draws `triangles` alone into `region`: ids and depth of that group only
 // (charging `budget`, raster/work_budget.hpp). With `closed` (the group's
 // triangles are leaves of a mesh with TreeMesh::closed_leaves) back faces
-// are culled: the same pixels, half the triangles.
+// are culled: the same pixels, half the triangles. Without `barycentrics`
+// (a render only shrink-wrapped, never shaded) b1 and b2 are not written.
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr,
-                    bool closed = false);
+                    bool closed = false, bool barycentrics = true);
 
 } // namespace canopy::npr::blobs

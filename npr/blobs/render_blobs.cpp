@@ -145,14 +145,14 @@ struct Wrap {
     ShrinkWrap sw;
 };
 
-// Group render (into sc.group, sc.cov) and, unless `shape_only_coverage`,
-// the shrink-wrap.
+// Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap;
+// with `shade` the render keeps what the detail pass needs (barycentrics).
 Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
-                  raster::Rect region, const BlobOptions& opt, bool shrink, Scratch& sc, Wrap& w,
+                  raster::Rect region, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc, Wrap& w,
                   raster::WorkBudget* budget) {
     raster::ThreadPool one(1);
     raster::GBuffer& g = sc.group;
-    if (Status s = group_render(tree, tris, region, g, one, budget, closed); !s) return s;
+    if (Status s = group_render(tree, tris, region, g, one, budget, closed, shade); !s) return s;
     const int W = region.width, H = region.height;
     const size_t npix = size_t(W) * size_t(H);
     CoverageMask& cov = sc.cov;
@@ -209,8 +209,8 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     if (region.width <= 0) return r;
     raster::GBuffer& g = sc.group;
     Wrap w;
-    if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.opt, !planned, sc, w,
-                              sh.budget);
+    if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.opt, !planned, true, sc,
+                              w, sh.budget);
         !s) {
         r.status = s;
         return r;
@@ -625,7 +625,7 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
         if (region.width <= 0) return;
         Wrap w;
         status[k] = wrap_group(tree, scene.triangles[k], scene.mesh.closed_leaves, region, options, true,
-                               scratch[size_t(worker)], w, budget);
+                               false, scratch[size_t(worker)], w, budget);
         if (!status[k] || !w.on_screen) return;
         const glm::vec2 origin(float(region.x), float(region.y));
         const auto peaks = peak_centres(w.sw.points, w.centre);
