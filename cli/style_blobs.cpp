@@ -229,7 +229,8 @@ Style blobs_style() {
                        "blobs: structure branches drawn up to this generation (0 = none)")
             ->capture_default_str();
         app.add_option("--division-diameter", a->division_diameter,
-                       "blobs: branch diameter below which leaves form a group (default: the preset's)")
+                       "blobs: branch diameter below which leaves form a group, in the tree's units "
+                       "(default: the preset's; for meshes and L-system files 0.35 of the thickest branch)")
             ->check(positive_number());
     };
     s.render = [a](const StyleContext& ctx) {

@@ -1,6 +1,7 @@
 #include "plant/grouping.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace canopy::plant {
 
@@ -8,6 +9,26 @@ std::vector<uint32_t> Grouping::leaf_id() const {
     std::vector<uint32_t> ids(leaf_group.size());
     for (size_t i = 0; i < ids.size(); ++i) ids[i] = groups[leaf_group[i]].id;
     return ids;
+}
+
+std::vector<double> carried_diameters(const TreeModel& model) {
+    const auto& segs = model.segments;
+    std::vector<double> d(segs.size());
+    for (size_t i = 0; i < segs.size(); ++i) d[i] = segs[i].diameter();
+    // Parents come before their children (a parent index not below the
+    // child's is no parent), so one backward pass carries every maximum up.
+    for (size_t i = segs.size(); i-- > 0;) {
+        const int32_t p = segs[i].parent;
+        if (p >= 0 && static_cast<size_t>(p) < i) d[size_t(p)] = std::max(d[size_t(p)], d[i]);
+    }
+    return d;
+}
+
+double default_division_diameter(const TreeModel& model) {
+    double thickest = 0.0;
+    for (const Segment& s : model.segments)
+        if (std::isfinite(s.diameter())) thickest = std::max(thickest, s.diameter());
+    return thickest > 0.0 ? kDefaultDivisionFraction * thickest : 0.0;
 }
 
 Grouping group_leaves(const TreeModel& model, double division_diameter) {
@@ -71,11 +92,12 @@ Grouping group_leaves(const TreeModel& model, double division_diameter) {
         }
     };
     place_leaves_up_to(-1);
+    const std::vector<double> carried = carried_diameters(model);
     for (size_t i = 0; i < segs.size(); ++i) {
         const Segment& s = segs[i];
         int32_t p = s.parent;
         if (p >= 0 && static_cast<size_t>(p) >= i) p = -1;
-        if (s.diameter() >= division_diameter) {
+        if (carried[i] >= division_diameter) {
             g.structure.push_back(static_cast<uint32_t>(i));
         } else {
             int32_t grp = (p >= 0 && g.segment_group[p] >= 0) ? g.segment_group[p]

@@ -7,8 +7,13 @@
 // The paper walks L-studio's output (branches in the order they were
 // generated) and starts a new group each time a branch's diameter crosses
 // below the division diameter. On the tree this is:
-//   - a segment whose diameter (2 * radius_start) is >= the division diameter
-//     is structure;
+//   - a segment whose carried diameter is >= the division diameter is
+//     structure. The carried diameter is the largest diameter (2 *
+//     radius_start) of the segment and every segment after it on its
+//     branches: a branch is at least as thick as what it carries (the pipe
+//     model). On a grown tree, thinning toward its tips, it is the segment's
+//     own; on a mesh whose radii are inferred, and noisy, it keeps a thin
+//     ring of a trunk from cutting the structure in two;
 //   - a thinner segment whose parent is structure (or that has no parent) is
 //     where the diameter crosses below: it starts a new group, and every
 //     segment below it belongs to that group;
@@ -51,6 +56,17 @@ struct Grouping {
 };
 
 Grouping group_leaves(const TreeModel& model, double division_diameter);
+
+// Per segment, its carried diameter (above).
+std::vector<double> carried_diameters(const TreeModel& model);
+
+// A division diameter relative to the tree's own size, for trees that bring
+// none (meshes, L-system files; presets have their own): this fraction of
+// its thickest branch diameter. 0.35 is the default tree's own choice (0.12
+// of 0.34), and puts the division between the first and second branch
+// levels of most trees. 0 for a tree without segments.
+inline constexpr double kDefaultDivisionFraction = 0.35;
+double default_division_diameter(const TreeModel& model);
 
 // Sets every group's centre and bounds from `model`'s positions (group_leaves
 // does; a tree posed by the wind, plant/wind.hpp, moves them).

@@ -54,9 +54,11 @@ inline raster::LightSet blob_scene_lights() {
 }
 
 struct BlobOptions {
-    // Grouping (paper §3.1). Branches at least this thick are structure; the
-    // default is the broadleaf preset's value (about 20 leafy groups).
-    double division_diameter = 0.12;
+    // Grouping (paper §3.1). Branches at least this thick are structure, in
+    // the tree's own units; 0 = relative to the tree's size
+    // (plant::default_division_diameter: 0.35 of its thickest branch, about
+    // 20 leafy groups on the default tree). Presets bring their own.
+    double division_diameter = 0.0;
     // Structure branches drawn: generation 1 (trunk) up to this level; 0 = none.
     int structure_level = 4;
 

@@ -12,11 +12,15 @@ BlobScene group_triangles(BlobScene s);
 
 Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOptions& options,
                                    SourceMesh source) {
-    if (!(options.division_diameter > 0.0) || !std::isfinite(options.division_diameter))
-        return make_error(ErrorKind::InvalidInput, "division diameter: expected a positive number, got " +
-                                                       std::to_string(options.division_diameter));
+    if (!(options.division_diameter >= 0.0) || !std::isfinite(options.division_diameter))
+        return make_error(ErrorKind::InvalidInput,
+                          "division diameter: expected a positive number (or 0: relative to the tree), got " +
+                              std::to_string(options.division_diameter));
+    double division = options.division_diameter;
+    if (division == 0.0) division = plant::default_division_diameter(model);
+    if (!(division > 0.0)) division = 1.0; // no segments: every leaf is in the one group anyway
     BlobScene s;
-    s.grouping = plant::group_leaves(model, options.division_diameter);
+    s.grouping = plant::group_leaves(model, division);
     plant::MeshOptions mo;
     plant::use_grouping(mo, s.grouping, true);
     for (uint32_t seg : s.grouping.structure)

@@ -16,12 +16,17 @@
 using namespace canopy;
 using namespace canopy::npr::blobs;
 
-TEST_CASE("broadleaf's division diameter gives about 20 leafy groups", "[blobs]") {
+TEST_CASE("the relative division diameter gives the default tree about 20 leafy groups", "[blobs]") {
     const auto& t = test::grown("broadleaf");
-    const auto g = plant::group_leaves(t.model, BlobOptions{}.division_diameter);
+    CHECK(BlobOptions{}.division_diameter == 0.0); // relative unless given
+    const double d = plant::default_division_diameter(t.model);
+    CHECK(d == plant::kDefaultDivisionFraction * 0.34); // its trunk is 0.34 thick
+    const auto g = plant::group_leaves(t.model, d);
+    const auto preset = plant::group_leaves(t.model, plant::find_preset("broadleaf")->division_diameter);
     INFO("leafy groups " << plant::leafy_group_count(g));
-    CHECK(plant::leafy_group_count(g) >= 15);
-    CHECK(plant::leafy_group_count(g) <= 25);
+    CHECK(plant::leafy_group_count(g) == 21);
+    CHECK(g.segment_id == preset.segment_id); // the preset's own grouping
+    CHECK(g.leaf_group == preset.leaf_group);
 }
 
 TEST_CASE("default tree at 256x256: golden bytes, same at 1 and 2 threads", "[blobs][golden]") {

@@ -80,11 +80,12 @@ TEST_CASE("blob options out of range are refused by name", "[blobs][options]") {
     CHECK(npr::blobs::validate_blob_options(o).error().message ==
           "shrink step: expected a number in (0, 1), got 1.000000");
     o = {};
-    o.division_diameter = 0.0;
+    o.division_diameter = -0.5;
     raster::ThreadPool pool(1);
     auto f = npr::blobs::render_blobs(plant::TreeModel{}, o, raster::Camera{}, pool);
     REQUIRE_FALSE(f.ok());
-    CHECK(f.error().message == "division diameter: expected a positive number, got 0.000000");
+    CHECK(f.error().message ==
+          "division diameter: expected a positive number (or 0: relative to the tree), got -0.500000");
 }
 
 TEST_CASE("a tree with no leaves renders its structure alone", "[blobs][options]") {

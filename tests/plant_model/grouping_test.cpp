@@ -54,6 +54,25 @@ TEST_CASE("grouping: a new group where the diameter crosses below the division d
     CHECK(leafy_group_count(g) == 4);
 }
 
+TEST_CASE("grouping: a thin ring in a trunk does not cut the structure in two", "[grouping]") {
+    // A trunk w4, a ring of it w1 (a mesh's noisy radius), then w3 again and
+    // a thin twig w0.5 with leaves. The ring carries the w3 above it.
+    auto b = modules("!(4)F!(1)F!(3)F[!(0.5)F~l~l]!(2.5)F~l");
+    auto r = interpret(b.string, b.symbols, {});
+    REQUIRE(r.ok());
+    REQUIRE(r->segments.size() == 5);
+    CHECK(carried_diameters(*r) == std::vector<double>{4.0, 3.0, 3.0, 0.5, 2.5});
+    Grouping g = group_leaves(*r, 2.0);
+    CHECK(g.structure == std::vector<uint32_t>{0, 1, 2, 4}); // the whole trunk
+    REQUIRE(g.groups.size() == 2);
+    CHECK(g.groups[0].segments == std::vector<uint32_t>{3});
+    CHECK(g.groups[0].leaves == std::vector<uint32_t>{0, 1});
+    CHECK(g.groups[1].root_on_structure);
+    // Relative to the tree: 0.35 of its thickest branch.
+    CHECK(default_division_diameter(*r) == kDefaultDivisionFraction * 4.0);
+    CHECK(default_division_diameter(TreeModel{}) == 0.0);
+}
+
 TEST_CASE("grouping: thresholds at the extremes", "[grouping]") {
     TreeModel m = hand_tree();
     SECTION("everything is structure: one group per leafy segment") {
