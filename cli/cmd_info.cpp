@@ -3,15 +3,25 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <string>
 
 #include <toml++/toml.h>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/mesh_source.hpp"
+#include "raster/image.hpp"
 
 namespace canopy::cli {
 namespace {
+
+// A display colour as #rrggbb, by the byte the renderer would write.
+std::string hex_colour(glm::vec3 c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", raster::to_u8(c.r), raster::to_u8(c.g),
+                  raster::to_u8(c.b));
+    return buf;
+}
 
 struct InfoArgs {
     MeshSourceArgs mesh;
@@ -42,6 +52,8 @@ int run_info(const InfoArgs& a) {
                 }
             toml::table mt{{"name", s.materials[i].mtl.name},
                            {"defined", s.materials[i].defined},
+                           {"kd_space", io::kd_space_name(s.materials[i].mtl.kd_space)},
+                           {"colour", hex_colour(s.mesh.materials[i].diffuse)},
                            {"triangles", int64_t(tris)},
                            {"leaf_triangles", int64_t(leaf)}};
             if (i < m->textures.size() && !m->textures[i].file.empty()) {
@@ -85,8 +97,10 @@ int run_info(const InfoArgs& a) {
     std::printf("materials:  %zu\n", s.materials.size());
     for (size_t i = 0; i < s.materials.size(); ++i) {
         const auto& b = i < m->textures.size() ? m->textures[i] : io::BoundTexture{};
-        std::printf("  '%s'%s%s%s%s\n", s.materials[i].mtl.name.c_str(),
-                    s.materials[i].defined ? "" : " (undefined)", b.file.empty() ? "" : " texture ",
+        std::printf("  '%s'%s colour %s (Kd %s)%s%s%s\n", s.materials[i].mtl.name.c_str(),
+                    s.materials[i].defined ? "" : " (undefined)",
+                    hex_colour(s.mesh.materials[i].diffuse).c_str(),
+                    io::kd_space_name(s.materials[i].mtl.kd_space), b.file.empty() ? "" : " texture ",
                     b.file.c_str(), b.from.empty() ? "" : (" (" + b.from + ")").c_str());
     }
     std::printf("leaves:     %zu (%zu triangles)\n", t.tree.leaves.size(), t.leaf_triangles);

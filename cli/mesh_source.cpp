@@ -10,6 +10,12 @@ void add_mesh_options(CLI::App* sub, MeshSourceArgs& a) {
     sub->add_option("--textures-dir", a.texture_dirs, "Also look for textures here (repeatable)");
     sub->add_option("--leaf-material", a.leaf_materials,
                     "This material is leaves, every other one bark (repeatable; overrides the name rules)");
+    sub->add_option(
+           "--kd-space", a.kd_space,
+           "What the MTL's Kd colours are: display (sRGB, drawn as written), linear (sRGB-encoded "
+           "first) or auto (linear for Blender's exporters, by the file's first line; docs/colour.md)")
+        ->check(CLI::IsMember({"auto", "display", "linear"}))
+        ->capture_default_str();
     sub->add_flag("--allow-outside-paths", a.allow_outside,
                   "Let the input's references (mtllib, map_Kd, a scene file's paths, #include) name files "
                   "outside its folder (default: refused; docs/security.md)");
@@ -20,6 +26,14 @@ Result<LoadedMesh> load_mesh(const MeshSourceArgs& a) {
     if (!scene) return scene.error();
     LoadedMesh out;
     out.scene = std::move(*scene);
+    if (a.kd_space != "auto") {
+        const io::KdSpace space = a.kd_space == "linear" ? io::KdSpace::Linear : io::KdSpace::Display;
+        for (size_t i = 0; i < out.scene.materials.size() && i < out.scene.mesh.materials.size(); ++i) {
+            out.scene.materials[i].mtl.kd_space = space;
+            out.scene.mesh.materials[i].diffuse =
+                io::display_diffuse(out.scene.materials[i].mtl.diffuse, space);
+        }
+    }
     io::TextureOptions to;
     size_t slash = a.file.find_last_of('/');
     to.obj_folder = slash == std::string::npos ? "." : a.file.substr(0, slash);

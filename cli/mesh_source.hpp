@@ -24,6 +24,9 @@ struct MeshSourceArgs {
     // --allow-outside-paths: the OBJ's mtllib and its MTL's map_Kd/map_d may
     // name files outside the OBJ's folder and the texture folders.
     bool allow_outside = false;
+    // --kd-space: what the MTL's Kd values are; "auto" = as the library's
+    // header says (io::detect_kd_space: Blender's are linear).
+    std::string kd_space = "auto";
     size_t scene_textures = 0; // the first this many `textures` came from a scene file (confined)
 };
 
@@ -34,7 +37,7 @@ struct LoadedMesh {
     std::vector<Error> warnings; // texture warnings (the OBJ's own are in scene.warnings)
 };
 
-// Adds --texture, --textures-dir, --leaf-material and --allow-outside-paths to `sub`.
+// Adds --texture, --textures-dir, --leaf-material, --kd-space and --allow-outside-paths to `sub`.
 void add_mesh_options(CLI::App* sub, MeshSourceArgs& args);
 
 // Reads args.file. The OBJ's folder, then args.texture_dirs, then

@@ -224,7 +224,8 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
            "--seed", [args](uint64_t s) { args->source.seed = s; }, "Seed of stochastic productions")
         ->group(kGroupTree);
     add_mesh_options(sub, args->mesh);
-    for (const char* n : {"--texture", "--textures-dir", "--leaf-material", "--allow-outside-paths"})
+    for (const char* n :
+         {"--texture", "--textures-dir", "--leaf-material", "--kd-space", "--allow-outside-paths"})
         sub->get_option(n)->group(kGroupTree);
 
     std::string style_help = "Style:";

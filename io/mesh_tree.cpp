@@ -84,8 +84,11 @@ const char* leaf_rule_name(LeafRule rule) {
 }
 
 int leaf_word_vote(const std::string& name) {
-    static const char* const leaf_words[] = {"leaf",   "leaves", "foliage", "needle", "green", "frond",
-                                             "canopy", "crown",  "blossom", "flower", "petal", "conifer"};
+    // Fruit hangs in the crown with the leaves (a blob's detail, a leaf's
+    // colour region), never on the branch skeleton.
+    static const char* const leaf_words[] = {"leaf",   "leaves",  "foliage", "needle", "green",  "frond",
+                                             "canopy", "crown",   "blossom", "flower", "petal",  "conifer",
+                                             "berry",  "berries", "fruit",   "apple",  "cherry", "acorn"};
     static const char* const bark_words[] = {"bark", "wood", "trunk", "branch",
                                              "stem", "twig", "limb",  "root"};
     std::string n = ascii_lower(name);

@@ -7,7 +7,8 @@
 // - Leaf or bark, per triangle, first rule that decides: the caller's
 //   `leaf_materials` list (then every other material is bark); else the
 //   words in the material, then group, then object name (leaf, leaves,
-//   foliage, needle, green, ... / bark, wood, trunk, branch, ...); else a
+//   foliage, needle, green, ..., and fruit: berry, fruit, apple, ... / bark,
+//   wood, trunk, branch, ...); else a
 //   bound texture with alpha (cut-out cards are leaves); else geometry:
 //   a connected part that is small and flat is a leaf.
 // - Each leaf is one connected component of leaf triangles (triangles

@@ -3,12 +3,14 @@
 
 #include "core/number.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <set>
 
 #include "core/text.hpp"
 #include "io/limits.hpp"
+#include "raster/dmath.hpp"
 
 namespace canopy::io {
 
@@ -227,6 +229,29 @@ bool mtl_keyword(std::string_view key) {
 
 } // namespace
 
+const char* kd_space_name(KdSpace space) {
+    return space == KdSpace::Linear ? "linear" : "display";
+}
+
+KdSpace detect_kd_space(std::string_view text) {
+    if (text.size() >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
+        (unsigned char)text[2] == 0xBF)
+        text.remove_prefix(3);
+    const std::string_view first = text.substr(0, std::min(text.find('\n'), size_t(200)));
+    const bool blender =
+        first.substr(0, 9) == "# Blender" && first.find("MTL File") != std::string_view::npos;
+    return blender ? KdSpace::Linear : KdSpace::Display;
+}
+
+glm::vec3 display_diffuse(glm::vec3 kd, KdSpace space) {
+    if (space == KdSpace::Display) return kd;
+    auto encode = [](float c) {
+        const double x = c > 0.0f ? double(c) : 0.0;
+        return float(x <= 0.0031308 ? 12.92 * x : 1.055 * dmath::pow(x, 1.0 / 2.4) - 0.055);
+    };
+    return {encode(kd.r), encode(kd.g), encode(kd.b)};
+}
+
 Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name) {
     if (src.size() > limits::kMaxMtlBytes)
         return make_error(ErrorKind::LimitExceeded,
@@ -234,6 +259,7 @@ Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name)
                           file_name);
     if (Status st = text::check_text_kind(src, file_name, "MTL", mtl_keyword); !st) return st.error();
     MtlLibrary lib;
+    const KdSpace space = detect_kd_space(src);
     text::LineReader reader(src, file_name);
     std::string_view line;
     MtlMaterial* cur = nullptr;
@@ -271,6 +297,7 @@ Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name)
             cur->name = std::move(name);
             cur->file = file_name;
             cur->line = ln;
+            cur->kd_space = space;
             continue;
         }
         if (!used_keyword(key)) {

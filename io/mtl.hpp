@@ -21,10 +21,19 @@
 
 namespace canopy::io {
 
+// What a library's Kd values are (docs/colour.md). Canopy lights display
+// (sRGB-encoded) colours; Blender's exporters, whose files open with
+// "# Blender ... MTL File", write Kd as the material's linear base colour,
+// which shown as it is makes a tree nearly black. parse_mtl tells them by
+// that first line.
+enum class KdSpace : uint8_t { Display, Linear };
+const char* kd_space_name(KdSpace space);
+
 // One "newmtl" block, with the fields Canopy renders from.
 struct MtlMaterial {
     std::string name;
-    glm::vec3 diffuse{0.8f, 0.8f, 0.8f}; // Kd
+    glm::vec3 diffuse{0.8f, 0.8f, 0.8f}; // Kd as written
+    KdSpace kd_space = KdSpace::Display; // what `diffuse` is (the library's)
     glm::vec3 specular{0.0f};            // Ks
     float shininess = 32.0f;             // Ns (raster::Material's default when absent)
     float opacity = 1.0f;                // d, or 1 - Tr
@@ -42,6 +51,16 @@ struct MtlLibrary {
 
 // Parses MTL text. `file_name` is only used in messages.
 Result<MtlLibrary> parse_mtl(std::string_view text, const std::string& file_name);
+
+// The space a library's header says its Kd values are in: Linear when its
+// first line is a Blender exporter's ("# Blender v2.79 (sub 0) MTL File:
+// ...", "# Blender 3.6.0 MTL File: ..."), else Display.
+KdSpace detect_kd_space(std::string_view text);
+
+// The display colour a material is drawn with: Kd, sRGB-encoded first when
+// `space` is Linear (the sRGB transfer function through dmath, so the same
+// bits everywhere). Negative values read as 0.
+glm::vec3 display_diffuse(glm::vec3 kd, KdSpace space);
 
 // Scanning shared by the OBJ and MTL readers.
 namespace text {

@@ -553,7 +553,7 @@ Status build(Parser& ps, ObjScene& out) {
                         ps.material_first_line[i]);
         }
         raster::Material rm;
-        rm.diffuse = m.mtl.diffuse;
+        rm.diffuse = display_diffuse(m.mtl.diffuse, m.mtl.kd_space);
         rm.specular = m.mtl.specular;
         rm.shininess = m.mtl.shininess;
         mesh.materials.push_back(rm);

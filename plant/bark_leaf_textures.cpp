@@ -113,14 +113,29 @@ Result<raster::Texture> make_leaf_texture(int size, uint64_t seed) {
 }
 
 glm::vec3 average_colour(const raster::Texture& texture) {
-    uint64_t sum[3] = {0, 0, 0};
+    // Weighted by alpha: a leaf card's transparent texels are not leaf (their
+    // colour, often black or white, would grey the wash). Integer sums, so an
+    // opaque texture gives exactly the plain mean; a wholly transparent one
+    // falls back to it.
+    uint64_t sum[3] = {0, 0, 0}, weighted[3] = {0, 0, 0}, alpha = 0;
     size_t n = static_cast<size_t>(texture.width) * texture.height;
     if (n == 0 || texture.rgba.size() < n * 4) return glm::vec3(0.0f);
-    for (size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) sum[c] += texture.rgba[i * 4 + c];
-    double d = 255.0 * static_cast<double>(n);
-    return glm::vec3(static_cast<float>(sum[0] / d), static_cast<float>(sum[1] / d),
-                     static_cast<float>(sum[2] / d));
+    for (size_t i = 0; i < n; ++i) {
+        const uint64_t a = texture.rgba[i * 4 + 3];
+        alpha += a;
+        for (int c = 0; c < 3; ++c) {
+            sum[c] += texture.rgba[i * 4 + c];
+            weighted[c] += texture.rgba[i * 4 + c] * a;
+        }
+    }
+    if (alpha == 0) {
+        const double d = 255.0 * static_cast<double>(n);
+        return glm::vec3(static_cast<float>(sum[0] / d), static_cast<float>(sum[1] / d),
+                         static_cast<float>(sum[2] / d));
+    }
+    const double d = 255.0 * static_cast<double>(alpha);
+    return glm::vec3(static_cast<float>(weighted[0] / d), static_cast<float>(weighted[1] / d),
+                     static_cast<float>(weighted[2] / d));
 }
 
 } // namespace canopy::plant

@@ -21,7 +21,8 @@ namespace canopy::plant {
 Result<raster::Texture> make_bark_texture(int size, uint64_t seed);
 Result<raster::Texture> make_leaf_texture(int size, uint64_t seed);
 
-// Mean colour of a texture, in [0,1] (the blob paper's "average leaf colour").
+// Mean colour of a texture, in [0,1] (the blob paper's "average leaf colour"),
+// weighted by alpha (transparent texels of a leaf card are not leaf).
 glm::vec3 average_colour(const raster::Texture& texture);
 
 } // namespace canopy::plant

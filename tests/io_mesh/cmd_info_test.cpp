@@ -40,7 +40,9 @@ TEST_CASE("canopy info: text") {
     CHECK(r.out.find("vertices:   515 positions, 607 texcoords, 543 normals -> 655 unified\n") !=
           std::string::npos);
     CHECK(r.out.find("triangles:  804 (from 388 faces)\n") != std::string::npos);
-    CHECK(r.out.find("  'Bark' texture " + kTex + "/Tree_Bark.jpg (binding)\n") != std::string::npos);
+    // Blender wrote Kd 0.64 (linear): drawn as #d1d1d1 times the texture.
+    CHECK(r.out.find("  'Bark' colour #d1d1d1 (Kd linear) texture " + kTex + "/Tree_Bark.jpg (binding)\n") !=
+          std::string::npos);
     CHECK(r.out.find("leaves:     15 (360 triangles)\n") != std::string::npos);
     CHECK(r.out.find("warnings:   0\n") != std::string::npos);
 }

@@ -130,7 +130,9 @@ TEST_CASE("leaf words") {
     CHECK(io::leaf_word_vote("Birch_Bark") == -1);
     CHECK(io::leaf_word_vote("Wood") == -1);
     CHECK(io::leaf_word_vote("TRUNK") == -1);
-    CHECK(io::leaf_word_vote("Berry") == 0);
+    CHECK(io::leaf_word_vote("Berry") == 1); // fruit hangs with the leaves
+    CHECK(io::leaf_word_vote("Fruit_Red") == 1);
+    CHECK(io::leaf_word_vote("Rock") == 0);
     CHECK(io::leaf_word_vote("branch_leaves") == 0); // both: undecided
     CHECK(io::leaf_word_vote("") == 0);
 }

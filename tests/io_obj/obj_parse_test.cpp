@@ -8,6 +8,7 @@
 
 #include "io/limits.hpp"
 #include "io/obj.hpp"
+#include "raster/image.hpp"
 
 using canopy::ErrorKind;
 using canopy::Result;
@@ -310,4 +311,36 @@ TEST_CASE("mtl: statements, options, repeats, errors", "[mtl]") {
     auto bad = parse_mtl("newmtl a\nNs 1 2\n", "m.mtl");
     REQUIRE_FALSE(bad);
     CHECK(bad.error().to_string() == "m.mtl:2: Ns: expected one number, got '1 2'");
+}
+
+TEST_CASE("mtl: Blender's linear Kd is sRGB-encoded for display; others are drawn as written", "[mtl]") {
+    using canopy::io::detect_kd_space;
+    using canopy::io::display_diffuse;
+    using canopy::io::KdSpace;
+    CHECK(detect_kd_space("# Blender MTL File: 'CommonTree_1.blend'\n# Material Count: 2\n") ==
+          KdSpace::Linear);
+    CHECK(detect_kd_space("# Blender v2.79 (sub 0) MTL File: 'x.blend'\n") == KdSpace::Linear);
+    CHECK(detect_kd_space("\xEF\xBB\xBF# Blender 3.6.0 MTL File: 'None'\r\n") == KdSpace::Linear);
+    CHECK(detect_kd_space("# 3ds Max Wavefront OBJ Exporter\n") == KdSpace::Display);
+    CHECK(detect_kd_space("newmtl a\n# Blender MTL File\n") == KdSpace::Display); // not the first line
+    CHECK(detect_kd_space("") == KdSpace::Display);
+    // The sRGB transfer function: its linear toe, its knee, 0.5 and the ends.
+    CHECK(display_diffuse(glm::vec3(0.5f), KdSpace::Display) == glm::vec3(0.5f));
+    const glm::vec3 d = display_diffuse(glm::vec3(0.0f, 0.002f, 0.5f), KdSpace::Linear);
+    CHECK(d.x == 0.0f);
+    CHECK(d.y == float(12.92 * double(0.002f)));
+    CHECK(d.z == Approx(0.735356983).epsilon(1e-6));
+    CHECK(display_diffuse(glm::vec3(1.0f, -1.0f, 0.0031308f), KdSpace::Linear).x == Approx(1.0f));
+    CHECK(display_diffuse(glm::vec3(1.0f, -1.0f, 0.0031308f), KdSpace::Linear).y == 0.0f);
+    // CommonTree_1's leaf green (Quaternius, written by Blender 2.79) as the
+    // renderer gets it: a mid green, not the near-black of the raw values.
+    ObjScene s = must_parse("mtllib t.mtl\nusemtl Green\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+                            reader_of({{"t.mtl", "# Blender MTL File: 'CommonTree_1.blend'\nnewmtl Green\n"
+                                                 "Kd 0.069954 0.121857 0.047888\n"}}));
+    REQUIRE(s.mesh.materials.size() == 1);
+    CHECK(s.materials[0].mtl.kd_space == KdSpace::Linear);
+    CHECK(s.materials[0].mtl.diffuse == glm::vec3(0.069954f, 0.121857f, 0.047888f)); // as written
+    CHECK(canopy::raster::to_u8(s.mesh.materials[0].diffuse.r) == 0x4b);
+    CHECK(canopy::raster::to_u8(s.mesh.materials[0].diffuse.g) == 0x62);
+    CHECK(canopy::raster::to_u8(s.mesh.materials[0].diffuse.b) == 0x3e);
 }

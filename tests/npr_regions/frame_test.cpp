@@ -185,3 +185,34 @@ TEST_CASE("bad options are errors naming the field", "[regions]") {
     REQUIRE(!f);
     CHECK(f.error().message == "regions: facing rate must be in [0, 1], got 1.500000");
 }
+
+TEST_CASE("the colour pipeline: the base and a palette's paint come out byte for byte", "[regions][colour]") {
+    // docs/colour.md: palette colours are display colours and the style
+    // lights nothing after the masks, so a leaf wholly under one paint is
+    // that paint's bytes; with no layer, the base colour's.
+    RegionOptions o;
+    o.branches = BranchStyle::Hidden;
+    o.base_color = {118, 165, 120};
+    raster::ThreadPool pool(1);
+    for (int layers = 0; layers < 2; ++layers) {
+        if (layers) {
+            RegionLayer l;
+            l.name = "all";
+            l.color = {12, 200, 77};
+            l.contrast = {0.0f, 0.0f}; // a hard step at 0: every leaf's value reaches it
+            o.layers = {l};
+        }
+        const Rgb8 want = layers ? Rgb8{12, 200, 77} : o.base_color;
+        auto f = render_regions(tree(), o, camera(96), pool);
+        REQUIRE(f);
+        size_t leaf = 0, other = 0;
+        for (size_t i = 0; i < f->image.pixels.size(); i += 4) {
+            const uint8_t* p = &f->image.pixels[i];
+            if (p[3] == 0) continue;
+            ++leaf;
+            other += p[0] != want[0] || p[1] != want[1] || p[2] != want[2] || p[3] != 255;
+        }
+        CHECK(leaf > 500);
+        CHECK(other == 0);
+    }
+}
