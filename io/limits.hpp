@@ -51,9 +51,11 @@ inline constexpr uint32_t kMaxGroups = 1u << 20;
 // joiner keeps.
 inline constexpr size_t kMaxLineBytes = size_t(1) << 20;
 
-// Mesh to tree (io/mesh_tree): leaves times segments compared when hanging
-// leaves on their nearest segment (brute force): 2e8 is ~1 s; a real tree
-// has ~1e3 x 1e3.
+// Mesh to tree (io/mesh_tree): cells and segments visited in all when
+// hanging leaves on their nearest segment (io/nearest_segment's grid). A
+// real tree needs about 150 a leaf (canopy_mesh_bench's 200 k leaf cards:
+// 2.9e7); only a hostile one, leaves far from sparse branches, comes near
+// 2e8 (a few seconds).
 inline constexpr uint64_t kMaxNearestWork = 200'000'000;
 
 // Mesh to tree: rings per bark part (MeshTreeOptions::rings is clamped to

@@ -1,11 +1,14 @@
 #include "io/mesh_tree.hpp"
 
+#include "io/nearest_segment.hpp"
+
 #include "core/text.hpp"
 
 #include "io/limits.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -37,16 +40,6 @@ struct UnionFind {
 
 glm::dvec3 dv(glm::vec3 v) {
     return glm::dvec3(v);
-}
-
-double point_segment(const glm::dvec3& p, const plant::Segment& s, glm::dvec3* closest, double* along) {
-    glm::dvec3 d = s.end - s.start;
-    double len2 = glm::dot(d, d);
-    double t = len2 > 0.0 ? std::clamp(glm::dot(p - s.start, d) / len2, 0.0, 1.0) : 0.0;
-    glm::dvec3 q = s.start + d * t;
-    if (closest) *closest = q;
-    if (along) *along = t * std::sqrt(len2);
-    return glm::length(p - q);
 }
 
 // Any unit vector perpendicular to unit `h`.
@@ -111,15 +104,56 @@ Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& opti
             return make_error(ErrorKind::InvalidInput, "mesh_to_tree: vertex index out of range");
     const int rings = std::clamp(options.rings, 1, kMaxRings);
 
-    // Welded vertices: one id per distinct position (uv and normal seams join).
-    std::map<std::tuple<float, float, float>, uint32_t> weld_map;
+    // Welded vertices: one id per distinct position (uv and normal seams
+    // join; -0 and +0 are one), ids in order of first appearance. Sorted, not
+    // mapped: the vertices in position order (ties by index), each run of
+    // equal positions one id, then the ids renumbered by the run's first
+    // vertex.
     std::vector<uint32_t> weld(in.positions.size());
     std::vector<glm::dvec3> wpos;
-    for (size_t v = 0; v < in.positions.size(); ++v) {
-        glm::vec3 p = in.positions[v];
-        auto [it, fresh] = weld_map.emplace(std::make_tuple(p.x, p.y, p.z), uint32_t(wpos.size()));
-        if (fresh) wpos.push_back(dv(p));
-        weld[v] = it->second;
+    {
+        const size_t nv = in.positions.size();
+        // Each coordinate as an unsigned key in the float's order (-0 as +0;
+        // the reader keeps positions finite), then plain integer sorting.
+        auto ordered = [](float f) {
+            if (f == 0.0f) f = 0.0f;
+            uint32_t b;
+            std::memcpy(&b, &f, 4);
+            return (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+        };
+        struct Key {
+            uint32_t x, y, z, v;
+            bool same_place(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+            bool operator<(const Key& o) const {
+                if (x != o.x) return x < o.x;
+                if (y != o.y) return y < o.y;
+                if (z != o.z) return z < o.z;
+                return v < o.v;
+            }
+        };
+        std::vector<Key> keys(nv);
+        for (size_t v = 0; v < nv; ++v) {
+            const glm::vec3& p = in.positions[v];
+            keys[v] = {ordered(p.x), ordered(p.y), ordered(p.z), uint32_t(v)};
+        }
+        std::sort(keys.begin(), keys.end());
+        std::vector<uint32_t> run_first; // per run: its lowest vertex (runs in position order)
+        std::vector<uint32_t> run_of(nv);
+        for (size_t k = 0; k < nv; ++k) {
+            if (k == 0 || !keys[k - 1].same_place(keys[k])) run_first.push_back(keys[k].v);
+            run_of[keys[k].v] = uint32_t(run_first.size() - 1);
+        }
+        std::vector<uint32_t> by_first(run_first.size());
+        std::iota(by_first.begin(), by_first.end(), 0u);
+        std::sort(by_first.begin(), by_first.end(),
+                  [&](uint32_t a, uint32_t b) { return run_first[a] < run_first[b]; });
+        std::vector<uint32_t> id_of_run(run_first.size());
+        wpos.resize(run_first.size());
+        for (size_t i = 0; i < by_first.size(); ++i) {
+            id_of_run[by_first[i]] = uint32_t(i);
+            wpos[i] = dv(in.positions[run_first[by_first[i]]]);
+        }
+        for (size_t v = 0; v < nv; ++v) weld[v] = id_of_run[run_of[v]];
     }
     const size_t nw = wpos.size();
     auto tv = [&](size_t t, int k) { return weld[in.indices[3 * t + size_t(k)]]; };
@@ -251,6 +285,10 @@ Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& opti
     out.bark_parts = roots.size();
 
     std::vector<int32_t> vertex_segment(nw, -1);
+    // One union-find for every part's rings: a part joins only its own
+    // vertices, which are reset after it (a fresh one per part cost the
+    // whole mesh's vertices each time).
+    UnionFind ring(nw);
     std::vector<double> dist(nw, -1.0);
     std::vector<uint32_t> pred(nw, UINT32_MAX);
     std::vector<int> level(nw, 0);
@@ -285,7 +323,6 @@ Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& opti
         double step = maxd > 0.0 ? maxd / rings : 1.0;
         for (uint32_t v : verts) level[v] = std::min(rings - 1, int(dist[v] / step));
         // Ring pieces: vertices of one level joined by edges within that level.
-        UnionFind ring(nw);
         for (uint32_t v : verts)
             for (auto [w, len] : adj[v])
                 if (level[w] == level[v]) ring.join(v, w);
@@ -394,6 +431,7 @@ Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& opti
             segs.push_back(s);
         }
         for (uint32_t v : verts) vertex_segment[v] = int32_t(base + size_t(piece_of[v]));
+        for (uint32_t v : verts) ring.p[v] = v;
     }
     plant::taper_axes(out.tree);
 
@@ -404,21 +442,24 @@ Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& opti
             leaf_uf.join(tv(t, 0), tv(t, 1));
             leaf_uf.join(tv(t, 0), tv(t, 2));
         }
-    std::map<uint32_t, int32_t> leaf_index;
+    std::vector<int32_t> leaf_index(nw, -1); // component root -> leaf, in order of first triangle
     std::vector<std::vector<uint32_t>> leaf_tris;
     out.triangle_leaf.assign(nt, -1);
     for (size_t t = 0; t < nt; ++t) {
         if (!out.triangle_is_leaf[t]) continue;
-        auto [it, fresh] = leaf_index.emplace(leaf_uf.find(tv(t, 0)), int32_t(leaf_tris.size()));
-        if (fresh) leaf_tris.emplace_back();
-        leaf_tris[size_t(it->second)].push_back(uint32_t(t));
-        out.triangle_leaf[t] = it->second;
+        int32_t& li = leaf_index[leaf_uf.find(tv(t, 0))];
+        if (li < 0) {
+            li = int32_t(leaf_tris.size());
+            leaf_tris.emplace_back();
+        }
+        leaf_tris[size_t(li)].push_back(uint32_t(t));
+        out.triangle_leaf[t] = li;
     }
-    if (uint64_t(leaf_tris.size()) * uint64_t(segs.size()) > kMaxNearestWork)
-        return make_error(ErrorKind::LimitExceeded,
-                          std::to_string(leaf_tris.size()) + " leaves and " + std::to_string(segs.size()) +
-                              " branch segments: hanging leaves on branches would compare more than " +
-                              std::to_string(kMaxNearestWork) + " pairs");
+    // The nearest segment through a grid: the brute-force rule's answer
+    // (io/nearest_segment.hpp) at a cost that grows with the leaves.
+    const SegmentGrid grid = build_segment_grid(segs);
+    std::vector<uint32_t> seen;
+    uint64_t nearest_work = 0;
     for (const auto& tris : leaf_tris) {
         std::vector<uint32_t> lv;
         glm::dvec3 centre(0.0), area(0.0);
@@ -433,22 +474,17 @@ Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& opti
         plant::Leaf leaf;
         glm::dvec3 anchor = centre;
         if (!segs.empty()) {
-            double best = 0.0, best_along = 0.0;
-            glm::dvec3 best_q(0.0);
-            for (size_t s = 0; s < segs.size(); ++s) {
-                glm::dvec3 q;
-                double along = 0.0;
-                double d = point_segment(centre, segs[s], &q, &along);
-                if (leaf.parent < 0 || d < best) {
-                    best = d;
-                    best_q = q;
-                    best_along = along;
-                    leaf.parent = int32_t(s);
-                }
-            }
-            anchor = best_q;
+            const Nearest near = nearest_segment(grid, segs, centre, seen, &nearest_work);
+            if (nearest_work > kMaxNearestWork)
+                return make_error(ErrorKind::LimitExceeded,
+                                  std::to_string(leaf_tris.size()) + " leaves and " +
+                                      std::to_string(segs.size()) +
+                                      " branch segments: hanging leaves on branches visited more than " +
+                                      std::to_string(kMaxNearestWork) + " cells and segments");
+            leaf.parent = near.segment;
+            anchor = near.closest;
             leaf.generation = segs[size_t(leaf.parent)].generation;
-            leaf.path_length = segs[size_t(leaf.parent)].path_start + best_along;
+            leaf.path_length = segs[size_t(leaf.parent)].path_start + near.along;
         }
         uint32_t base_v = lv[0];
         for (uint32_t v : lv)
