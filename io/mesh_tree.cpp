@@ -92,6 +92,68 @@ int leaf_word_vote(const std::string& name) {
     return leaf ? 1 : -1;
 }
 
+// A closed leaf part (at most 1 % of its edges on one triangle only) bigger
+// than options.mass_fraction of the whole mesh is a mass of foliage (a crown
+// modelled as one closed surface), not a leaf (cards, open, are leaves
+// however big they are or however they join): it is cut
+// into cells options.mass_cells to the mesh's largest side, each cell's
+// triangles (by centroid) a leaf of their own, numbered in order of their
+// first triangle, in the part's place. So the region style colours a crown
+// in regions (each piece has its own position and facing) and the blob style
+// groups it by the branches the pieces hang on.
+template <class Tv>
+void split_foliage_masses(const MeshTreeOptions& options, const std::vector<glm::dvec3>& wpos, Tv tv,
+                          std::vector<std::vector<uint32_t>>& leaf_tris,
+                          std::vector<int32_t>& triangle_leaf) {
+    if (wpos.empty() || !(options.mass_fraction > 0.0) || options.mass_cells < 1) return;
+    glm::dvec3 lo = wpos[0], hi = wpos[0];
+    for (const glm::dvec3& p : wpos) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const double whole = glm::length(hi - lo);
+    const glm::dvec3 e = hi - lo;
+    const double cell = std::max({e.x, e.y, e.z}) / double(options.mass_cells);
+    if (!(whole > 0.0) || !(cell > 0.0)) return;
+    std::vector<std::vector<uint32_t>> out;
+    for (std::vector<uint32_t>& tris : leaf_tris) {
+        glm::dvec3 plo = wpos[tv(tris[0], 0)], phi = plo;
+        for (uint32_t t : tris)
+            for (int k = 0; k < 3; ++k) {
+                plo = glm::min(plo, wpos[tv(t, k)]);
+                phi = glm::max(phi, wpos[tv(t, k)]);
+            }
+        bool mass = glm::length(phi - plo) > options.mass_fraction * whole;
+        if (mass) {
+            std::map<std::pair<uint32_t, uint32_t>, uint32_t> uses; // edge -> triangles on it
+            for (uint32_t t : tris)
+                for (int k = 0; k < 3; ++k) {
+                    const uint32_t a = tv(t, k), b = tv(t, (k + 1) % 3);
+                    ++uses[{std::min(a, b), std::max(a, b)}];
+                }
+            size_t open = 0;
+            for (const auto& [edge, n] : uses) open += n == 1;
+            mass = open * 100 <= uses.size();
+        }
+        if (!mass) {
+            out.push_back(std::move(tris));
+            continue;
+        }
+        std::map<std::tuple<int64_t, int64_t, int64_t>, size_t> piece; // cell -> index in out
+        for (uint32_t t : tris) {
+            const glm::dvec3 c = (wpos[tv(t, 0)] + wpos[tv(t, 1)] + wpos[tv(t, 2)]) / 3.0;
+            const glm::dvec3 q = glm::floor((c - lo) / cell);
+            const auto key = std::make_tuple(int64_t(q.x), int64_t(q.y), int64_t(q.z));
+            auto [it, fresh] = piece.emplace(key, out.size());
+            if (fresh) out.emplace_back();
+            out[it->second].push_back(t);
+        }
+    }
+    leaf_tris = std::move(out);
+    for (size_t i = 0; i < leaf_tris.size(); ++i)
+        for (uint32_t t : leaf_tris[i]) triangle_leaf[t] = int32_t(i);
+}
+
 Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& options) {
     const raster::Mesh& in = scene.mesh;
     const size_t nt = in.triangle_count();
@@ -455,6 +517,8 @@ Result<MeshTree> mesh_to_tree(const ObjScene& scene, const MeshTreeOptions& opti
         leaf_tris[size_t(li)].push_back(uint32_t(t));
         out.triangle_leaf[t] = li;
     }
+    split_foliage_masses(
+        options, wpos, [&](size_t t, int k) { return tv(t, k); }, leaf_tris, out.triangle_leaf);
     // The nearest segment through a grid: the brute-force rule's answer
     // (io/nearest_segment.hpp) at a cost that grows with the leaves.
     const SegmentGrid grid = build_segment_grid(segs);

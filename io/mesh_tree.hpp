@@ -12,7 +12,8 @@
 //   bound texture with alpha (cut-out cards are leaves); else geometry:
 //   a connected part that is small and flat is a leaf.
 // - Each leaf is one connected component of leaf triangles (triangles
-//   sharing a vertex position).
+//   sharing a vertex position); a closed component as big as half the
+//   mesh is a crown modelled as one mass, cut into cells, each a leaf.
 // - Branches: each connected bark part is cut into rings by geodesic
 //   distance from its lowest point; each ring piece becomes a segment from
 //   its parent piece's centre to its own, radius = mean distance of its
@@ -44,6 +45,12 @@ struct MeshTreeOptions {
     double flat_agreement = 0.6;
     // Rings per bark part along its geodesic length (more: finer segments).
     int rings = 16;
+    // A closed connected leaf part (at most 1 % of its edges open) whose box
+    // diagonal passes this fraction of the whole mesh's is a mass of foliage
+    // (a crown modelled as one closed surface): it is cut into cells of
+    // 1/mass_cells of the mesh's largest side, each a leaf (0 = never cut).
+    double mass_fraction = 0.5;
+    int mass_cells = 8;
 };
 
 // How a triangle's kind was decided.

@@ -5,6 +5,8 @@
 // OBJ text.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <numeric>
 #include <string>
 
 #include "io/mesh_source.hpp"
@@ -244,4 +246,74 @@ TEST_CASE("map_Kd and map_d bind without any binding") {
     CHECK((*r)[1].file.empty());
     REQUIRE(warnings.size() == 1);
     CHECK(warnings[0].message == "material 'Other': map_Kd 'nothere.png' not found");
+}
+
+namespace {
+
+// A cube [0, 2]^3 of leaf material, each face a 4 x 4 grid of quads (a crown
+// modelled as one closed mass), over a bark stick; `hole` leaves one
+// triangle out (the surface is then open, as cards are).
+std::string crown_obj(bool hole) {
+    std::string s =
+        "usemtl Bark\nv 0.95 -2 1\nv 1.05 -2 1\nv 1 -2 1.05\nv 1 0 1\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+    s += "usemtl Leaves\n";
+    int base = 5, faces = 0;
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+            for (int j = 0; j <= 4; ++j)
+                for (int i = 0; i <= 4; ++i) {
+                    double p[3];
+                    p[axis] = side * 2.0;
+                    p[(axis + 1) % 3] = i * 0.5;
+                    p[(axis + 2) % 3] = j * 0.5;
+                    s += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " +
+                         std::to_string(p[2]) + "\n";
+                }
+            for (int j = 0; j < 4; ++j)
+                for (int i = 0; i < 4; ++i) {
+                    const int a = base + j * 5 + i, b = a + 1, c = a + 6, d = a + 5;
+                    const bool out = side == 1; // wind each face outward
+                    s += "f " + std::to_string(a) + " " + std::to_string(out ? b : d) + " " +
+                         std::to_string(c) + "\n";
+                    if (!(hole && ++faces == 1))
+                        s += "f " + std::to_string(a) + " " + std::to_string(c) + " " +
+                             std::to_string(out ? d : b) + "\n";
+                }
+            base += 25;
+        }
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("a crown modelled as one closed mass is cut into leaves; open cards are not") {
+    auto closed = io::parse_obj(crown_obj(false), "crown.obj", {});
+    REQUIRE(closed.ok());
+    auto t = io::mesh_to_tree(*closed, {});
+    REQUIRE(t.ok());
+    // The cube spans more than half the mesh (4 high of 4, over its stick):
+    // cells of 4 / 8 = 0.5, the size of its quads. Each quad's two triangles
+    // share a cell; along the cube's edges and corners the quads of two or
+    // three faces share one: 96 quads in 85 cells (counted apart), 85 leaves.
+    CHECK(t->tree.leaves.size() == 85);
+    std::vector<size_t> per_leaf(t->tree.leaves.size(), 0);
+    for (int32_t l : t->triangle_leaf)
+        if (l >= 0) ++per_leaf[size_t(l)];
+    CHECK(std::count(per_leaf.begin(), per_leaf.end(), size_t(2)) == 75); // a quad alone
+    CHECK(std::accumulate(per_leaf.begin(), per_leaf.end(), size_t(0)) == 192);
+    // Each piece faces out of the cube.
+    size_t outward = 0;
+    for (const plant::Leaf& l : t->tree.leaves)
+        outward += glm::dot(l.up, l.position - glm::dvec3(1, 1, 1)) > 0.0;
+    CHECK(outward == 85);
+    // One triangle out: the surface is open and stays one leaf.
+    auto open = io::parse_obj(crown_obj(true), "open.obj", {});
+    REQUIRE(open.ok());
+    auto u = io::mesh_to_tree(*open, {});
+    REQUIRE(u.ok());
+    CHECK(u->tree.leaves.size() == 1);
+    // Never cut when mass_fraction is 0.
+    io::MeshTreeOptions never;
+    never.mass_fraction = 0.0;
+    CHECK(io::mesh_to_tree(*closed, never)->tree.leaves.size() == 1);
 }
