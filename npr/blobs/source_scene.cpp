@@ -1,5 +1,7 @@
 #include "npr/blobs/source_scene.hpp"
 
+#include <cmath>
+
 #include <string>
 
 #include "plant/bark_leaf_textures.hpp"
@@ -47,8 +49,11 @@ Result<plant::TreeMesh> source_tree_mesh(const plant::TreeModel& model, SourceMe
 
 glm::vec3 mean_colour(const plant::TreeMesh& tm, plant::MeshElement::Kind kind) {
     const raster::Mesh& m = tm.mesh;
-    glm::dvec3 sum(0.0);
-    size_t n = 0;
+    // Weighted by area: the colour a viewer sees most of (a bush's many-sided
+    // berries must not outweigh its leaves).
+    glm::dvec3 sum(0.0), plain(0.0);
+    double n = 0.0;
+    size_t count = 0;
     std::vector<glm::vec3> per_material(m.materials.size());
     std::vector<uint8_t> known(m.materials.size(), 0);
     for (size_t t = 0; t < tm.triangle_element.size(); ++t) {
@@ -65,10 +70,17 @@ glm::vec3 mean_colour(const plant::TreeMesh& tm, plant::MeshElement::Kind kind) 
             }
             c = per_material[id];
         }
-        sum += glm::dvec3(c);
-        ++n;
+        const uint32_t* ix = &m.indices[t * 3];
+        const glm::dvec3 a(m.positions[ix[0]]), b(m.positions[ix[1]]), d(m.positions[ix[2]]);
+        const double area = 0.5 * glm::length(glm::cross(b - a, d - a));
+        sum += glm::dvec3(c) * area;
+        plain += glm::dvec3(c);
+        n += area;
+        ++count;
     }
-    return n ? glm::vec3(sum / double(n)) : glm::vec3(0.8f);
+    if (count == 0) return glm::vec3(0.8f);
+    if (!(n > 0.0) || !std::isfinite(n)) return glm::vec3(plain / double(count)); // no area at all
+    return glm::vec3(sum / n);
 }
 
 void apply_texture_target(plant::TreeMesh& tm, glm::vec3 leaf_colour, glm::vec3 bark_colour,

@@ -17,8 +17,9 @@ namespace canopy::npr::blobs {
 Result<plant::TreeMesh> source_tree_mesh(const plant::TreeModel& model, SourceMesh source,
                                          const plant::MeshOptions& ids);
 
-// Mean colour (material diffuse x texture mean, per triangle, in triangle
-// order) of the leaf or the bark triangles; 0.8 grey when there are none.
+// Mean colour (material diffuse x texture mean, weighted by each triangle's
+// area, summed in triangle order) of the leaf or the bark triangles; 0.8 grey
+// when there are none.
 glm::vec3 mean_colour(const plant::TreeMesh& mesh, plant::MeshElement::Kind kind);
 
 // The texture options on a source mesh: parts not textured get their mean
