@@ -114,7 +114,7 @@ Result<Plan> plan(const TreeModel& m, const MeshOptions& o) {
         p.leaves.push_back(static_cast<uint32_t>(i));
         size_t tris = o.leaf_thickness > 0.0 ? 4 * pts - 4 : pts - 2;
         p.triangles += tris;
-        p.vertices += o.leaf_uv == LeafUv::PerFace ? 3 * tris : (o.leaf_thickness > 0.0 ? 2 * pts : pts);
+        p.vertices += o.leaf_uv == LeafUv::PerFace ? 3 * tris : (o.leaf_thickness > 0.0 ? 4 * pts : pts);
     }
     if (p.triangles > limits::kMaxMeshTriangles)
         return make_error(ErrorKind::LimitExceeded,
@@ -272,9 +272,32 @@ bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
     const MeshElement e{MeshElement::Leaf, li};
     const double half = 0.5 * o.leaf_thickness * l.size;
     const bool solid = o.leaf_thickness > 0.0;
-    // Triangles as (side, i) pairs over a virtual vertex list: 0..m-1 front, m..2m-1 back.
-    auto position = [&](size_t v) { return v < mcount ? pts[v] + nrm * half : pts[v - mcount] - nrm * half; };
-    auto normal = [&](size_t v) { return v < mcount ? nrm : -nrm; };
+    // Triangles over a virtual vertex list: 0..m-1 front, m..2m-1 back, then
+    // the rim (side walls) apart: 2m..3m-1 front edge, 3m..4m-1 back edge.
+    // The rim's normals lean out of the blade (the sheet's normal plus the
+    // outline's outward direction), so the narrow wall shades as a rounded
+    // edge; sharing the sheets' vertices, its normals would run from +n to
+    // -n across it, through zero: a dotted dark line round every leaf.
+    std::vector<glm::dvec3> rim_out(mcount, glm::dvec3(0.0));
+    for (size_t i = 0; i < mcount; ++i) {
+        const glm::dvec3 e1 = pts[i] - pts[(i + mcount - 1) % mcount], e2 = pts[(i + 1) % mcount] - pts[i];
+        const glm::dvec3 out = glm::cross(e1, nrm) + glm::cross(e2, nrm);
+        const double ol = glm::length(out);
+        rim_out[i] = ol > 0.0 && std::isfinite(ol) ? out / ol : glm::dvec3(0.0);
+    }
+    auto position = [&](size_t v) {
+        const size_t i = v % mcount;
+        const bool front = (v / mcount) % 2 == 0;
+        return front ? pts[i] + nrm * half : pts[i] - nrm * half;
+    };
+    auto normal = [&](size_t v) {
+        const size_t i = v % mcount;
+        const glm::dvec3 sheet = (v / mcount) % 2 == 0 ? nrm : -nrm;
+        if (v < 2 * mcount) return sheet;
+        const glm::dvec3 r = sheet + rim_out[i];
+        const double rl = glm::length(r);
+        return rl > 0.0 ? r / rl : sheet;
+    };
     std::vector<uint32_t> tris;
     bool outward = true;
     for (size_t i = 1; i + 1 < mcount; ++i) {
@@ -287,13 +310,13 @@ bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
             tris.insert(tris.end(), {mm, mm + static_cast<uint32_t>(i + 1), mm + static_cast<uint32_t>(i)});
         for (uint32_t i = 0; i < mm; ++i) {
             uint32_t j = (i + 1) % mm;
-            tris.insert(tris.end(), {i, mm + i, mm + j});
-            tris.insert(tris.end(), {i, mm + j, j});
+            tris.insert(tris.end(), {2 * mm + i, 3 * mm + i, 3 * mm + j});
+            tris.insert(tris.end(), {2 * mm + i, 3 * mm + j, 2 * mm + j});
         }
     }
     if (o.leaf_uv == LeafUv::PerLeaf) {
         uint32_t base = 0;
-        size_t vcount = solid ? 2 * mcount : mcount;
+        size_t vcount = solid ? 4 * mcount : mcount;
         for (size_t v = 0; v < vcount; ++v) {
             glm::dvec2 t = uv(v % mcount);
             uint32_t id = em.vertex(position(v), normal(v), t.x, t.y);

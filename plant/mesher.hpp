@@ -18,8 +18,10 @@
 // Leaves (blob paper §3.2): the outline is a fan from the base; the front
 // (normal = leaf up) and the back (reversed) are offset by +-thickness/2 and
 // joined by side walls, so each leaf is a closed, double-sided solid: an
-// outline of m points gives 2m vertices and 4m - 4 triangles (thickness 0:
-// one sheet, m vertices, m - 2 triangles, a two-sided material).
+// outline of m points gives 4m vertices (2m for the sheets, 2m for the rim,
+// whose normals lean out of the blade so its edge shades round, not as a
+// dotted dark line) and 4m - 4 triangles (thickness 0: one sheet, m
+// vertices, m - 2 triangles, a two-sided material).
 // Leaf uvs per leaf (the texture stretched over the blade: u across, v from
 // base 0 to tip 1) or per face (each triangle gets the whole texture, and its
 // own three vertices).

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "helpers.hpp"
 #include "plant/bark_leaf_textures.hpp"
@@ -132,17 +133,36 @@ TEST_CASE("mesher: leaves are closed double-sided solids", "[mesher]") {
     TreeMesh t = mesh(m, o);
     const size_t pts = leaf_outline(LeafShape::Ovate).size();
     REQUIRE(pts == 14);
-    CHECK(t.mesh.positions.size() == 2 * pts);
+    CHECK(t.mesh.positions.size() == 4 * pts); // the sheets, then the rim's own vertices
     CHECK(t.mesh.triangle_count() == 4 * pts - 4);
     CHECK(t.leaf_triangles == 4 * pts - 4);
     check_sane(t.mesh);
-    // Watertight: every undirected edge is used by exactly two triangles, once each way.
+    // Watertight: every undirected edge (vertices welded by position: the
+    // rim has its own) is used by exactly two triangles, once each way.
+    std::map<std::tuple<float, float, float>, uint32_t> weld;
+    auto at = [&](uint32_t v) {
+        const glm::vec3 p = t.mesh.positions[v];
+        return weld.emplace(std::make_tuple(p.x, p.y, p.z), uint32_t(weld.size())).first->second;
+    };
     std::map<std::pair<uint32_t, uint32_t>, int> edges;
     for (size_t i = 0; i < t.mesh.indices.size(); i += 3)
-        for (int k = 0; k < 3; ++k) edges[{t.mesh.indices[i + k], t.mesh.indices[i + (k + 1) % 3]}] += 1;
+        for (int k = 0; k < 3; ++k)
+            edges[{at(t.mesh.indices[i + k]), at(t.mesh.indices[i + (k + 1) % 3])}] += 1;
+    CHECK(weld.size() == 2 * pts);
     for (const auto& [e, count] : edges) {
         CHECK(count == 1);
         CHECK(edges.count({e.second, e.first}) == 1);
+    }
+    // The rim's normals lean out of the blade: up (front edge) or down (back
+    // edge), and away from the blade's middle, never through zero.
+    glm::vec3 mid(0.0f);
+    for (size_t v = 0; v < pts; ++v) mid += t.mesh.positions[v] / float(pts);
+    for (size_t v = 2 * pts; v < 4 * pts; ++v) {
+        const glm::vec3 n = t.mesh.normals[v];
+        CHECK(glm::length(n) == Approx(1.0f));
+        CHECK((v < 3 * pts ? n.z > 0.3f : n.z < -0.3f));
+        const glm::vec3 off = t.mesh.positions[v] - mid;
+        CHECK(n.x * off.x + n.y * off.y > 0.0f);
     }
     // Front at +thickness/2 along the leaf normal (+z), back at -thickness/2.
     CHECK(t.mesh.positions[0].z == Approx(0.01f));

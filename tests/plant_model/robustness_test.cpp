@@ -112,7 +112,7 @@ TEST_CASE("the default tree's mesh bytes are fixed (gcc and clang, any -O)", "[r
     REQUIRE(t.ok());
     auto m = mesh_tree(t->model);
     REQUIRE(m.ok());
-    CHECK(m->mesh.positions.size() == 46053u);
+    CHECK(m->mesh.positions.size() == 80073u); // leaves: 4 vertices per outline point (sheets and rim)
     CHECK(m->mesh.triangle_count() == 76796u);
-    CHECK(mesh_hash(m->mesh) == 0x75458a29811bee67ull);
+    CHECK(mesh_hash(m->mesh) == 0x35bfab2edf486489ull);
 }
