@@ -262,7 +262,9 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
     if (set.stills)
         sub->add_option("--passes", args->passes, "Folder for the style's intermediate passes")
             ->group(kGroupOutput);
-    sub->add_option("--background", args->background, "Background colour #rrggbb[aa] or 'transparent'")
+    sub->add_option(
+           "--background", args->background,
+           "Background colour #rrggbb[aa], a CSS name or 'transparent' (default: white, for every style)")
         ->check(color_check())
         ->group(kGroupOutput);
 

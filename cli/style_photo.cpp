@@ -63,7 +63,7 @@ Result<raster::ImageRGBA8> photo_image(const PhotoArgs& a, const StyleContext& c
     raster::ClipMesh cm = raster::transform(ctx.mesh ? *ctx.mesh : premeshed->mesh, ctx.camera, *ctx.pool);
     raster::ImageRGBA8 img;
     raster::ShadeOptions so;
-    so.background = ctx.background_set ? ctx.background : glm::vec4(0.86f, 0.89f, 0.92f, 1.0f);
+    so.background = ctx.background; // white unless --background: every style's default
     raster::LightSet lights = photo_lights();
     if (!a.key_light.empty()) // checked by number_list(3) while parsing
         parse_numbers(a.key_light, 3, &lights.lights[0].vector.x);

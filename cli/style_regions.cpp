@@ -287,8 +287,8 @@ Result<raster::ImageRGBA8> region_image(const RegionArgs& a, const StyleContext&
         extras.trace->leaf_pixels = std::move(f->leaf_pixels);
     }
     raster::ImageRGBA8 out = std::move(f->image);
-    if (!o->background && ctx.background_set && ctx.background.a > 0.0f) {
-        // An opaque --background colour under the tree.
+    if (!o->background && ctx.background.a > 0.0f) {
+        // The --background colour (white unless given, as every style) under the tree.
         const uint8_t bg[4] = {raster::to_u8(ctx.background.r), raster::to_u8(ctx.background.g),
                                raster::to_u8(ctx.background.b), 255};
         for (size_t i = 0; i < out.pixels.size(); i += 4)

@@ -41,8 +41,8 @@ struct StyleContext {
     std::string output;                           // PNG to write (atomically)
     std::string passes_dir;                       // "" = no intermediate passes
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
-    bool background_set = false;                  // --background was given (else the style's own default)
-    raster::WorkBudget* budget = nullptr;         // --max-work: every draw and per-pixel pass charges it
+    bool background_set = false;          // --background was given (else white, every style's default)
+    raster::WorkBudget* budget = nullptr; // --max-work: every draw and per-pixel pass charges it
 };
 
 // What `canopy animate` asks of a style: the shot, and for the blob style
