@@ -111,9 +111,11 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
     if (!a.background.empty()) {
         auto bg = parse_color(a.background);
         if (!bg)
-            return report(make_error(ErrorKind::InvalidInput, "--background: expected #rrggbb, #rrggbbaa or "
-                                                              "'transparent', got '" +
-                                                                  a.background + "'"));
+            return report(
+                make_error(ErrorKind::InvalidInput,
+                           "--background: expected #rrggbb, rrggbb, #rrggbbaa, a CSS colour name or "
+                           "'transparent', got '" +
+                               a.background + "'"));
         ctx.background = *bg;
         ctx.background_set = true;
     }

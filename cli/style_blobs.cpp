@@ -55,7 +55,9 @@ Status finish(const BlobArgs& a, BlobOptions& o) {
     if (a.scene_ambient) o.scene_lights.ambient = glm::vec3(*a.scene_ambient);
     if (!a.outline_color.empty()) {
         auto c = parse_color(a.outline_color);
-        if (!c) return usage("--outline-color: expected #rrggbb, got '" + quote_input(a.outline_color) + "'");
+        if (!c)
+            return usage("--outline-color: expected #rrggbb, rrggbb or a CSS colour name, got '" +
+                         quote_input(a.outline_color) + "'");
         o.outline_color = glm::vec3(*c);
     }
     if (!a.outline_direction.empty() && !parse_numbers(a.outline_direction, 2, &o.outline_direction.x))
@@ -147,6 +149,15 @@ Result<BlobOptions> options_for(const BlobArgs& a, const StyleContext& ctx) {
         o.division_diameter = ctx.division_diameter;
     if (ctx.background_set) o.background = ctx.background;
     if (Status st = finish(a, o); !st) return st.error();
+    // Ink the colour of the page vanishes where the outline runs over it (a
+    // white outline on the default white): said, not refused.
+    const glm::vec3 bg(o.background);
+    const glm::vec3 gap = glm::abs(o.outline_color - bg);
+    if (std::max(o.outline_width, o.outline_wide_width) > 0.0f && o.outline_mix >= 0.5f &&
+        o.background.a > 0.0f && std::max({gap.r, gap.g, gap.b}) < 0.1f)
+        std::fprintf(
+            stderr, "canopy: warning: --outline-color is the background's colour: the outlines will not show "
+                    "against it (change --outline-color or --background)\n");
     return o;
 }
 

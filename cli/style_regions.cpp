@@ -59,23 +59,14 @@ Error usage(const std::string& m) {
     return make_error(ErrorKind::InvalidInput, m);
 }
 
-// "RRGGBB" or "#RRGGBB" (the other styles' colours start with '#').
+// A paint colour: "RRGGBB", "#RRGGBB" or a CSS name, as every colour option.
 bool parse_hex(const std::string& text, Rgb8& out) {
-    const std::string s = !text.empty() && text[0] == '#' ? text.substr(1) : text;
-    if (s.size() != 6) return false;
-    for (int i = 0; i < 3; ++i) {
-        int v = 0;
-        for (int k = 0; k < 2; ++k) {
-            char c = s[size_t(2 * i + k)];
-            int d = c >= '0' && c <= '9'   ? c - '0'
-                    : c >= 'a' && c <= 'f' ? c - 'a' + 10
-                    : c >= 'A' && c <= 'F' ? c - 'A' + 10
-                                           : -1;
-            if (d < 0) return false;
-            v = v * 16 + d;
-        }
-        out[size_t(i)] = uint8_t(v);
-    }
+    // #rrggbb, rrggbb or a CSS name (cli/options parse_color), opaque only.
+    const std::string t = ascii_lower(text);
+    if (t == "transparent" || t.size() == 9 || (t.size() == 8 && t[0] != '#')) return false;
+    const auto c = parse_color(text);
+    if (!c) return false;
+    out = {raster::to_u8(c->r), raster::to_u8(c->g), raster::to_u8(c->b)};
     return true;
 }
 
@@ -129,7 +120,8 @@ Status edit_layer(const std::string& spec, RegionOptions& o) {
         if (known_slf) continue;
         if (key == "color") {
             if (!parse_hex(value, layer->color))
-                return usage(flag + "color: expected RRGGBB, got '" + quote_input(value) + "'");
+                return usage(flag + "color: expected RRGGBB, #RRGGBB or a CSS colour name, got '" +
+                             quote_input(value) + "'");
         } else if (key == "contrast") {
             float p[2];
             if (!parse_numbers(value, 2, p))
@@ -216,10 +208,12 @@ Result<RegionOptions> options_from(const RegionArgs& a) {
                       : a.branches == "hidden"  ? npr::regions::BranchStyle::Hidden
                                                 : npr::regions::BranchStyle::Palette;
     if (!a.branch_color.empty() && !parse_hex(a.branch_color, o->branch_color))
-        return usage("--branch-color: expected RRGGBB in hex, got '" + quote_input(a.branch_color) + "'");
+        return usage("--branch-color: expected RRGGBB, #RRGGBB or a CSS colour name, got '" +
+                     quote_input(a.branch_color) + "'");
     if (a.branch_shade) o->branch_shade = *a.branch_shade;
     if (!a.base_color.empty() && !parse_hex(a.base_color, o->base_color))
-        return usage("--base-color: expected RRGGBB in hex, got '" + quote_input(a.base_color) + "'");
+        return usage("--base-color: expected RRGGBB, #RRGGBB or a CSS colour name, got '" +
+                     quote_input(a.base_color) + "'");
     if (a.clear_layers) o->layers.clear();
     for (const auto& e : a.layer_edits)
         if (Status s = edit_layer(e, *o); !s) {
@@ -352,8 +346,9 @@ Style regions_style() {
         const CLI::Validator hex(
             [](std::string& t) -> std::string {
                 Rgb8 c;
-                return parse_hex(t, c) ? std::string()
-                                       : "expected RRGGBB in hex, got '" + quote_input(t) + "'";
+                return parse_hex(t, c)
+                           ? std::string()
+                           : "expected RRGGBB, #RRGGBB or a CSS colour name, got '" + quote_input(t) + "'";
             },
             "RRGGBB");
         app.add_option("--base-color", args->base_color,

@@ -86,3 +86,42 @@ TEST_CASE("a tree cut off by a --painting smaller than it is said, not silent", 
     std::remove(painting.c_str());
     std::remove(out.c_str());
 }
+
+TEST_CASE("colours: #rrggbb, rrggbb, #rrggbbaa or a CSS name on every colour option; one default page",
+          "[cli]") {
+    std::string err;
+    const std::string a = tmp("c1.png"), b = tmp("c2.png"), c = tmp("c3.png");
+    // The same colour three ways: the same pixels.
+    REQUIRE(
+        run_canopy("render --style regions --size 64x64 --background ForestGreen --base-color tomato -o " + a,
+                   &err) == 0);
+    REQUIRE(
+        run_canopy("render --style regions --size 64x64 --background 228b22 --base-color '#FF6347' -o " + b,
+                   &err) == 0);
+    CHECK(slurp(a) == slurp(b));
+    auto img = canopy::io::read_image(a);
+    REQUIRE(img);
+    CHECK(img->at(0, 0)[0] == 0x22);
+    CHECK(img->at(0, 0)[1] == 0x8b);
+    CHECK(img->at(0, 0)[2] == 0x22);
+    // Every style's default background: opaque white.
+    for (const char* style : {"photo", "blobs", "regions"}) {
+        REQUIRE(run_canopy(std::string("render --size 48x48 --style ") + style + " -o " + c, &err) == 0);
+        auto d = canopy::io::read_image(c);
+        REQUIRE(d);
+        CHECK(std::vector<uint8_t>(d->at(0, 0), d->at(0, 0) + 4) == std::vector<uint8_t>{255, 255, 255, 255});
+    }
+    CHECK(run_canopy("render --size 48x48 --background nocolour -o " + c, &err) == 2);
+    CHECK(
+        err.find("expected #rrggbb, rrggbb, #rrggbbaa, a CSS colour name or 'transparent', got 'nocolour'") !=
+        std::string::npos);
+    // Ink the colour of the page is said.
+    REQUIRE(run_canopy("render --size 48x48 --style blobs --outline-color white -o " + c, &err) == 0);
+    CHECK(err ==
+          "canopy: warning: --outline-color is the background's colour: the outlines will not show against "
+          "it (change --outline-color or --background)\n");
+    REQUIRE(run_canopy("render --size 48x48 --style blobs --outline-color white --background black -o " + c,
+                       &err) == 0);
+    CHECK(err.empty());
+    for (const std::string& f : {a, b, c}) std::remove(f.c_str());
+}
