@@ -183,6 +183,11 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
         if (Status s = VideoPipe::check(a.video); !s) return report(s.error());
     PreparedRender p;
     if (int code = prepare_render(a.r, styles, sub, p); code != kExitOk) return code;
+    if (p.ctx.output_format != io::ImageFormat::Png)
+        return report(make_error(ErrorKind::InvalidInput,
+                                 "canopy animate writes PNG frames (their manifests and --skip-existing "
+                                 "compare pixels, which JPEG does not keep); use --video for a movie",
+                                 a.r.output));
     if (!p.style->animate) return report(usage("--style " + p.style->name + ": this style cannot animate"));
 
     // The shot.

@@ -14,7 +14,7 @@
 namespace canopy::cli {
 namespace {
 
-int render_test_scene(const RenderArgs& a, Size size, raster::ThreadPool& pool) {
+int render_test_scene(const RenderArgs& a, Size size, io::ImageFormat format, raster::ThreadPool& pool) {
     raster::Mesh mesh = test_scene_mesh();
     raster::Camera cam = test_scene_camera(size.width, size.height);
     raster::ClipMesh cm = raster::transform(mesh, cam, pool);
@@ -23,7 +23,7 @@ int render_test_scene(const RenderArgs& a, Size size, raster::ThreadPool& pool) 
     so.background = glm::vec4(0.78f, 0.84f, 0.9f, 1.0f);
     if (Status s = raster::render_phong(cm, {}, raster::default_lights(), so, img, pool); !s)
         return report(s.error());
-    if (Status s = io::write_png(a.output, img); !s) return report(s.error());
+    if (Status s = io::write_image(a.output, img, format); !s) return report(s.error());
     return kExitOk;
 }
 
@@ -31,7 +31,7 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     if (a.list_keys) return list_keys(sub);
     PreparedRender p;
     if (int code = prepare_render(a, styles, sub, p); code != kExitOk) return code;
-    if (a.test_scene) return render_test_scene(a, p.size, *p.pool);
+    if (a.test_scene) return render_test_scene(a, p.size, p.ctx.output_format, *p.pool);
     return p.style->render(p.ctx);
 }
 

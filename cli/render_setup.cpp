@@ -193,6 +193,11 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
     ctx.budget = out.budget.get();
     ctx.pool = out.pool.get();
     ctx.output = a.output;
+    {
+        auto format = io::output_format(a.output, a.format);
+        if (!format) return report(format.error());
+        ctx.output_format = *format;
+    }
     ctx.passes_dir = a.passes;
     if (!a.passes.empty()) {
         std::error_code ec;
@@ -260,6 +265,11 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
     sub->add_option("-o,--output", args->output, set.output_help)
         ->check(non_empty_path())
         ->capture_default_str()
+        ->group(kGroupOutput);
+    sub->add_option("--format", args->format,
+                    "Output format, png or jpeg (default: by the output's extension; JPEG is for looking at, "
+                    "PNG for comparing: docs/ci.md)")
+        ->check(CLI::IsMember({"png", "jpeg", "jpg"}))
         ->group(kGroupOutput);
     if (set.stills)
         sub->add_option("--passes", args->passes, "Folder for the style's intermediate passes")

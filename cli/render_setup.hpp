@@ -30,6 +30,7 @@ struct RenderArgs {
     std::string size = "1024x1024";
     int threads = 0;
     std::string output = "canopy.png";
+    std::string format; // --format png|jpeg; empty = by the output's extension
     std::string style = "photo";
     std::string passes;
     std::string background;
@@ -45,8 +46,8 @@ struct RenderArgs {
 struct RenderOptionSet {
     bool stills = true; // --passes, --test-scene (render only)
     std::string output_help =
-        "Output PNG file: replaced atomically; a device or FIFO is written in place; - is "
-        "standard output";
+        "Output image, PNG or JPEG by its extension (.png, .jpg, .jpeg; none: PNG; others refused): replaced "
+        "atomically; a device or FIFO is written in place; - is standard output";
 };
 
 // Registers the tree, render, output, camera and style options on `sub`.

@@ -259,7 +259,8 @@ Style blobs_style() {
         if (!f) return report(f.error());
         if (want_passes)
             if (Status st = write_passes(ctx.passes_dir, passes, f->image); !st) return report(st.error());
-        if (Status st = io::write_png(ctx.output, f->image); !st) return report(st.error());
+        if (Status st = io::write_image(ctx.output, f->image, ctx.output_format); !st)
+            return report(st.error());
         return int(kExitOk);
     };
     s.animate = [a](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {

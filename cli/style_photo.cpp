@@ -99,7 +99,7 @@ Style photo_style() {
     s.render = [args](const StyleContext& ctx) {
         auto img = photo_image(*args, ctx, nullptr);
         if (!img) return report(img.error());
-        if (Status st = io::write_png(ctx.output, *img); !st) return report(st.error());
+        if (Status st = io::write_image(ctx.output, *img, ctx.output_format); !st) return report(st.error());
         return int(kExitOk);
     };
     s.animate = [args](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {

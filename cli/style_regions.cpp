@@ -311,7 +311,7 @@ int render(const RegionArgs& a, const StyleContext& ctx) {
                         100.0 * passes.shares.covers[k], 100.0 * passes.shares.dominant[k]);
         }
     }
-    if (Status st = io::write_png(ctx.output, *out); !st) return report(st.error());
+    if (Status st = io::write_image(ctx.output, *out, ctx.output_format); !st) return report(st.error());
     return int(kExitOk);
 }
 

@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include "core/status.hpp"
+#include "io/image_io.hpp"
 #include "npr/animate/blob_animation.hpp"
 #include "npr/animate/camera_path.hpp"
 #include "npr/blobs/composite.hpp"
@@ -38,9 +39,10 @@ struct StyleContext {
     double division_diameter = 0.0; // the blob grouping the source suggests (0 = the style decides)
     raster::Camera camera;          // frames the tree; width/height are the output size
     raster::ThreadPool* pool = nullptr;
-    std::string output;                           // PNG to write (atomically)
-    std::string passes_dir;                       // "" = no intermediate passes
-    glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
+    std::string output;                                   // image to write (atomically)
+    io::ImageFormat output_format = io::ImageFormat::Png; // by -o's extension or --format
+    std::string passes_dir;                               // "" = no intermediate passes
+    glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f};         // RGBA in [0, 1]; alpha 0 = transparent
     bool background_set = false;          // --background was given (else white, every style's default)
     raster::WorkBudget* budget = nullptr; // --max-work: every draw and per-pixel pass charges it
 };

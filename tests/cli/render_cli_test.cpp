@@ -125,3 +125,28 @@ TEST_CASE("colours: #rrggbb, rrggbb, #rrggbbaa or a CSS name on every colour opt
     CHECK(err.empty());
     for (const std::string& f : {a, b, c}) std::remove(f.c_str());
 }
+
+TEST_CASE("the output format follows -o's extension or --format; others are refused, nothing written",
+          "[cli]") {
+    std::string err;
+    const std::string jpg = tmp("f.JPG"), png = tmp("f.png"), tif = tmp("f.tif");
+    std::remove(tif.c_str());
+    REQUIRE(run_canopy("render --size 48x40 -o " + jpg, &err) == 0);
+    const std::string j = slurp(jpg);
+    REQUIRE(j.size() > 100);
+    CHECK((uint8_t(j[0]) == 0xFF && uint8_t(j[1]) == 0xD8)); // a JPEG, by its bytes
+    auto decoded = canopy::io::read_image(jpg);
+    REQUIRE(decoded);
+    CHECK(decoded->width == 48);
+    REQUIRE(run_canopy("render --size 48x40 --format jpeg -o " + png, &err) == 0); // --format wins
+    CHECK(uint8_t(slurp(png)[0]) == 0xFF);
+    CHECK(run_canopy("render --size 48x40 -o " + tif, &err) == 3);
+    CHECK(err ==
+          "canopy: " + tif +
+              ": output: '.tif' is not a format Canopy writes (.png, .jpg, .jpeg); give one, or --format "
+              "png|jpeg\n");
+    CHECK(slurp(tif).empty());
+    CHECK(run_canopy("animate --frames 0-1 --size 32x32 -o " + tmp("anim_%02d.jpg"), &err) == 3);
+    CHECK(err.find("canopy animate writes PNG frames") != std::string::npos);
+    for (const std::string& f : {jpg, png}) std::remove(f.c_str());
+}
