@@ -211,8 +211,15 @@ Style blobs_style() {
                        "blobs: outline = mix(blob colour, outline colour, this)")
             ->check(field_check(&BlobOptions::outline_mix))
             ->capture_default_str();
-        app.add_option("--outline-width", o.outline_width, "blobs: outline width in pixels")
+        app.add_option("--outline-width", o.outline_width,
+                       "blobs: outline width, pixels at a --outline-reference frame (scaled with the image)")
             ->check(field_check(&BlobOptions::outline_width))
+            ->capture_default_str();
+        app.add_option(
+               "--outline-reference", o.outline_reference,
+               "blobs: frame size (shorter side, pixels) the outline widths are for; a frame of s pixels "
+               "draws them s/this as wide (0 = fixed pixels)")
+            ->check(field_check(&BlobOptions::outline_reference))
             ->capture_default_str();
         app.add_option("--outline-wide-width", o.outline_wide_width,
                        "blobs: outline width on the side facing --outline-direction")

@@ -79,6 +79,8 @@ Status read_blob_options(const toml::table& t, BlobOptions& o) {
             num(o.outline_width);
         else if (key == "outline_wide_width")
             num(o.outline_wide_width);
+        else if (key == "outline_reference")
+            num(o.outline_reference);
         else if (key == "outline_direction")
             s = vec<2>(node, key, &o.outline_direction.x);
         else if (key == "silhouettes") {

@@ -90,6 +90,11 @@ struct BlobOptions {
     float outline_width = 1.0f;
     float outline_wide_width = 3.5f;
     glm::vec2 outline_direction{-1.0f, 0.0f};
+    // The frame size the widths are for (its shorter side, pixels): a frame
+    // of s pixels draws them s / outline_reference times as wide (at most
+    // limits::kMaxOutlineWidth), so an outline is the same share of the
+    // picture at any size; 0 = the widths are fixed pixels.
+    float outline_reference = 256.0f;
 
     // Per-leaf silhouette edges on the detail (§4.2.2, Raskar & Cohen), one
     // pixel wide. Tone -1 = black, 0 = the average leaf colour, +1 = white.

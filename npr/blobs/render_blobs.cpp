@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "npr/blobs/blend_mask.hpp"
 #include "npr/blobs/blob_shape.hpp"
@@ -439,6 +441,15 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     return r;
 }
 
+// The outline widths for this frame: BlobOptions::outline_reference.
+std::pair<float, float> frame_outline_widths(const BlobOptions& o, const raster::Camera& camera) {
+    const float scale = o.outline_reference > 0.0f
+                            ? float(std::min(camera.width, camera.height)) / o.outline_reference
+                            : 1.0f;
+    return {std::min(o.outline_width * scale, limits::kMaxOutlineWidth),
+            std::min(o.outline_wide_width * scale, limits::kMaxOutlineWidth)};
+}
+
 } // namespace
 
 Status validate_blob_options(const BlobOptions& o) {
@@ -458,6 +469,9 @@ Status validate_blob_options(const BlobOptions& o) {
         !(o.outline_wide_width >= 0.0f && o.outline_wide_width <= limits::kMaxOutlineWidth))
         return bad("outline widths: expected 0 to " + std::to_string(int(limits::kMaxOutlineWidth)) +
                    " pixels");
+    if (!(o.outline_reference >= 0.0f && o.outline_reference <= 16384.0f))
+        return bad("outline reference: expected 0 to 16384 pixels, got " +
+                   std::to_string(o.outline_reference));
     if (!(o.outline_mix >= 0.0f && o.outline_mix <= 1.0f))
         return bad("outline mix: expected a number in [0, 1], got " + std::to_string(o.outline_mix));
     if (!(o.detail >= 0.0f && o.detail <= 1.0f))
@@ -500,8 +514,7 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     if (!tree.status) return tree.status.error();
 
     Shared sh{scene, options, camera, tree, blend_lights(options.blend_light, camera), {}, {}, budget};
-    sh.outline.thin = options.outline_width;
-    sh.outline.wide = options.outline_wide_width;
+    std::tie(sh.outline.thin, sh.outline.wide) = frame_outline_widths(options, camera);
     glm::vec2 dir(options.outline_direction.x, -options.outline_direction.y);
     const float dl = glm::length(dir);
     sh.outline.direction = dl > 0.0f ? dir / dl : glm::vec2(0.0f);
@@ -614,7 +627,7 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
     if (!tree.status) return tree.status.error();
     const VertexScreen vs = vertex_screen(tree, pool);
     const size_t n = scene.leafy.size();
-    const int pad = int(std::ceil(options.outline_wide_width)) + 3; // the regions render_blobs uses
+    const int pad = int(std::ceil(frame_outline_widths(options, camera).second)) + 3; // render_blobs' regions
     std::vector<BlobShape> out(n);
     std::vector<Status> status(n);
     std::vector<Scratch> scratch(size_t(pool.size()));

@@ -94,3 +94,28 @@ TEST_CASE("canopy render --style blobs: a bad flag value is a usage error naming
     std::getline(in, line);
     CHECK(line == "canopy: --blend-light: expected 3 comma-separated numbers, got '1,2' (see --help)");
 }
+
+TEST_CASE("outline widths scale with the frame: a 384-pixel frame draws them 1.5 times as wide", "[blobs]") {
+    const auto& t = test::grown("broadleaf");
+    const raster::Camera cam = test::preset_camera("broadleaf", 384, 384);
+    raster::ThreadPool pool(2);
+    BlobOptions scaled; // 1 and 3.5 pixels at 256: 1.5 and 5.25 here
+    BlobOptions fixed;
+    fixed.outline_reference = 0.0f;
+    fixed.outline_width = 1.5f;
+    fixed.outline_wide_width = 5.25f;
+    auto a = render_blobs(t.model, scaled, cam, pool);
+    auto b = render_blobs(t.model, fixed, cam, pool);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    CHECK(a->image.pixels == b->image.pixels);
+    fixed.outline_width = 1.0f; // the same pixels as at 256: thinner here
+    fixed.outline_wide_width = 3.5f;
+    auto c = render_blobs(t.model, fixed, cam, pool);
+    REQUIRE(c.ok());
+    CHECK(a->image.pixels != c->image.pixels);
+    BlobOptions bad;
+    bad.outline_reference = -1.0f;
+    CHECK(validate_blob_options(bad).error().message ==
+          "outline reference: expected 0 to 16384 pixels, got -1.000000");
+}
