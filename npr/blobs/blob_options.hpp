@@ -86,7 +86,7 @@ struct BlobOptions {
     // outward normal points along it. Direction in screen space with y UP;
     // the paper thickens edges "to the left" of the blob: (-1, 0).
     glm::vec3 outline_color{0.0f, 0.0f, 0.0f};
-    float outline_mix = 0.75f;
+    float outline_mix = 1.0f; // black: "The edges are black" (§6, both the tree and the bush)
     float outline_width = 1.0f;
     float outline_wide_width = 3.5f;
     glm::vec2 outline_direction{-1.0f, 0.0f};
