@@ -33,8 +33,8 @@ using npr::blobs::BlobOptions;
 struct BlobArgs {
     BlobOptions o;
     std::optional<double> division_diameter;
-    std::string blend_light, scene_light, outline_color, outline_direction, texture = "both",
-                                                                            texture_mapping = "leaf";
+    std::string blend_light, scene_light, outline_color, outline_direction,
+        texture = "both", texture_mapping = "leaf", outline_curve = "bspline";
     std::optional<float> scene_ambient;
 };
 
@@ -80,6 +80,13 @@ Status finish(const BlobArgs& a, BlobOptions& o) {
     else
         return usage("--blobs-texture-mapping: expected leaf or face, got '" +
                      quote_input(a.texture_mapping) + "'");
+    if (a.outline_curve == "bspline")
+        o.outline_curve = npr::blobs::OutlineCurve::BSpline;
+    else if (a.outline_curve == "through-points")
+        o.outline_curve = npr::blobs::OutlineCurve::ThroughPoints;
+    else
+        return usage("--outline-curve: expected bspline or through-points, got '" +
+                     quote_input(a.outline_curve) + "'");
     return npr::blobs::validate_blob_options(o);
 }
 
@@ -214,6 +221,11 @@ Style blobs_style() {
         app.add_option("--outline-width", o.outline_width,
                        "blobs: outline width, pixels at a --outline-reference frame (scaled with the image)")
             ->check(field_check(&BlobOptions::outline_width))
+            ->capture_default_str();
+        app.add_option("--outline-curve", a->outline_curve,
+                       "blobs: the outline through the shrink-wrapped points: bspline (the paper's, inside "
+                       "them) or through-points (passes through them: more leaves inside)")
+            ->check(CLI::IsMember({"bspline", "through-points"}))
             ->capture_default_str();
         app.add_option(
                "--outline-reference", o.outline_reference,

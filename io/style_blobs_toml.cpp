@@ -120,6 +120,18 @@ Status read_blob_options(const toml::table& t, BlobOptions& o) {
                 else
                     s = at(node, "blobs.texture_mapping: expected \"leaf\" or \"face\", got \"" + v + "\"");
             }
+        } else if (key == "outline_curve") {
+            std::string v;
+            s = string(node, "blobs." + key, v);
+            if (s) {
+                if (v == "bspline")
+                    o.outline_curve = npr::blobs::OutlineCurve::BSpline;
+                else if (v == "through-points")
+                    o.outline_curve = npr::blobs::OutlineCurve::ThroughPoints;
+                else
+                    s = at(node, "blobs.outline_curve: expected \"bspline\" or \"through-points\", got \"" +
+                                     v + "\"");
+            }
         } else if (key == "structure_level")
             s = integer(node, key, o.structure_level);
         else if (key == "division_diameter") {

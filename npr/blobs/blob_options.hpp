@@ -6,6 +6,8 @@
 // are a one-to-one copy of this struct and nothing hides in the code.
 #pragma once
 
+#include "npr/blobs/bspline.hpp"
+
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -90,6 +92,10 @@ struct BlobOptions {
     float outline_width = 1.0f;
     float outline_wide_width = 3.5f;
     glm::vec2 outline_direction{-1.0f, 0.0f};
+    // The outline's curve through the shrink-wrapped points: the paper's
+    // B-spline (inside the points: leaf tips fall outside the blob), or one
+    // through them (more of the group's leaves inside; bspline.hpp).
+    OutlineCurve outline_curve = OutlineCurve::BSpline;
     // The frame size the widths are for (its shorter side, pixels): a frame
     // of s pixels draws them s / outline_reference times as wide (at most
     // limits::kMaxOutlineWidth), so an outline is the same share of the

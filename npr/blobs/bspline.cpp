@@ -14,6 +14,14 @@ void bspline_weights(float t, float w[4]) {
     w[3] = t3 / 6.0f;
 }
 
+void catmull_rom_weights(float t, float w[4]) {
+    const float t2 = t * t, t3 = t2 * t;
+    w[0] = (-t3 + 2.0f * t2 - t) / 2.0f;
+    w[1] = (3.0f * t3 - 5.0f * t2 + 2.0f) / 2.0f;
+    w[2] = (-3.0f * t3 + 4.0f * t2 + t) / 2.0f;
+    w[3] = (t3 - t2) / 2.0f;
+}
+
 namespace detail {
 
 void bspline_scalar(const float* xs, const float* ys, int n, const float* weights, int samples, float* ox,
@@ -31,12 +39,17 @@ void bspline_scalar(const float* xs, const float* ys, int n, const float* weight
 } // namespace detail
 
 std::vector<glm::vec2> bspline_closed(std::span<const glm::vec2> control, int samples_per_span,
-                                      bool scalar_reference) {
+                                      bool scalar_reference, OutlineCurve curve) {
     const int n = int(control.size());
     const int s = std::clamp(samples_per_span, 1, limits::kMaxSplineSamples);
     if (n < 3) return {control.begin(), control.end()};
     std::vector<float> w(size_t(4 * s));
-    for (int j = 0; j < s; ++j) bspline_weights(float(j) / float(s), &w[size_t(4 * j)]);
+    for (int j = 0; j < s; ++j) {
+        if (curve == OutlineCurve::ThroughPoints)
+            catmull_rom_weights(float(j) / float(s), &w[size_t(4 * j)]);
+        else
+            bspline_weights(float(j) / float(s), &w[size_t(4 * j)]);
+    }
     std::vector<float> xs(static_cast<size_t>(n)), ys(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         xs[size_t(i)] = control[size_t(i)].x;

@@ -13,6 +13,7 @@
 // the SIMD kernel (spans in lanes) gives the same bits.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -23,8 +24,18 @@ namespace canopy::npr::blobs {
 // The basis weights at t (exact in the order above).
 void bspline_weights(float t, float w[4]);
 
+// The outline's curve. BSpline is the paper's (above): smooth, but inside
+// the control points, so the leaf tips they landed on fall outside it.
+// ThroughPoints is the closed Catmull-Rom spline over the same spans, which
+// passes through every control point: b0 = (-t^3 + 2t^2 - t)/2, b1 = (3t^3
+// - 5t^2 + 2)/2, b2 = (-3t^3 + 4t^2 + t)/2, b3 = (t^3 - t^2)/2 (point i*S
+// is P[i]); the same kernels blend it.
+enum class OutlineCurve : uint8_t { BSpline, ThroughPoints };
+void catmull_rom_weights(float t, float w[4]);
+
 std::vector<glm::vec2> bspline_closed(std::span<const glm::vec2> control, int samples_per_span,
-                                      bool scalar_reference = false);
+                                      bool scalar_reference = false,
+                                      OutlineCurve curve = OutlineCurve::BSpline);
 
 namespace detail {
 // out: n*samples points. xs/ys: control points. weights: 4 per sample.

@@ -243,7 +243,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     const ShrinkWrap& sw = w.sw;
     times.shrink_wrap += since(t);
     const std::vector<glm::vec2> poly =
-        bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference);
+        bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference, sh.opt.outline_curve);
     std::vector<uint8_t>& inside = sc.inside;
     fill_polygon(poly, W, H, inside);
     times.spline += since(t);

@@ -9,7 +9,9 @@
 
 #include "blob_scene.hpp"
 #include "io/image_io.hpp"
+#include "npr/blobs/bspline.hpp"
 #include "npr/blobs/render_blobs.hpp"
+#include "npr/common/polygon.hpp"
 #include "plant/grouping.hpp"
 #include "support/golden.hpp"
 
@@ -118,4 +120,45 @@ TEST_CASE("outline widths scale with the frame: a 384-pixel frame draws them 1.5
     bad.outline_reference = -1.0f;
     CHECK(validate_blob_options(bad).error().message ==
           "outline reference: expected 0 to 16384 pixels, got -1.000000");
+}
+
+TEST_CASE("outline curves: the one through the points keeps more of each group's leaves inside", "[blobs]") {
+    // Each group's covered pixels inside its own outline (the group drawn
+    // alone, the outline filled), over the default tree at 256x256.
+    const auto& t = test::grown("broadleaf");
+    const raster::Camera cam = test::preset_camera("broadleaf", 256, 256);
+    raster::ThreadPool pool(1);
+    BlobOptions o;
+    auto scene = build_blob_scene(t.model, o);
+    REQUIRE(scene.ok());
+    auto shapes = blob_shapes(*scene, o, cam, pool);
+    REQUIRE(shapes.ok());
+    const raster::ClipMesh cm = raster::transform(scene->mesh.mesh, cam, pool);
+    size_t covered = 0, inside_bspline = 0, inside_through = 0;
+    for (size_t k = 0; k < scene->leafy.size(); ++k) {
+        const BlobShape& b = (*shapes)[k];
+        if (!b.visible) continue;
+        raster::GBuffer g;
+        REQUIRE(group_render(cm, scene->triangles[k], raster::Rect{0, 0, 256, 256}, g, pool).ok());
+        for (OutlineCurve curve : {OutlineCurve::BSpline, OutlineCurve::ThroughPoints}) {
+            const auto poly = bspline_closed(b.points, o.spline_samples, false, curve);
+            std::vector<uint8_t> in;
+            npr::fill_polygon(poly, 256, 256, in);
+            size_t n = 0;
+            for (size_t i = 0; i < in.size(); ++i) n += g.id[i] != 0 && in[i];
+            (curve == OutlineCurve::BSpline ? inside_bspline : inside_through) += n;
+        }
+        for (uint32_t id : g.id) covered += id != 0;
+    }
+    INFO("covered " << covered << ", inside the B-spline " << inside_bspline << ", through the points "
+                    << inside_through);
+    CHECK(covered > 5000);
+    CHECK(inside_through > inside_bspline);
+    // The paper's curve loses a real share of the leaves; through the points, less.
+    CHECK(double(inside_bspline) < 0.9 * double(covered));
+    CHECK(double(covered - inside_through) < 0.9 * double(covered - inside_bspline)); // 29 % lost, not 35 %
+    // Through the points: at each span's start the curve is the control point.
+    const BlobShape& any = (*shapes)[0];
+    const auto poly = bspline_closed(any.points, 4, true, OutlineCurve::ThroughPoints);
+    for (size_t i = 0; i < any.points.size(); ++i) CHECK(poly[i * 4] == any.points[i]);
 }
