@@ -29,6 +29,7 @@ TEST_CASE("blob kernels: each SIMD target matches the scalar reference bit for b
     const float r = enclosing_radius(m, c);
     const ShrinkWrap sw_ref = shrink_wrap(m, c, r, 37, 0.2f, true);
     const auto spline_ref = bspline_closed(sw_ref.points, 7, true);
+    const auto through_ref = bspline_closed(sw_ref.points, 7, true, OutlineCurve::ThroughPoints);
     std::vector<uint8_t> inside;
     npr::fill_polygon(spline_ref, 64, 48, inside);
     OutlineStyle st{1.0f, 3.5f, {-0.6f, 0.8f}};
@@ -101,6 +102,7 @@ TEST_CASE("blob kernels: each SIMD target matches the scalar reference bit for b
         CHECK(sw.steps == sw_ref.steps);
         CHECK(sw.landed == sw_ref.landed);
         CHECK(bspline_closed(sw_ref.points, 7, false) == spline_ref);
+        CHECK(bspline_closed(sw_ref.points, 7, false, OutlineCurve::ThroughPoints) == through_ref);
         std::vector<float> ink;
         outline_ink(spline_ref, inside, 64, 48, st, ink, false);
         CHECK(ink == ink_ref);
