@@ -3,6 +3,8 @@
 // along it for every query, on trees shaped to be hard for a grid.
 #include <catch2/catch.hpp>
 
+#include "support/lcg.hpp"
+
 #include <cstring>
 
 #include "io/nearest_segment.hpp"
@@ -11,12 +13,7 @@ using namespace canopy;
 
 namespace {
 
-struct Lcg {
-    uint64_t s;
-    double next() { // [0, 1)
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        return double(s >> 11) * (1.0 / 9007199254740992.0);
-    }
+struct Lcg : test::Lcg {
     glm::dvec3 in(glm::dvec3 lo, glm::dvec3 hi) {
         return lo + (hi - lo) * glm::dvec3(next(), next(), next());
     }

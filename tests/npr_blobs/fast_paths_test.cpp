@@ -3,6 +3,8 @@
 // random blobs: the results must be bit-identical, not just close.
 #include <catch2/catch.hpp>
 
+#include "support/lcg.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -16,13 +18,7 @@ using namespace canopy::npr::blobs;
 
 namespace {
 
-struct Lcg {
-    uint64_t s;
-    double next() { // [0, 1)
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        return double(s >> 11) * (1.0 / 9007199254740992.0);
-    }
-};
+using canopy::test::Lcg;
 
 void fill_reference(const std::vector<glm::vec2>& polygon, int width, int height,
                     std::vector<uint8_t>& mask) {
