@@ -64,6 +64,7 @@ int run_lsystem(const LsystemArgs& a) {
     if (!src) return report(src.error());
     const plant::TreeModel& model = src->tree.model;
     double dd = a.division_diameter >= 0.0 ? a.division_diameter : src->division_diameter;
+    if (!(dd > 0.0)) dd = plant::default_division_diameter(model); // as the blob style groups it
     plant::Grouping grouping = plant::group_leaves(model, dd);
 
     if (a.stats || a.json) {
@@ -155,8 +156,10 @@ Runner add_lsystem(CLI::App& app) {
     sub->add_option(
         "--obj", a->obj,
         "Write the tree as OBJ (+ .mtl, + .json sidecar with generation, diameter, path length, group)");
-    sub->add_option("--division-diameter", a->division_diameter,
-                    "Leaf-group threshold for --stats and --obj (default: the preset's)");
+    sub->add_option(
+        "--division-diameter", a->division_diameter,
+        "Leaf-group threshold for --stats and --obj (default: the preset's; for an L-system file 0.35 "
+        "of its thickest branch, as the blob style)");
     return [a] { return run_lsystem(*a); };
 }
 
