@@ -199,7 +199,7 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     shot.fov = float(a.r.fov);
     shot.margin = float(a.r.margin);
     anim::View start;
-    angles_of(p.direction, start.azimuth, start.elevation);
+    angles_of(p.loaded->direction, start.azimuth, start.elevation);
     start.distance = a.distance_from;
     shot.path.from = start;
     shot.path.to = start;
@@ -213,7 +213,7 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     }
     if (Status s = anim::sort_keys(shot.path.keys); !s) return report(s.error());
     if (Status s = anim::validate_shot(shot); !s) return report(s.error());
-    const anim::Framing framing = anim::frame_shot(shot, p.frame_points, p.frame_pad);
+    const anim::Framing framing = anim::frame_shot(shot, p.loaded->frame_points, p.loaded->frame_pad);
 
     // Which frames.
     auto all = a.frames.empty() ? Result<std::vector<int>>(anim::all_frames(shot.frame_count))

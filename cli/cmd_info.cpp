@@ -24,12 +24,12 @@ std::string hex_colour(glm::vec3 c) {
 }
 
 struct InfoArgs {
-    MeshSourceArgs mesh;
+    scene::MeshSpec mesh;
     bool json = false;
 };
 
 int run_info(const InfoArgs& a) {
-    auto m = load_mesh(a.mesh);
+    auto m = scene::load_mesh(a.mesh);
     if (!m) return report(m.error());
     const io::ObjScene& s = m->scene;
     const io::MeshTree& t = m->tree;

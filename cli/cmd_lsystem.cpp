@@ -8,7 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/tree_source.hpp"
+#include "cli/render_setup.hpp"
 #include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "plant/grouping.hpp"
@@ -17,12 +17,13 @@
 #include "plant/lsystem/lsystem.hpp"
 #include "plant/mesher.hpp"
 #include "plant/obj_export.hpp"
+#include "scene/tree_source.hpp"
 
 namespace canopy::cli {
 namespace {
 
 struct LsystemArgs {
-    TreeSourceArgs source;
+    scene::TreeSpec source;
     bool stats = false;
     bool json = false;
     bool print = false;
@@ -57,12 +58,12 @@ int run_lsystem(LsystemArgs& a) {
         if (!v) return report(v.error());
         view = *v;
     }
-    auto extra = read_function_files(a.source);
+    auto extra = scene::read_function_files(a.source);
     if (!extra) return report(extra.error());
-    auto table =
-        plant::load_functions(view, a.source.view_file, *extra, include_reader(name, a.source.allow_outside));
+    auto table = plant::load_functions(view, a.source.view_file, *extra,
+                                       scene::include_reader(name, a.source.allow_outside));
     if (!table) return report(table.error());
-    auto ls = plant::parse_lsystem(text, name, include_reader(name, a.source.allow_outside), &*table);
+    auto ls = plant::parse_lsystem(text, name, scene::include_reader(name, a.source.allow_outside), &*table);
     if (!ls) return report(ls.error());
     for (const std::string& w : ls->warnings) std::fprintf(stderr, "canopy: warning: %s\n", w.c_str());
     plant::DeriveOptions dopt;
@@ -79,8 +80,8 @@ int run_lsystem(LsystemArgs& a) {
         if (!a.print) std::printf("%zu modules after %d steps\n", d->string.size(), d->steps);
         return kExitOk;
     }
-    a.source.echo_printf = false; // its printf text was shown by the derivation above
-    auto src = load_tree(a.source);
+    a.source.print = nullptr; // its printf text was shown by the derivation above
+    auto src = scene::load_tree(a.source);
     if (!src) return report(src.error());
     const plant::TreeModel& model = src->tree.model;
     double dd = a.division_diameter >= 0.0 ? a.division_diameter : src->division_diameter;

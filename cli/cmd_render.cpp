@@ -10,6 +10,7 @@
 #include "io/image_io.hpp"
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
+#include "scene/render.hpp"
 
 namespace canopy::cli {
 namespace {
@@ -32,7 +33,26 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     PreparedRender p;
     if (int code = prepare_render(a, styles, sub, p); code != kExitOk) return code;
     if (a.test_scene) return render_test_scene(a, p.size, p.ctx.output_format, *p.pool);
-    return p.style->render(p.ctx);
+    if (Status st = p.style->configure(p.scene); !st) return report(st.error());
+    // The library draws the still (scene/render.hpp): a program that links
+    // it gets these very pixels from the same Scene.
+    StillPasses passes;
+    scene::RenderOptions ro;
+    ro.pool = p.pool.get();
+    ro.warn = print_warning;
+    const bool want_passes = !p.ctx.passes_dir.empty();
+    if (want_passes) {
+        ro.blob_passes = &passes.blobs;
+        ro.region_passes = &passes.regions;
+    }
+    auto image = scene::render(p.scene, *p.loaded, ro);
+    if (!image) return report(image.error());
+    if (want_passes && p.style->write_passes)
+        if (Status st = p.style->write_passes(p.ctx.passes_dir, p.scene, passes, *image); !st)
+            return report(st.error());
+    if (Status st = io::write_image(p.ctx.output, *image, p.ctx.output_format); !st)
+        return report(st.error());
+    return kExitOk;
 }
 
 } // namespace

@@ -8,13 +8,13 @@
 #include <memory>
 
 #include "cli/render_setup.hpp"
-#include "cli/tree_source.hpp"
 #include "io/apng.hpp"
 #include "io/image_io.hpp"
 #include "npr/animate/blob_animation.hpp"
 #include "npr/animate/keyframes.hpp"
 #include "npr/blobs/render_blobs.hpp"
 #include "raster/camera.hpp"
+#include "scene/tree_source.hpp"
 
 namespace canopy::cli {
 namespace {
@@ -31,7 +31,7 @@ constexpr int kStripFrames = 9; // Fig. 6: "depth blending over 9 frames"
 
 // A tree as `canopy animate --preset NAME --style blobs` loads it.
 struct Subject {
-    TreeSource src;
+    scene::TreeSource src;
     npr::blobs::BlobOptions options;
     npr::blobs::BlobScene scene;
     std::vector<glm::vec3> points; // what the framing must hold (as prepare_render)
@@ -40,9 +40,9 @@ struct Subject {
 };
 
 Result<std::unique_ptr<Subject>> load_subject(const char* preset) {
-    TreeSourceArgs args;
+    scene::TreeSpec args;
     args.preset = preset;
-    auto src = load_tree(args);
+    auto src = scene::load_tree(args);
     if (!src) return src.error();
     auto s = std::make_unique<Subject>();
     s->src = std::move(*src);

@@ -1,49 +1,14 @@
-// cli/mesh_source: a tree from a mesh file, as the commands take it (OBJ,
-// textures bound by --texture MATERIAL=FILE or the MTL, leaves inferred by
-// io/mesh_tree), so `info` and `render` read meshes the same way.
+// cli/mesh_source: the flags that say how a mesh file is read
+// (scene/mesh_source.hpp reads it), shared by `info`, `render` and `animate`.
 #pragma once
-
-#include <string>
-#include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "core/status.hpp"
-#include "io/mesh_tree.hpp"
-#include "io/obj.hpp"
-#include "io/texture_bind.hpp"
+#include "scene/mesh_source.hpp"
 
 namespace canopy::cli {
 
-struct MeshSourceArgs {
-    std::string file;
-    std::vector<std::string> textures;       // "MATERIAL=FILE"
-    std::vector<std::string> texture_dirs;   // searched after the OBJ's folder
-    std::vector<std::string> leaf_materials; // override of the leaf rules
-    bool decode_textures = true;             // false: resolve only (no pixels, alpha rule unused)
-    // --allow-outside-paths: the OBJ's mtllib and its MTL's map_Kd/map_d may
-    // name files outside the OBJ's folder and the texture folders.
-    bool allow_outside = false;
-    // --kd-space: what the MTL's Kd values are; "auto" = as the library's
-    // header says (io::detect_kd_space: Blender's are linear).
-    std::string kd_space = "auto";
-    size_t scene_textures = 0; // the first this many `textures` came from a scene file (confined)
-};
-
-struct LoadedMesh {
-    io::ObjScene scene;
-    std::vector<io::BoundTexture> textures; // per scene material
-    io::MeshTree tree;
-    std::vector<Error> warnings; // texture warnings (the OBJ's own are in scene.warnings)
-};
-
 // Adds --texture, --textures-dir, --leaf-material, --kd-space and --allow-outside-paths to `sub`.
-void add_mesh_options(CLI::App* sub, MeshSourceArgs& args);
-
-// Reads args.file. The OBJ's folder, then args.texture_dirs, then
-// "<folder>/../Textures" and "<folder>/Textures" are searched for textures;
-// what the mesh names (mtllib, map_Kd, map_d) must lie inside those folders
-// unless args.allow_outside (io/confine.hpp).
-Result<LoadedMesh> load_mesh(const MeshSourceArgs& args);
+void add_mesh_options(CLI::App* sub, scene::MeshSpec& args);
 
 } // namespace canopy::cli

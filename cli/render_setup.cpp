@@ -7,7 +7,6 @@
 
 #include "cli/exit_codes.hpp"
 #include "cli/scene_file.hpp"
-#include "cli/work_limits.hpp"
 #include "core/text.hpp"
 #include "io/scene_toml.hpp"
 #include "raster/dmath.hpp"
@@ -20,14 +19,6 @@ bool ends_with(const std::string& s, const char* suffix) {
     const std::string x(suffix);
     if (s.size() < x.size()) return false;
     return ascii_lower(s.substr(s.size() - x.size())) == x;
-}
-
-// Direction toward the camera from azimuth (degrees about +y, 0 = +z) and elevation.
-glm::dvec3 direction_from(double azimuth_deg, double elevation_deg) {
-    double sa, ca, se, ce;
-    dmath::sincos(dmath::radians(azimuth_deg), &sa, &ca);
-    dmath::sincos(dmath::radians(elevation_deg), &se, &ce);
-    return {ce * sa, se, ce * ca};
 }
 
 // Decides the tree source from the positional input and the scene file.
@@ -57,26 +48,18 @@ int resolve_sources(RenderArgs& a, CLI::App& sub) {
                                                         "' and --lsystem '" + quote_input(a.lsystem) + "'"));
         a.source.file = a.lsystem;
     }
-    int sources = int(!a.source.file.empty()) + int(!a.mesh.file.empty()) + int(!a.source.preset.empty());
-    if (sources > 1)
-        return report(
-            make_error(ErrorKind::InvalidInput, "give one tree: a preset, an L-system file or a mesh, not " +
-                                                    std::to_string(sources)));
-    // A view file belongs to an L-system file: a preset has its own view and
-    // a mesh has none, so one given with them would be ignored in silence.
-    if (!a.source.view_file.empty() && a.source.file.empty())
-        return report(
-            make_error(ErrorKind::InvalidInput,
-                       "--view-file '" + quote_input(a.source.view_file) + "' needs an L-system file (.l); " +
-                           (a.mesh.file.empty() ? "a preset brings its own view" : "a mesh has no view")));
     return kExitOk;
 }
 
 } // namespace
 
-void angles_of(glm::dvec3 dir, double& azimuth, double& elevation) {
-    azimuth = dmath::atan2(dir.x, dir.z) * (180.0 / dmath::kPi);
-    elevation = dmath::atan2(dir.y, std::sqrt(dir.x * dir.x + dir.z * dir.z)) * (180.0 / dmath::kPi);
+void print_warning(std::string_view text) {
+    std::fprintf(stderr, "canopy: warning: %.*s\n", int(text.size()), text.data());
+}
+
+void print_to_stderr(std::string_view text) {
+    std::fwrite(text.data(), 1, text.size(), stderr);
+    std::fflush(stderr);
 }
 
 int list_keys(CLI::App& sub) {
@@ -107,7 +90,18 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
         return report(
             make_error(ErrorKind::InvalidInput, "--style: unknown style '" + quote_input(a.style) + "'"));
 
-    StyleContext& ctx = out.ctx;
+    scene::Scene& sc = out.scene;
+    sc.tree = a.source;
+    sc.tree.print = print_to_stderr;
+    sc.mesh = a.mesh;
+    sc.style = out.style->kind;
+    sc.width = size->width;
+    sc.height = size->height;
+    sc.camera.azimuth = a.azimuth;
+    sc.camera.elevation = a.elevation;
+    sc.camera.fov = a.fov;
+    sc.camera.margin = a.margin;
+    sc.max_work = a.max_work;
     if (!a.background.empty()) {
         auto bg = parse_color(a.background);
         if (!bg)
@@ -116,80 +110,23 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
                            "--background: expected #rrggbb, rrggbb, #rrggbbaa, a CSS colour name or "
                            "'transparent', got '" +
                                a.background + "'"));
-        ctx.background = *bg;
-        ctx.background_set = true;
+        sc.background = *bg;
     }
-    // The tree: grown (preset, L-system) or read (mesh).
-    const plant::TreeModel* tree = nullptr;
-    glm::dvec3 dir{0.0, 0.0, 1.0};
-    std::string name;
-    if (!a.mesh.file.empty()) {
-        auto m = load_mesh(a.mesh);
-        if (!m) return report(m.error());
-        out.loaded = std::move(*m);
-        for (const Error& w : out.loaded->scene.warnings)
-            std::fprintf(stderr, "canopy: warning: %s\n", w.to_string().c_str());
-        for (const Error& w : out.loaded->warnings)
-            std::fprintf(stderr, "canopy: warning: %s\n", w.to_string().c_str());
-        tree = &out.loaded->tree.tree;
-        name = a.mesh.file;
-        if (out.loaded->tree.mesh.indices.empty())
-            return report(make_error(ErrorKind::InvalidInput, "the mesh has no triangles", name));
-    } else {
-        auto src = load_tree(a.source);
-        if (!src) return report(src.error());
-        out.grown = std::move(*src);
-        tree = &out.grown->tree.model;
-        dir = out.grown->camera_direction;
-        name = out.grown->name;
-        ctx.preset = out.grown->preset;
-        ctx.division_diameter = out.grown->division_diameter;
-    }
-    const plant::TreeModel& model = *tree;
-    if (!out.loaded && plant::bounds_of(model).empty)
-        return report(make_error(ErrorKind::InvalidInput, name + ": the tree has no geometry"));
-    if (a.azimuth || a.elevation) {
-        // Start from the source's own direction for whichever angle is not given.
-        double az, el;
-        angles_of(dir, az, el);
-        dir = direction_from(a.azimuth.value_or(az), a.elevation.value_or(el));
-    }
-    out.direction = dir;
-    ctx.tree = &model;
-    if (out.loaded) {
-        ctx.mesh = &out.loaded->tree.mesh;
-        ctx.mesh_triangle_leaf = &out.loaded->tree.triangle_leaf;
-        ctx.mesh_triangle_segment = &out.loaded->tree.triangle_segment;
-    }
-    // Frame what is drawn: a mesh's vertices, or segment ends and leaves
-    // padded by the largest leaf and branch.
-    std::vector<glm::vec3>& pts = out.frame_points;
-    float pad = 0.0f;
-    if (out.loaded) {
-        const raster::Mesh& m = out.loaded->tree.mesh;
-        pts.reserve(m.indices.size());
-        for (uint32_t i : m.indices) pts.push_back(m.positions[i]); // only what triangles use
-    } else {
-        for (const auto& seg : model.segments) {
-            pts.emplace_back(seg.start);
-            pts.emplace_back(seg.end);
-            pad = std::max(pad, float(seg.radius_start));
-        }
-        for (const auto& leaf : model.leaves) {
-            pts.emplace_back(leaf.position);
-            pad = std::max(pad, float(leaf.size));
-        }
-        for (const auto& p : model.polygon_points) pts.emplace_back(p);
-    }
-    out.frame_pad = pad;
-    if (Status s = raster::check_frameable(pts, pad); !s)
-        return report(make_error(ErrorKind::InvalidInput, s.error().message, name));
-    ctx.camera = raster::frame_points(pts, pad, -glm::vec3(dir), glm::vec3(0, 1, 0), float(a.fov),
-                                      size->width, size->height, float(a.margin));
-    // The work budget: --max-work times the image's pixels (cli/work_limits.hpp).
-    out.budget =
-        std::make_unique<raster::WorkBudget>(work_budget_pixels(a.max_work, size->width, size->height),
-                                             work_budget_message(a.max_work, size->width, size->height));
+    if (Status st = scene::validate_scene(sc); !st) return report(st.error());
+    // The tree: grown (preset, L-system) or read (mesh), and framed.
+    auto loaded = scene::load_scene(sc);
+    if (!loaded) return report(loaded.error());
+    out.loaded = std::move(*loaded);
+    for (const Error& w : out.loaded->warnings) print_warning(w.to_string());
+    StyleContext& ctx = out.ctx;
+    static_cast<scene::DrawContext&>(ctx) = out.loaded->draw();
+    ctx.background = sc.background;
+    ctx.warn = print_warning;
+    // The work budget of a still, and of each frame of a shot: --max-work
+    // times the image's pixels (scene/work_limits.hpp).
+    out.budget = std::make_unique<raster::WorkBudget>(
+        scene::work_budget_pixels(a.max_work, size->width, size->height),
+        scene::work_budget_message(a.max_work, size->width, size->height));
     ctx.budget = out.budget.get();
     ctx.pool = out.pool.get();
     ctx.output = a.output;
@@ -259,10 +196,10 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
     sub->add_option("--max-work", args->max_work,
                     set.stills
                         ? "Work budget: pixel visits allowed, as a multiple of the image's pixels (0 = "
-                          "no bound; cli/work_limits.hpp)"
+                          "no bound; scene/work_limits.hpp)"
                         : "Work budget of each frame (and of each blob keyframe): pixel visits allowed, "
-                          "as a multiple of a frame's pixels (0 = no bound; cli/work_limits.hpp)")
-        ->check(CLI::Range(0.0, kMaxMaxWork))
+                          "as a multiple of a frame's pixels (0 = no bound; scene/work_limits.hpp)")
+        ->check(CLI::Range(0.0, scene::kMaxMaxWork))
         ->capture_default_str()
         ->group(kGroupRender);
 

@@ -17,16 +17,19 @@
 #include "cli/mesh_source.hpp"
 #include "cli/options.hpp"
 #include "cli/styles.hpp"
-#include "cli/tree_source.hpp"
 #include "raster/thread_pool.hpp"
+#include "scene/load_scene.hpp"
+#include "scene/scene.hpp"
+#include "scene/tree_source.hpp"
+#include "scene/work_limits.hpp"
 
 namespace canopy::cli {
 
 struct RenderArgs {
     std::string input; // .l, .obj or .toml
     std::string lsystem;
-    TreeSourceArgs source;
-    MeshSourceArgs mesh;
+    scene::TreeSpec source;
+    scene::MeshSpec mesh;
     std::string size = "1024x1024";
     int threads = 0;
     std::string output = "canopy.png";
@@ -39,7 +42,7 @@ struct RenderArgs {
     double margin = 1.05;
     bool test_scene = false;
     bool list_keys = false;
-    double max_work = 256.0; // cli/work_limits.hpp kDefaultMaxWork
+    double max_work = scene::kDefaultMaxWork;
 };
 
 // Which of render's options a command takes.
@@ -57,19 +60,16 @@ void add_render_options(CLI::App* sub, RenderArgs& args, const std::vector<Style
 // Every scene-file key of `sub` with its flag, one per line.
 int list_keys(CLI::App& sub);
 
-// A loaded tree, its style and the context a style renders from. Not
-// movable: the context points into it.
+// The scene of the flags, its loaded tree, its style and the context a
+// style animates from. Not movable: the context points into it.
 struct PreparedRender {
-    std::optional<TreeSource> grown;
-    std::optional<LoadedMesh> loaded;
+    scene::Scene scene; // the style's part is filled by Style::configure (run_render)
+    std::unique_ptr<scene::LoadedScene> loaded;
     const Style* style = nullptr;
     Size size;
     std::unique_ptr<raster::ThreadPool> pool;
     std::unique_ptr<raster::WorkBudget> budget; // a still's (--max-work)
     StyleContext ctx;                           // camera framed for the still (a render's)
-    glm::dvec3 direction{0.0, 0.0, 1.0}; // toward the camera, as the source and --azimuth/--elevation say
-    std::vector<glm::vec3> frame_points; // what the framing must hold
-    float frame_pad = 0.0f;              // each point grown by this
 
     PreparedRender() = default;
     PreparedRender(const PreparedRender&) = delete;
@@ -81,7 +81,12 @@ struct PreparedRender {
 // ready. Errors are reported on stderr.
 int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub, PreparedRender& out);
 
-// Azimuth and elevation (degrees) of a direction toward the camera.
-void angles_of(glm::dvec3 dir, double& azimuth, double& elevation);
+// Prints a warning: "canopy: warning: TEXT".
+void print_warning(std::string_view text);
+
+// Where an L-system's printf text goes on the command line.
+void print_to_stderr(std::string_view text);
+
+using scene::angles_of;
 
 } // namespace canopy::cli

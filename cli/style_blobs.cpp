@@ -24,6 +24,7 @@
 #include "plant/skin.hpp"
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
+#include "scene/draw.hpp"
 
 namespace canopy::cli {
 namespace {
@@ -146,26 +147,14 @@ CLI::Validator blend_check(T npr::blobs::BlendLight::*field) {
     return library_check<T>([field](BlobOptions& o, T v) { o.blend_light.*field = v; });
 }
 
-// The options a render or a shot draws with: the flags, the tree's own
-// division diameter unless one is given, the background; validated.
-Result<BlobOptions> options_for(const BlobArgs& a, const StyleContext& ctx) {
-    BlobOptions o = a.o;
-    if (a.division_diameter)
-        o.division_diameter = *a.division_diameter;
-    else if (ctx.division_diameter > 0.0)
-        o.division_diameter = ctx.division_diameter;
-    if (ctx.background_set) o.background = ctx.background;
-    if (Status st = finish(a, o); !st) return st.error();
-    // Ink the colour of the page vanishes where the outline runs over it (a
-    // white outline on the default white): said, not refused.
-    const glm::vec3 bg(o.background);
-    const glm::vec3 gap = glm::abs(o.outline_color - bg);
-    if (std::max(o.outline_width, o.outline_wide_width) > 0.0f && o.outline_mix >= 0.5f &&
-        o.background.a > 0.0f && std::max({gap.r, gap.g, gap.b}) < 0.1f)
-        std::fprintf(
-            stderr, "canopy: warning: --outline-color is the background's colour: the outlines will not show "
-                    "against it (change --outline-color or --background)\n");
-    return o;
+// The blob spec of the flags (the library adds the tree's division diameter
+// and the background, and validates: scene::blob_options).
+Result<scene::BlobsSpec> spec_from(const BlobArgs& a) {
+    scene::BlobsSpec spec;
+    spec.options = a.o;
+    spec.division_diameter = a.division_diameter;
+    if (Status st = finish(a, spec.options); !st) return st.error();
+    return spec;
 }
 
 } // namespace
@@ -175,6 +164,7 @@ Style blobs_style() {
     Style s;
     s.name = "blobs";
     s.help = "Dudley & Grimm: leaf groups as outlined colour washes with photoreal detail";
+    s.kind = scene::Style::Blobs;
     s.add_options = [a](CLI::App& app) {
         BlobOptions& o = a->o;
         app.add_option("--control-points", o.control_points, "blobs: shrink-wrap control points per blob")
@@ -263,27 +253,18 @@ Style blobs_style() {
                        "(default: the preset's; for meshes and L-system files 0.35 of the thickest branch)")
             ->check(positive_number());
     };
-    s.render = [a](const StyleContext& ctx) {
-        auto opts = options_for(*a, ctx);
-        if (!opts) return report(opts.error());
-        const BlobOptions& o = *opts;
-        npr::blobs::BlobPasses passes;
-        const bool want_passes = !ctx.passes_dir.empty();
-        // A mesh from a file is drawn with its own triangles.
-        auto scene = npr::blobs::build_blob_scene(
-            *ctx.tree, o, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
-        if (!scene) return report(scene.error());
-        auto f = npr::blobs::render_blobs(*scene, o, ctx.camera, *ctx.pool, want_passes ? &passes : nullptr,
-                                          ctx.budget);
-        if (!f) return report(f.error());
-        if (want_passes)
-            if (Status st = write_passes(ctx.passes_dir, passes, f->image); !st) return report(st.error());
-        if (Status st = io::write_image(ctx.output, f->image, ctx.output_format); !st)
-            return report(st.error());
-        return int(kExitOk);
+    s.configure = [a](scene::Scene& sc) -> Status {
+        auto spec = spec_from(*a);
+        if (!spec) return spec.error();
+        sc.blobs = std::move(*spec);
+        return {};
     };
+    s.write_passes = [](const std::string& dir, const scene::Scene&, const StillPasses& p,
+                        const raster::ImageRGBA8& frame) { return write_passes(dir, p.blobs, frame); };
     s.animate = [a](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
-        auto opts = options_for(*a, ctx);
+        auto spec = spec_from(*a);
+        if (!spec) return spec.error();
+        auto opts = scene::blob_options(*spec, ctx);
         if (!opts) return opts.error();
         BlobOptions o = *opts;
         if (Status st = npr::animate::validate_blob_animation(setup.blobs); !st) return st.error();

@@ -3,15 +3,12 @@
 #include <optional>
 #include <string>
 
-#include "cli/exit_codes.hpp"
 #include "cli/options.hpp"
 #include "cli/styles.hpp"
-#include "io/image_io.hpp"
 #include "npr/animate/tree_motion.hpp"
 #include "plant/mesher.hpp"
 #include "plant/skin.hpp"
-#include "raster/rasterizer.hpp"
-#include "raster/shade.hpp"
+#include "scene/draw.hpp"
 
 namespace canopy::cli {
 namespace {
@@ -23,55 +20,15 @@ struct PhotoArgs {
     std::optional<float> ambient;
 };
 
-// A key light from up-right-front and a cool fill from the left, over a soft
-// ambient: reads as daylight without a sky.
-raster::LightSet photo_lights() {
-    raster::LightSet s;
-    s.ambient = glm::vec3(0.22f, 0.24f, 0.26f);
-    raster::Light key;
-    key.vector = glm::vec3(0.6f, 0.9f, 0.7f);
-    key.color = glm::vec3(1.0f, 0.97f, 0.9f);
-    key.diffuse = 0.85f;
-    key.specular = 0.15f;
-    raster::Light fill;
-    fill.vector = glm::vec3(-0.8f, 0.2f, 0.3f);
-    fill.color = glm::vec3(0.55f, 0.62f, 0.75f);
-    fill.diffuse = 0.35f;
-    fill.specular = 0.0f;
-    s.lights = {key, fill};
-    return s;
-}
-
-Result<plant::TreeMesh> mesh_of(const PhotoArgs& a, const StyleContext& ctx) {
-    plant::MeshOptions mo;
-    mo.sides = a.sides;
-    mo.leaf_thickness = a.leaf_thickness;
-    return plant::mesh_tree(*ctx.tree, mo);
-}
-
-// A mesh from a file is drawn as it is, with its textures; a grown tree is
-// meshed here (or given meshed, `premeshed`).
-Result<raster::ImageRGBA8> photo_image(const PhotoArgs& a, const StyleContext& ctx,
-                                       const plant::TreeMesh* premeshed) {
-    std::optional<plant::TreeMesh> tm;
-    if (!ctx.mesh && !premeshed) {
-        auto m = mesh_of(a, ctx);
-        if (!m) return m.error();
-        tm = std::move(*m);
-        premeshed = &*tm;
-    }
-    raster::ClipMesh cm = raster::transform(ctx.mesh ? *ctx.mesh : premeshed->mesh, ctx.camera, *ctx.pool);
-    raster::ImageRGBA8 img;
-    raster::ShadeOptions so;
-    so.background = ctx.background; // white unless --background: every style's default
-    raster::LightSet lights = photo_lights();
+// The photo options of the flags.
+scene::PhotoOptions options_from(const PhotoArgs& a) {
+    scene::PhotoOptions o;
+    o.sides = a.sides;
+    o.leaf_thickness = a.leaf_thickness;
     if (!a.key_light.empty()) // checked by number_list(3) while parsing
-        parse_numbers(a.key_light, 3, &lights.lights[0].vector.x);
-    if (a.ambient) lights.ambient = glm::vec3(*a.ambient);
-    raster::DrawOptions draw;
-    draw.budget = ctx.budget;
-    if (Status st = raster::render_phong(cm, draw, lights, so, img, *ctx.pool); !st) return st.error();
-    return img;
+        parse_numbers(a.key_light, 3, &o.lights.lights[0].vector.x);
+    if (a.ambient) o.lights.ambient = glm::vec3(*a.ambient);
+    return o;
 }
 
 } // namespace
@@ -81,6 +38,7 @@ Style photo_style() {
     Style s;
     s.name = "photo";
     s.help = "photoreal: textured bark and leaves under Phong lights";
+    s.kind = scene::Style::Photo;
     s.add_options = [args](CLI::App& app) {
         app.add_option("--sides", args->sides, "photo: sides of each branch cylinder (0 = the view file's)")
             ->check(CLI::Range(0, 64))
@@ -96,16 +54,14 @@ Style photo_style() {
             ->check(CLI::Range(0.0, 0.5))
             ->capture_default_str();
     };
-    s.render = [args](const StyleContext& ctx) {
-        auto img = photo_image(*args, ctx, nullptr);
-        if (!img) return report(img.error());
-        if (Status st = io::write_image(ctx.output, *img, ctx.output_format); !st) return report(st.error());
-        return int(kExitOk);
+    s.configure = [args](scene::Scene& sc) -> Status {
+        sc.photo = options_from(*args);
+        return {};
     };
     s.animate = [args](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
         auto tm = std::make_shared<plant::TreeMesh>();
         if (!ctx.mesh) {
-            auto m = mesh_of(*args, ctx);
+            auto m = scene::photo_mesh(options_from(*args), *ctx.tree);
             if (!m) return m.error();
             *tm = std::move(*m);
         }
@@ -136,7 +92,7 @@ Style photo_style() {
                                  npr::animate::pose_at_frame(*motion, f), posed, ctx.pool);
                 c.mesh = &posed;
             }
-            auto img = photo_image(*args, c, c.mesh ? nullptr : tm.get());
+            auto img = scene::draw_photo(options_from(*args), c, c.mesh ? nullptr : tm.get());
             if (!img) return img.error();
             AnimFrame out;
             out.image = std::move(*img);

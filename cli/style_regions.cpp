@@ -37,9 +37,6 @@ using npr::regions::RegionOptions;
 using npr::regions::Rgb8;
 using npr::regions::Slf;
 
-// Largest painting side after --painting-scale (bounds the output's memory).
-constexpr int kMaxPaintingSide = 16384;
-
 struct RegionArgs {
     std::string preset = "oil";
     std::string file; // a TOML file with a [regions] table
@@ -141,29 +138,6 @@ Status edit_layer(const std::string& spec, RegionOptions& o) {
     return {};
 }
 
-// Bilinear resample by `scale` (pixel centres), deterministic plain float.
-raster::ImageRGBA8 scaled(const raster::ImageRGBA8& src, double scale) {
-    const int w = std::max(1, int(src.width * scale + 0.5)), h = std::max(1, int(src.height * scale + 0.5));
-    raster::ImageRGBA8 out(w, h);
-    const float sx = float(src.width) / float(w), sy = float(src.height) / float(h);
-    for (int y = 0; y < h; ++y) {
-        const float fy = std::clamp((float(y) + 0.5f) * sy - 0.5f, 0.0f, float(src.height - 1));
-        const int y0 = int(fy), y1 = std::min(y0 + 1, src.height - 1);
-        const float ty = fy - float(y0);
-        for (int x = 0; x < w; ++x) {
-            const float fx = std::clamp((float(x) + 0.5f) * sx - 0.5f, 0.0f, float(src.width - 1));
-            const int x0 = int(fx), x1 = std::min(x0 + 1, src.width - 1);
-            const float tx = fx - float(x0);
-            for (int c = 0; c < 4; ++c) {
-                const float top = src.at(x0, y0)[c] * (1 - tx) + src.at(x1, y0)[c] * tx;
-                const float bot = src.at(x0, y1)[c] * (1 - tx) + src.at(x1, y1)[c] * tx;
-                out.at(x, y)[c] = uint8_t(std::clamp(top * (1 - ty) + bot * ty + 0.5f, 0.0f, 255.0f));
-            }
-        }
-    }
-    return out;
-}
-
 // An edit's syntax and values, checked while it is parsed (so a scene
 // file's [[regions.layers]] error keeps its location). A layer number names a
 // layer of the preset chosen later, so here the edit is tried on a new layer;
@@ -224,95 +198,35 @@ Result<RegionOptions> options_from(const RegionArgs& a) {
     return o;
 }
 
-// The style's image of ctx's camera; with `passes`, the passes too.
-// `wind`: the rest tree whose leaves the SLFs are evaluated on (wind),
-// and where to put the per-leaf trace (nullptr: none).
-struct RegionExtras {
-    const plant::TreeModel* shading_tree = nullptr;
-    AnimFrame* trace = nullptr;
-    std::atomic<bool>* warned = nullptr; // a tree cut off by its painting is said once per shot
-    raster::GBuffer* gbuffer = nullptr;  // kept from frame to frame (the same bytes, no page faults)
-    const npr::regions::RegionShading* shading = nullptr; // the shot's, when its shading tree stays
-};
-
-Result<raster::ImageRGBA8> region_image(const RegionArgs& a, const StyleContext& ctx,
-                                        npr::regions::RegionPasses* passes, const RegionExtras& extras = {}) {
+// The region spec of the flags: the preset, the file, the flags' edits, the painting.
+Result<scene::RegionsSpec> spec_from(const RegionArgs& a) {
     auto o = options_from(a);
     if (!o) return o.error();
-    // A mesh's "leaves" are the modeller's parts, often whole sprays of
-    // cards: turning them about their bases tears the crown apart, so they
-    // keep their pose unless --facing-rate asks otherwise.
-    if (ctx.mesh && !a.facing_rate) o->facing_rate = 0.0;
-    raster::ImageRGBA8 painting;
-    if (!a.painting.empty()) {
-        auto img = io::read_image(a.painting);
-        if (!img) return img.error();
-        painting = std::move(*img);
-        if (a.painting_scale != 1.0) {
-            if (painting.width * a.painting_scale > kMaxPaintingSide ||
-                painting.height * a.painting_scale > kMaxPaintingSide)
-                return usage("--painting-scale: the scaled painting would exceed " +
-                             std::to_string(kMaxPaintingSide) + " pixels a side");
-            painting = scaled(painting, a.painting_scale);
-        }
-        o->background = &painting;
-        o->background_x = int(a.tree_x * painting.width) - ctx.camera.width / 2;
-        o->background_y = int(a.tree_y * painting.height) - ctx.camera.height / 2;
-    }
-    // A mesh from a file is painted with its own triangles.
-    npr::regions::SourceMesh source{ctx.mesh, ctx.mesh_triangle_leaf};
-    npr::regions::RegionRenderOptions ro;
-    ro.budget = ctx.budget;
-    ro.shading_tree = extras.shading_tree;
-    ro.gbuffer = extras.gbuffer;
-    ro.shading = extras.shading;
-    ro.trace_leaves = extras.trace != nullptr;
-    auto f = npr::regions::render_regions(*ctx.tree, *o, ctx.camera, *ctx.pool, source, passes, ro);
-    if (!f) return f.error();
-    if (f->cut_pixels > 0 && !(extras.warned && extras.warned->exchange(true)))
-        std::fprintf(
-            stderr,
-            "canopy: warning: --painting: %zu pixels of the tree fall outside the %dx%d painting and "
-            "are cut off (enlarge it with --painting-scale, or place the tree with --tree-x/--tree-y)\n",
-            f->cut_pixels, painting.width, painting.height);
-    if (extras.trace) {
-        extras.trace->leaf_layer = std::move(f->leaf_layer);
-        extras.trace->leaf_colour = std::move(f->leaf_colour);
-        extras.trace->leaf_pixels = std::move(f->leaf_pixels);
-    }
-    raster::ImageRGBA8 out = std::move(f->image);
-    if (!o->background && ctx.background.a > 0.0f) {
-        // The --background colour (white unless given, as every style) under the tree.
-        const uint8_t bg[4] = {raster::to_u8(ctx.background.r), raster::to_u8(ctx.background.g),
-                               raster::to_u8(ctx.background.b), 255};
-        for (size_t i = 0; i < out.pixels.size(); i += 4)
-            if (out.pixels[i + 3] == 0)
-                for (int k = 0; k < 4; ++k) out.pixels[i + size_t(k)] = bg[k];
-    }
-    return out;
+    scene::RegionsSpec spec;
+    spec.options = std::move(*o);
+    spec.facing_rate_set = a.facing_rate.has_value();
+    spec.painting = a.painting;
+    spec.painting_scale = a.painting_scale;
+    spec.tree_x = a.tree_x;
+    spec.tree_y = a.tree_y;
+    return spec;
 }
 
-int render(const RegionArgs& a, const StyleContext& ctx) {
-    npr::regions::RegionPasses passes;
-    auto out = region_image(a, ctx, ctx.passes_dir.empty() ? nullptr : &passes);
-    if (!out) return report(out.error());
+Status write_passes(const std::string& dir, const scene::Scene& sc, const StillPasses& still) {
+    const npr::regions::RegionPasses& passes = still.regions;
     for (const auto& p : passes.images)
-        if (Status st = io::write_png(ctx.passes_dir + "/regions_" + p.name + ".png", p.image); !st)
-            return report(st.error());
-    if (!ctx.passes_dir.empty() && !passes.shares.covers.empty()) {
+        if (Status st = io::write_png(dir + "/regions_" + p.name + ".png", p.image); !st) return st;
+    if (!passes.shares.covers.empty()) {
         // What each paint takes of the foliage (synthesis.hpp paint_shares).
-        auto o = options_from(a);
-        if (!o) return report(o.error());
         std::printf(
             "regions: each paint's share of the foliage (of its composite / of the pixels it dominates)\n");
         for (size_t k = 0; k < passes.shares.covers.size(); ++k) {
-            const std::string name = k == 0 ? "base colour" : o->layers[k - 1].name;
+            const std::string name = k == 0 ? "base colour" : sc.regions.options.layers[k - 1].name;
             std::printf("  %-2zu %-22s %6.2f %% / %6.2f %%\n", k, name.c_str(),
                         100.0 * passes.shares.covers[k], 100.0 * passes.shares.dominant[k]);
         }
     }
-    if (Status st = io::write_image(ctx.output, *out, ctx.output_format); !st) return report(st.error());
-    return int(kExitOk);
+    return {};
 }
 
 } // namespace
@@ -322,6 +236,7 @@ Style regions_style() {
     Style s;
     s.name = "regions";
     s.help = "colour regions (Akagi et al.): flat paint regions from shading layer functions";
+    s.kind = scene::Style::Regions;
     s.add_options = [args](CLI::App& app) {
         app.add_option("--regions-preset", args->preset,
                        "regions: the starting style, paper (Table 1-2), oil or watercolor")
@@ -379,9 +294,17 @@ Style regions_style() {
             ->check(CLI::Range(0.0, 1.0))
             ->capture_default_str();
     };
-    s.render = [args](const StyleContext& ctx) { return render(*args, ctx); };
+    s.configure = [args](scene::Scene& sc) -> Status {
+        auto spec = spec_from(*args);
+        if (!spec) return spec.error();
+        sc.regions = std::move(*spec);
+        return {};
+    };
+    s.write_passes = [](const std::string& dir, const scene::Scene& sc, const StillPasses& p,
+                        const raster::ImageRGBA8&) { return write_passes(dir, sc, p); };
     s.animate = [args](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
-        if (auto o = options_from(*args); !o) return o.error();
+        auto spec = spec_from(*args);
+        if (!spec) return spec.error();
         auto motion = std::make_shared<npr::animate::TreeMotion>();
         {
             npr::SourceMesh src{ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment};
@@ -402,40 +325,45 @@ Style regions_style() {
             if (!sh) return sh.error();
             shading = std::make_shared<const npr::regions::RegionShading>(std::move(*sh));
         }
-        return FrameRenderer(
-            [args, ctx, setup, motion, warned, gbuffer, shading](int f) -> Result<AnimFrame> {
-                StyleContext c = ctx;
-                c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
-                // Each frame its own budget: passing never depends on the frames before.
-                std::unique_ptr<raster::WorkBudget> budget;
-                if (ctx.budget)
-                    budget = std::make_unique<raster::WorkBudget>(ctx.budget->limit, ctx.budget->message);
-                c.budget = budget.get();
-                AnimFrame out;
-                RegionExtras ex;
-                ex.trace = setup.trace ? &out : nullptr;
-                // Under wind: the tree (and a source mesh) in this frame's pose;
-                // the SLFs on the rest pose unless asked otherwise.
-                plant::TreeModel posed;
-                raster::Mesh posed_mesh;
-                if (motion->moving) {
-                    const plant::TreePose pose = npr::animate::pose_at_frame(*motion, f);
-                    posed = plant::posed_tree(*ctx.tree, pose);
-                    c.tree = &posed;
-                    if (ctx.mesh) {
-                        plant::pose_mesh(*ctx.mesh, motion->source_skin, pose, posed_mesh, ctx.pool);
-                        c.mesh = &posed_mesh;
-                    }
-                    if (setup.slf_rest_pose) ex.shading_tree = ctx.tree;
+        return FrameRenderer([spec = std::move(*spec), ctx, setup, motion, warned, gbuffer,
+                              shading](int f) -> Result<AnimFrame> {
+            StyleContext c = ctx;
+            c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
+            // Each frame its own budget: passing never depends on the frames before.
+            std::unique_ptr<raster::WorkBudget> budget;
+            if (ctx.budget)
+                budget = std::make_unique<raster::WorkBudget>(ctx.budget->limit, ctx.budget->message);
+            c.budget = budget.get();
+            AnimFrame out;
+            scene::RegionExtras ex;
+            ex.trace_leaves = setup.trace;
+            // Under wind: the tree (and a source mesh) in this frame's pose;
+            // the SLFs on the rest pose unless asked otherwise.
+            plant::TreeModel posed;
+            raster::Mesh posed_mesh;
+            if (motion->moving) {
+                const plant::TreePose pose = npr::animate::pose_at_frame(*motion, f);
+                posed = plant::posed_tree(*ctx.tree, pose);
+                c.tree = &posed;
+                if (ctx.mesh) {
+                    plant::pose_mesh(*ctx.mesh, motion->source_skin, pose, posed_mesh, ctx.pool);
+                    c.mesh = &posed_mesh;
                 }
-                ex.warned = warned.get();
-                ex.gbuffer = gbuffer.get();
-                ex.shading = shading.get();
-                auto img = region_image(*args, c, nullptr, ex);
-                if (!img) return img.error();
-                out.image = std::move(*img);
-                return out;
-            });
+                if (setup.slf_rest_pose) ex.shading_tree = ctx.tree;
+            }
+            ex.warned = warned.get();
+            ex.gbuffer = gbuffer.get();
+            ex.shading = shading.get();
+            auto fr = scene::draw_regions(spec, c, nullptr, ex);
+            if (!fr) return fr.error();
+            out.image = std::move(fr->image);
+            if (setup.trace) {
+                out.leaf_layer = std::move(fr->leaf_layer);
+                out.leaf_colour = std::move(fr->leaf_colour);
+                out.leaf_pixels = std::move(fr->leaf_pixels);
+            }
+            return out;
+        });
     };
     return s;
 }

@@ -1,9 +1,10 @@
 // cli/styles: the rendering styles `canopy render --style NAME` knows.
 //
-// A style registers its own flags on the render subcommand and renders from
-// a StyleContext the render command prepares (the tree, the camera, the
-// output path). Each style lives in cli/style_<name>.cpp; cli/styles.cpp
-// lists them.
+// A style registers its own flags on the render subcommand and turns them
+// into the Scene's options for that style; the library draws the still
+// (scene/render.hpp). For `canopy animate` a style also sets up a frame
+// renderer from a StyleContext. Each style lives in cli/style_<name>.cpp;
+// cli/styles.cpp lists them.
 #pragma once
 
 #include <functional>
@@ -26,25 +27,17 @@
 #include "raster/mesh.hpp"
 #include "raster/thread_pool.hpp"
 #include "raster/work_budget.hpp"
+#include "scene/draw.hpp"
+#include "scene/scene.hpp"
 
 namespace canopy::cli {
 
-struct StyleContext {
-    const plant::TreeModel* tree = nullptr; // the tree to draw
-    const plant::Preset* preset = nullptr;  // when it came from a preset (else nullptr)
-    const raster::Mesh* mesh = nullptr;     // when it came from a mesh file: that mesh, textures bound
-                                            // (the photo style draws it as it is; `tree` is inferred from it)
-    const std::vector<int32_t>* mesh_triangle_leaf = nullptr; // with `mesh`: leaf of each triangle, -1 bark
-    const std::vector<int32_t>* mesh_triangle_segment = nullptr; // with `mesh`: segment of each, -1 leaf
-    double division_diameter = 0.0; // the blob grouping the source suggests (0 = the style decides)
-    raster::Camera camera;          // frames the tree; width/height are the output size
-    raster::ThreadPool* pool = nullptr;
+// What a style draws from (scene/draw.hpp), and where `canopy render` and
+// `canopy animate` put the result.
+struct StyleContext : scene::DrawContext {
     std::string output;                                   // image to write (atomically)
     io::ImageFormat output_format = io::ImageFormat::Png; // by -o's extension or --format
     std::string passes_dir;                               // "" = no intermediate passes
-    glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f};         // RGBA in [0, 1]; alpha 0 = transparent
-    bool background_set = false;          // --background was given (else white, every style's default)
-    raster::WorkBudget* budget = nullptr; // --max-work: every draw and per-pixel pass charges it
 };
 
 // What `canopy animate` asks of a style: the shot, and for the blob style
@@ -75,11 +68,24 @@ struct AnimFrame {
 // Renders frame f of the shot (ascending f is fastest).
 using FrameRenderer = std::function<Result<AnimFrame>(int frame)>;
 
+// The passes a still asked for (--passes), as the library filled them.
+struct StillPasses {
+    npr::blobs::BlobPasses blobs;
+    npr::regions::RegionPasses regions;
+};
+
 struct Style {
     std::string name;
     std::string help;
-    std::function<void(CLI::App&)> add_options;     // flags on `canopy render`
-    std::function<int(const StyleContext&)> render; // returns an exit code
+    scene::Style kind = scene::Style::Photo;
+    std::function<void(CLI::App&)> add_options; // flags on `canopy render`
+    // Puts the style's flags into the scene (scene.photo, .blobs or .regions);
+    // an error names the flag.
+    std::function<Status(scene::Scene&)> configure;
+    // Writes the passes of a still into `dir` (and prints what they measure).
+    std::function<Status(const std::string& dir, const scene::Scene&, const StillPasses&,
+                         const raster::ImageRGBA8& frame)>
+        write_passes;
     // Set up once for a shot (options checked, tree meshed), then one call
     // per frame: the camera is the shot's at that frame (ctx.camera unused).
     std::function<Result<FrameRenderer>(const StyleContext&, const AnimSetup&)> animate;

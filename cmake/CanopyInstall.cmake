@@ -5,13 +5,13 @@
 # CANOPY_CLI is on. docs/embedding.md.
 include(CMakePackageConfigHelpers)
 
-set(CANOPY_MODULES core raster plant npr io)
+set(CANOPY_MODULES core raster plant npr io scene)
 set(CANOPY_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Canopy)
 
 # Headers no public header includes and no library user needs: the stages of
 # one implementation, SIMD row layouts and helpers private to a module. The
 # SIMD kernels' -inl.h files (Highway foreach_target includes) are never
-# installed; cli/ is a program, not a library. Every other header of the five
+# installed; cli/ is a program, not a library. Every other header of the six
 # modules is public, and `make test-install` compiles all installed headers
 # together, so one that includes a header left out here fails there.
 set(CANOPY_PRIVATE_HEADERS
@@ -48,7 +48,7 @@ install(
   file(GLOB_RECURSE canopy_headers \"\${canopy_inc}/*.hpp\")
   foreach(h \${canopy_headers})
     file(READ \"\${h}\" text)
-    string(REGEX REPLACE \"#include \\\"(core|raster|plant|npr|io)/\" \"#include \\\"canopy/\\\\1/\" fixed \"\${text}\")
+    string(REGEX REPLACE \"#include \\\"(core|raster|plant|npr|io|scene)/\" \"#include \\\"canopy/\\\\1/\" fixed \"\${text}\")
     if(NOT fixed STREQUAL text)
       file(WRITE \"\${h}\" \"\${fixed}\")
     endif()
@@ -73,13 +73,13 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/CanopyConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/CanopyConfig.cmake ${PROJECT_BINARY_DIR}/CanopyConfigVersion.cmake
         DESTINATION ${CANOPY_CMAKE_DIR} COMPONENT devel)
 
-# canopy.pc: the libraries in link order (io needs npr needs plant needs
+# canopy.pc: the libraries in link order (scene needs io needs npr needs plant needs
 # raster needs core), then the dependencies' own .pc files. A static Canopy
 # needs their libraries at link time, so they are Requires; a shared one
 # carries its links itself, so only glm (the headers include it) is.
 string(REPLACE ";" " " CANOPY_PC_CFLAGS "${CANOPY_DETERMINISM_FLAGS}")
 set(CANOPY_PC_LIBS "")
-foreach(module io npr plant raster core)
+foreach(module scene io npr plant raster core)
   string(APPEND CANOPY_PC_LIBS " -lcanopy_${module}")
 endforeach()
 if(CANOPY_SHARED)

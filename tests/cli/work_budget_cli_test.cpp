@@ -1,4 +1,4 @@
-// `canopy render`'s work budget (--max-work, cli/work_limits.hpp): a mesh of
+// `canopy render`'s work budget (--max-work, scene/work_limits.hpp): a mesh of
 // one big triangle repeated is refused in every style before it is drawn;
 // --max-work raises the budget, 0 lifts it.
 #include <catch2/catch.hpp>

@@ -1,13 +1,11 @@
-#include "cli/tree_source.hpp"
-
-#include <cstdio>
+#include "scene/tree_source.hpp"
 
 #include "core/text.hpp"
 #include "io/confine.hpp"
 #include "io/image_io.hpp"
 #include "plant/lsystem/limits.hpp"
 
-namespace canopy::cli {
+namespace canopy::scene {
 
 Result<std::string> read_include(const std::string& including_file, const std::string& path,
                                  const std::string& root_folder, bool allow_outside) {
@@ -31,12 +29,7 @@ plant::IncludeReader include_reader(const std::string& lsystem_file, bool allow_
     };
 }
 
-void print_to_stderr(std::string_view text) {
-    std::fwrite(text.data(), 1, text.size(), stderr);
-    std::fflush(stderr);
-}
-
-Result<std::vector<std::pair<std::string, std::string>>> read_function_files(const TreeSourceArgs& args) {
+Result<std::vector<std::pair<std::string, std::string>>> read_function_files(const TreeSpec& args) {
     std::vector<std::pair<std::string, std::string>> out;
     for (const std::string& f : args.function_files) {
         auto t = io::read_text_file(f, plant::limits::kMaxFunctionBytes);
@@ -46,7 +39,7 @@ Result<std::vector<std::pair<std::string, std::string>>> read_function_files(con
     return out;
 }
 
-Result<TreeSource> load_tree(const TreeSourceArgs& args) {
+Result<TreeSource> load_tree(const TreeSpec& args) {
     TreeSource src;
     plant::GrowOptions grow;
     grow.steps = args.steps;
@@ -86,18 +79,16 @@ Result<TreeSource> load_tree(const TreeSourceArgs& args) {
         if (!v) return v.error();
         view_text = std::move(*v);
     }
-    if (args.echo_printf) grow.print = print_to_stderr;
+    grow.print = args.print;
     auto functions = read_function_files(args);
     if (!functions) return functions.error();
     grow.function_texts = std::move(*functions);
     auto grown = plant::grow_tree(*text, args.file, view_text, args.view_file, grow,
                                   include_reader(args.file, args.allow_outside));
     if (!grown) return grown.error();
-    if (args.echo_printf)
-        for (const std::string& w : grown->warnings) print_to_stderr("canopy: warning: " + w + "\n");
     src.tree = std::move(*grown);
     src.name = args.file;
     return src;
 }
 
-} // namespace canopy::cli
+} // namespace canopy::scene

@@ -1,4 +1,4 @@
-// cli/work_limits: the work budget of `canopy render` (--max-work, scene key
+// scene/work_limits: the work budget of a render (Scene::max_work, --max-work, scene key
 // max_work), with its reason.
 //
 // Cost grows with triangles x covered pixels, not with the file's size: an
@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <string>
 
-namespace canopy::cli {
+namespace canopy::scene {
 
 // Pixel visits a render may make, as a multiple of its pixels. The largest a
 // legitimate tree reaches (every mesh of ../shared/data, the presets, the
@@ -45,4 +45,4 @@ inline uint64_t work_budget_pixels(double max_work, int width, int height) {
     return p >= 1.8e19 ? UINT64_MAX : uint64_t(p) + 1;
 }
 
-} // namespace canopy::cli
+} // namespace canopy::scene

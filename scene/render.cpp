@@ -1,0 +1,68 @@
+#include "scene/render.hpp"
+
+#include <exception>
+#include <memory>
+#include <new>
+
+#include "scene/work_limits.hpp"
+
+namespace canopy::scene {
+namespace {
+
+Result<raster::ImageRGBA8> draw(const Scene& scene, const LoadedScene& loaded, const RenderOptions& options,
+                                raster::ThreadPool& pool) {
+    DrawContext ctx = loaded.draw();
+    ctx.pool = &pool;
+    ctx.background = scene.background;
+    ctx.warn = options.warn;
+    // The work budget: max_work times the image's pixels (scene/work_limits.hpp).
+    raster::WorkBudget budget(work_budget_pixels(scene.max_work, scene.width, scene.height),
+                              work_budget_message(scene.max_work, scene.width, scene.height));
+    ctx.budget = &budget;
+    switch (scene.style) {
+    case Style::Photo:
+        return draw_photo(scene.photo, ctx);
+    case Style::Blobs:
+        return draw_blobs(scene.blobs, ctx, options.blob_passes);
+    case Style::Regions: {
+        auto f = draw_regions(scene.regions, ctx, options.region_passes);
+        if (!f) return f.error();
+        return std::move(f->image);
+    }
+    }
+    return make_error(ErrorKind::InvalidInput, "scene: unknown style");
+}
+
+} // namespace
+
+Result<raster::ImageRGBA8> render(const Scene& scene, const LoadedScene& loaded,
+                                  const RenderOptions& options) {
+    if (Status st = validate_scene(scene); !st) return st.error();
+    if (loaded.camera.width != scene.width || loaded.camera.height != scene.height)
+        return make_error(ErrorKind::InvalidInput, "scene: the loaded scene was framed for another size");
+    try {
+        if (options.pool) return draw(scene, loaded, options, *options.pool);
+        raster::ThreadPool pool(options.threads);
+        return draw(scene, loaded, options, pool);
+    } catch (const std::bad_alloc&) {
+        return make_error(ErrorKind::LimitExceeded, "out of memory while drawing the scene");
+    } catch (const std::exception& e) {
+        return make_error(ErrorKind::Internal, std::string("unexpected failure while drawing: ") + e.what());
+    }
+}
+
+Result<raster::ImageRGBA8> render(const Scene& scene, const RenderOptions& options) {
+    try {
+        auto loaded = load_scene(scene);
+        if (!loaded) return loaded.error();
+        if (options.warn)
+            for (const Error& w : (*loaded)->warnings) options.warn(w.to_string());
+        return render(scene, **loaded, options);
+    } catch (const std::bad_alloc&) {
+        return make_error(ErrorKind::LimitExceeded, "out of memory while loading the scene");
+    } catch (const std::exception& e) {
+        return make_error(ErrorKind::Internal, std::string("unexpected failure while loading: ") + e.what());
+    }
+}
+
+} // namespace canopy::scene

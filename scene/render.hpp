@@ -1,0 +1,53 @@
+// scene/render: one call per frame. render(scene) gives exactly the pixels
+// `canopy render` writes for the same settings (the CLI calls it), so a
+// program that embeds Canopy and a CI job that runs the command agree to
+// the byte.
+//
+//     canopy::scene::Scene s;              // the defaults of `canopy render`
+//     s.style = canopy::scene::Style::Blobs;
+//     s.width = s.height = 512;
+//     auto image = canopy::scene::render(s);   // Result<raster::ImageRGBA8>
+//     if (!image) puts(image.error().to_string().c_str());
+//
+// Loading a tree costs more than drawing it; a program that draws one tree
+// many times loads it once (load_scene) and calls the second form.
+//
+// Thread safety: render() touches no global state. Two threads may render
+// at once with their own RenderOptions (each its own pool, or none: each
+// call makes one); a LoadedScene is only read, so several threads may draw
+// from one. A ThreadPool serves one render at a time. Errors are values:
+// nothing is thrown out of these calls (an allocation failure is reported
+// as ErrorKind::LimitExceeded).
+#pragma once
+
+#include "core/status.hpp"
+#include "npr/blobs/render_blobs.hpp"
+#include "npr/regions/render_regions.hpp"
+#include "raster/image.hpp"
+#include "raster/thread_pool.hpp"
+#include "scene/draw.hpp"
+#include "scene/load_scene.hpp"
+#include "scene/scene.hpp"
+
+namespace canopy::scene {
+
+struct RenderOptions {
+    // Worker threads when no pool is given: 0 = one per core. The pixels do
+    // not depend on it.
+    int threads = 0;
+    raster::ThreadPool* pool = nullptr; // the caller's pool (then `threads` is unused)
+    WarnFn warn;                        // warnings of the source and the style; empty = dropped
+    // With the style's intermediate passes (only the matching one is filled).
+    npr::blobs::BlobPasses* blob_passes = nullptr;
+    npr::regions::RegionPasses* region_passes = nullptr;
+};
+
+// Loads, frames and draws the scene.
+[[nodiscard]] Result<raster::ImageRGBA8> render(const Scene& scene, const RenderOptions& options = {});
+
+// Draws an already loaded scene (load_scene(scene), the same scene's tree,
+// size and camera).
+[[nodiscard]] Result<raster::ImageRGBA8> render(const Scene& scene, const LoadedScene& loaded,
+                                                const RenderOptions& options = {});
+
+} // namespace canopy::scene
