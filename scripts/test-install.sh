@@ -6,7 +6,8 @@
 # then builds tests/install_consumer twice against the prefix, through
 # find_package(Canopy CONFIG) and through `c++ $(pkg-config --cflags --libs canopy)`,
 # runs both, and wants the same line from each, the one in
-# tests/install_consumer/expected.txt (docs/embedding.md).
+# tests/install_consumer/expected.txt (docs/embedding.md). Then the same for
+# examples/embed, whose frame must be `canopy render`'s pixels.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
@@ -69,4 +70,26 @@ echo "test-install: find_package: $via_cmake"
 echo "test-install: pkg-config:   $via_pc"
 [ "$via_cmake" = "$via_pc" ] || fail "the two consumers differ"
 [ "$via_cmake" = "$expected" ] || fail "expected $expected"
+# examples/embed: one frame through scene::render, built both ways against
+# the prefix, must be `canopy render`'s pixels for the same scene.
+embed=examples/embed
+cmake -S "$embed" -B "$tmp/embed" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$CXX" \
+  -DCMAKE_PREFIX_PATH="$prefix" >"$tmp/embed-cmake.log" 2>&1 || { cat "$tmp/embed-cmake.log"; fail "examples/embed: find_package"; }
+cmake --build "$tmp/embed" -j "$JOBS" >"$tmp/embed-build.log" 2>&1 || { cat "$tmp/embed-build.log"; fail "examples/embed via CMake"; }
+# shellcheck disable=SC2046
+"$CXX" -std=c++20 -O2 -Wall -Wextra "$embed/main.cpp" -o "$tmp/embed-pc" $(pkg-config --cflags --libs canopy) ||
+  fail "examples/embed via pkg-config"
+"$tmp/embed/embed" "$tmp/embed-cmake.png" >"$tmp/embed-cmake.txt" || fail "examples/embed (CMake) exited $?"
+"$tmp/embed-pc" "$tmp/embed-pc.png" >"$tmp/embed-pc.txt" || fail "examples/embed (pkg-config) exited $?"
+"$BUILD/canopy" render --style blobs --size 320x240 --azimuth 30 -o "$tmp/cli.png" ||
+  fail "canopy render of the example's scene"
+for built in cmake pc; do
+  "$BUILD/canopy" diff "$tmp/embed-$built.png" "$tmp/cli.png" >"$tmp/diff-$built.txt" ||
+    { cat "$tmp/diff-$built.txt"; fail "examples/embed ($built) differs from canopy render"; }
+done
+cli_hash=$("$BUILD/canopy" hash "$tmp/cli.png" | cut -d' ' -f1)
+for built in cmake pc; do
+  [ "$(cut -d' ' -f1 "$tmp/embed-$built.txt")" = "$cli_hash" ] || fail "examples/embed ($built) printed another hash"
+done
+echo "test-install: examples/embed (find_package and pkg-config) = canopy render: $cli_hash"
 echo "test-install: ok"
