@@ -1,9 +1,11 @@
 #include "cli/render_setup.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "cli/exit_codes.hpp"
 #include "cli/scene_file.hpp"
@@ -73,6 +75,45 @@ int list_keys(CLI::App& sub) {
     return kExitOk;
 }
 
+int print_scene(CLI::App& sub, const RenderArgs& a) {
+    // Tables in the order their options were registered; the top level first (TOML's rule).
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<std::string>> lines, unset;
+    for (const CLI::Option* o : sub.get_options()) {
+        const std::string key = scene_key(*o);
+        if (key.empty() || key == "tree.preset" || key == "tree.lsystem" || key == "tree.mesh") continue;
+        const size_t dot = key.find('.');
+        const std::string table = dot == std::string::npos ? "" : key.substr(0, dot);
+        const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
+        if (!lines.count(table) && !unset.count(table)) order.push_back(table);
+        const std::string v = scene_value_text(*o);
+        if (v.empty())
+            unset[table].push_back("# " + name + " is unset (--" + o->get_lnames().front() + ")");
+        else
+            lines[table].push_back(name + " = " + v);
+    }
+    std::string tree;
+    if (!a.mesh.file.empty())
+        tree = "mesh = " + quote_toml(a.mesh.file);
+    else if (!a.source.file.empty())
+        tree = "lsystem = " + quote_toml(a.source.file);
+    else
+        tree = "preset = " +
+               quote_toml(a.source.preset.empty() ? std::string(plant::kDefaultPreset) : a.source.preset);
+    lines["tree"].insert(lines["tree"].begin(), tree);
+    std::stable_partition(order.begin(), order.end(), [](const std::string& t) { return t.empty(); });
+    std::printf(
+        "# canopy render's resolved scene (canopy render --print-scene). Paths are as given: relative\n"
+        "# to the folder canopy ran in, so keep this file there (or make them absolute and set\n"
+        "# tree.allow_outside_paths). `canopy render THIS.toml` draws the same pixels.\n");
+    for (const std::string& t : order) {
+        if (!t.empty()) std::printf("\n[%s]\n", t.c_str());
+        for (const std::string& l : lines[t]) std::printf("%s\n", l.c_str());
+        for (const std::string& l : unset[t]) std::printf("%s\n", l.c_str());
+    }
+    return kExitOk;
+}
+
 int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub, PreparedRender& out) {
     if (int code = resolve_sources(a, sub); code != kExitOk) return code;
     auto size = parse_size(a.size, raster::limits::kMaxTargetSize);
@@ -114,14 +155,28 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
     }
     if (Status st = scene::validate_scene(sc); !st) return report(st.error());
     // The tree: grown (preset, L-system) or read (mesh), and framed.
+    const auto t0 = std::chrono::steady_clock::now();
     auto loaded = scene::load_scene(sc);
     if (!loaded) return report(loaded.error());
     out.loaded = std::move(*loaded);
-    for (const Error& w : out.loaded->warnings) print_warning(w.to_string());
+    if (!a.quiet)
+        for (const Error& w : out.loaded->warnings) print_warning(w.to_string());
+    if (a.verbose) {
+        const plant::TreeModel& t = out.loaded->tree();
+        double az, el;
+        angles_of(out.loaded->direction, az, el);
+        std::fprintf(
+            stderr,
+            "canopy: loaded %s in %.3f s: %zu segments, %zu leaves; camera from azimuth %.1f, elevation "
+            "%.1f, fov %g\n",
+            out.loaded->name.c_str(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), t.segments.size(),
+            t.leaves.size(), az, el, a.fov);
+    }
     StyleContext& ctx = out.ctx;
     static_cast<scene::DrawContext&>(ctx) = out.loaded->draw();
     ctx.background = sc.background;
-    ctx.warn = print_warning;
+    if (!a.quiet) ctx.warn = print_warning;
     // The work budget of a still, and of each frame of a shot: --max-work
     // times the image's pixels (scene/work_limits.hpp).
     out.budget = std::make_unique<raster::WorkBudget>(
@@ -193,6 +248,24 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
                       "Draw the built-in lit test scene (a sphere on a floor) instead")
             ->group(kGroupRender);
     sub->add_flag("--list-keys", args->list_keys, "Print every scene-file key and its option, then stop");
+    if (set.stills) {
+        const char* g = "Messages";
+        sub->add_flag("--quiet,-q", args->quiet,
+                      "No \"wrote FILE\" line and no warnings on stderr (errors only)")
+            ->group(g);
+        sub->add_flag("--verbose,-v", args->verbose,
+                      "Also say what was loaded, how it was framed and how long each stage took")
+            ->group(g);
+        sub->add_flag(
+               "--json", args->json,
+               "Print a JSON report on stdout: output, size, style, groups, leaves, triangles, seconds, "
+               "pixel hash")
+            ->group(g);
+        sub->add_flag("--print-scene", args->print_scene,
+                      "Print the resolved scene (every key, flags and scene file applied) as a scene file on "
+                      "stdout instead of rendering, to pin a render")
+            ->group(g);
+    }
     sub->add_option("--max-work", args->max_work,
                     set.stills
                         ? "Work budget: pixel visits allowed, as a multiple of the image's pixels (0 = "

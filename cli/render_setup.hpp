@@ -43,6 +43,9 @@ struct RenderArgs {
     bool test_scene = false;
     bool list_keys = false;
     double max_work = scene::kDefaultMaxWork;
+    // What the command says (stills only): no "wrote" line, the stages'
+    // times, a JSON report, the resolved scene instead of a render.
+    bool quiet = false, verbose = false, json = false, print_scene = false;
 };
 
 // Which of render's options a command takes.
@@ -80,6 +83,11 @@ struct PreparedRender {
 // style and frames the camera. Returns an exit code; kExitOk when `out` is
 // ready. Errors are reported on stderr.
 int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub, PreparedRender& out);
+
+// --print-scene: every scene key of `sub` with its resolved value (the
+// command line and the scene file applied, defaults filled in) as a scene
+// file on stdout; unset optional keys as comments.
+int print_scene(CLI::App& sub, const RenderArgs& a);
 
 // Prints a warning: "canopy: warning: TEXT".
 void print_warning(std::string_view text);

@@ -337,4 +337,36 @@ Status apply_scene(const io::SceneFile& f, CLI::App& render, bool command_line_h
     return {};
 }
 
+std::string quote_toml(const std::string& t) {
+    std::string q = "\"";
+    for (char c : t) {
+        if (c == '\n') {
+            q += "\\n";
+            continue;
+        }
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
+    return q + "\"";
+}
+
+std::string scene_value_text(const CLI::Option& o) {
+    const Kind k = kind_of(o);
+    std::vector<std::string> vals = o.count() > 0 ? o.results() : std::vector<std::string>{};
+    if (o.count() == 0) {
+        const std::string d = o.get_default_str();
+        if (!d.empty()) vals = {d};
+    }
+    if (k == Kind::Flag) return (o.count() > 0 && o.as<bool>()) ? "true" : "false";
+    if (vals.empty()) return {};
+    const auto quoted = quote_toml;
+    if (k == Kind::Integer || k == Kind::Number) return vals.back();
+    if (repeatable(o)) {
+        std::string a = "[";
+        for (size_t i = 0; i < vals.size(); ++i) a += (i ? ", " : "") + quoted(vals[i]);
+        return a + "]";
+    }
+    return quoted(vals.back());
+}
+
 } // namespace canopy::cli

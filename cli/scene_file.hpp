@@ -56,4 +56,12 @@ Status apply_scene(const io::SceneFile& scene, CLI::App& render, bool command_li
 // (--help, positionals, options outside the groups).
 std::string scene_key(const CLI::Option& opt);
 
+// The option's value as a scene file writes it (a TOML value: true/false, a
+// number, a string, an array of strings), its default when not given, ""
+// when it has neither.
+std::string scene_value_text(const CLI::Option& opt);
+
+// A TOML basic string of `text` (quotes, backslashes and newlines escaped).
+std::string quote_toml(const std::string& text);
+
 } // namespace canopy::cli

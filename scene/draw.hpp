@@ -63,8 +63,8 @@ Result<raster::ImageRGBA8> draw_photo(const PhotoOptions& options, const DrawCon
 Result<npr::blobs::BlobOptions> blob_options(const BlobsSpec& spec, const DrawContext& ctx);
 
 // The blob style; with `passes`, every stage too (Fig. 4).
-Result<raster::ImageRGBA8> draw_blobs(const BlobsSpec& spec, const DrawContext& ctx,
-                                      npr::blobs::BlobPasses* passes = nullptr);
+Result<npr::blobs::BlobFrame> draw_blobs(const BlobsSpec& spec, const DrawContext& ctx,
+                                         npr::blobs::BlobPasses* passes = nullptr);
 
 // What an animation adds to a region frame.
 struct RegionExtras {

@@ -25,17 +25,15 @@ Result<npr::blobs::BlobOptions> blob_options(const BlobsSpec& spec, const DrawCo
     return o;
 }
 
-Result<raster::ImageRGBA8> draw_blobs(const BlobsSpec& spec, const DrawContext& ctx,
-                                      npr::blobs::BlobPasses* passes) {
+Result<npr::blobs::BlobFrame> draw_blobs(const BlobsSpec& spec, const DrawContext& ctx,
+                                         npr::blobs::BlobPasses* passes) {
     auto o = blob_options(spec, ctx);
     if (!o) return o.error();
     // A mesh from a file is drawn with its own triangles.
     auto scene = npr::blobs::build_blob_scene(*ctx.tree, *o,
                                               {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
     if (!scene) return scene.error();
-    auto f = npr::blobs::render_blobs(*scene, *o, ctx.camera, *ctx.pool, passes, ctx.budget);
-    if (!f) return f.error();
-    return std::move(f->image);
+    return npr::blobs::render_blobs(*scene, *o, ctx.camera, *ctx.pool, passes, ctx.budget);
 }
 
 } // namespace canopy::scene

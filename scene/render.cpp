@@ -19,18 +19,41 @@ Result<raster::ImageRGBA8> draw(const Scene& scene, const LoadedScene& loaded, c
     raster::WorkBudget budget(work_budget_pixels(scene.max_work, scene.width, scene.height),
                               work_budget_message(scene.max_work, scene.width, scene.height));
     ctx.budget = &budget;
+    RenderStats stats;
+    stats.leaves = loaded.tree().leaves.size();
+    stats.segments = loaded.tree().segments.size();
+    Result<raster::ImageRGBA8> image = make_error(ErrorKind::Internal, "scene: unknown style");
     switch (scene.style) {
-    case Style::Photo:
-        return draw_photo(scene.photo, ctx);
-    case Style::Blobs:
-        return draw_blobs(scene.blobs, ctx, options.blob_passes);
+    case Style::Photo: {
+        if (loaded.mesh) {
+            stats.triangles = loaded.mesh->tree.mesh.indices.size() / 3;
+            image = draw_photo(scene.photo, ctx);
+            break;
+        }
+        auto mesh = photo_mesh(scene.photo, loaded.tree());
+        if (!mesh) return mesh.error();
+        stats.triangles = mesh->mesh.indices.size() / 3;
+        image = draw_photo(scene.photo, ctx, &*mesh);
+        break;
+    }
+    case Style::Blobs: {
+        auto f = draw_blobs(scene.blobs, ctx, options.blob_passes);
+        if (!f) return f.error();
+        stats.groups = f->blobs.size();
+        image = std::move(f->image);
+        break;
+    }
     case Style::Regions: {
         auto f = draw_regions(scene.regions, ctx, options.region_passes);
         if (!f) return f.error();
-        return std::move(f->image);
+        stats.groups = f->leaves;
+        stats.triangles = f->triangles;
+        image = std::move(f->image);
+        break;
     }
     }
-    return make_error(ErrorKind::InvalidInput, "scene: unknown style");
+    if (image && options.stats) *options.stats = stats;
+    return image;
 }
 
 } // namespace

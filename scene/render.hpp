@@ -31,6 +31,14 @@
 
 namespace canopy::scene {
 
+// What a render drew, for reports (`canopy render --json`).
+struct RenderStats {
+    size_t groups = 0;    // blobs: leaf groups drawn as blobs; regions: leaves painted; photo: 0
+    size_t leaves = 0;    // the tree's leaves
+    size_t segments = 0;  // the tree's branch segments
+    size_t triangles = 0; // photo: the mesh's; regions: the frame's; blobs: 0
+};
+
 struct RenderOptions {
     // Worker threads when no pool is given: 0 = one per core. The pixels do
     // not depend on it.
@@ -40,6 +48,7 @@ struct RenderOptions {
     // With the style's intermediate passes (only the matching one is filled).
     npr::blobs::BlobPasses* blob_passes = nullptr;
     npr::regions::RegionPasses* region_passes = nullptr;
+    RenderStats* stats = nullptr; // filled when given
 };
 
 // Loads, frames and draws the scene.

@@ -2,6 +2,7 @@
 // errors with documented exit codes, and outputs never clobbered.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 #include <cstdio>
@@ -84,7 +85,7 @@ TEST_CASE("a tree cut off by a --painting smaller than it is said, not silent", 
     CHECK(run_canopy("render --style regions --size 128x128 --painting " + painting +
                          " --painting-scale 2.5 -o " + out,
                      &err) == 0);
-    CHECK(err.empty());
+    CHECK(canopy::test::without_wrote(err).empty());
     std::remove(painting.c_str());
     std::remove(out.c_str());
 }
@@ -119,12 +120,12 @@ TEST_CASE("colours: #rrggbb, rrggbb, #rrggbbaa or a CSS name on every colour opt
         std::string::npos);
     // Ink the colour of the page is said.
     REQUIRE(run_canopy("render --size 48x48 --style blobs --outline-color white -o " + c, &err) == 0);
-    CHECK(err ==
+    CHECK(canopy::test::without_wrote(err) ==
           "canopy: warning: --outline-color is the background's colour: the outlines will not show against "
           "it (change --outline-color or --background)\n");
     REQUIRE(run_canopy("render --size 48x48 --style blobs --outline-color white --background black -o " + c,
                        &err) == 0);
-    CHECK(err.empty());
+    CHECK(canopy::test::without_wrote(err).empty());
     for (const std::string& f : {a, b, c}) std::remove(f.c_str());
 }
 
@@ -172,4 +173,63 @@ TEST_CASE("a view file's function files are read beside the L-system, and no fur
     // --functions names files as cpfg's command line does.
     CHECK(run_canopy("lsystem " + l + " --functions " + f + " --print", &err, &out) == 0);
     CHECK(out == "F(3)\n");
+}
+
+TEST_CASE("one 'wrote' line, --quiet, --verbose and --json say what was drawn", "[cli]") {
+    canopy::test::TmpDir dir("messages");
+    const std::string a = dir.path + "/a.png";
+    std::string err, out;
+    REQUIRE(run_canopy("render --size 40x30 --style blobs -o " + a, &err, &out) == 0);
+    CHECK(out.empty());
+    REQUIRE(err.rfind("canopy: wrote " + a + " (40x30, blobs, ", 0) == 0);
+    CHECK(err.size() > 10);
+    CHECK(err.substr(err.size() - 4) == " s)\n");
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    // --quiet: nothing on success, a warning included.
+    REQUIRE(run_canopy("render --size 40x30 --style blobs --outline-color white -q -o " + a, &err) == 0);
+    CHECK(err.empty());
+    // --verbose: the load, the draw and the write.
+    REQUIRE(run_canopy("render --size 40x30 --verbose -o " + a, &err) == 0);
+    CHECK(err.find("canopy: loaded broadleaf in ") == 0);
+    CHECK(err.find("608 segments, 1215 leaves; camera from azimuth ") != std::string::npos);
+    CHECK(err.find("\ncanopy: drew photo 40x30 in ") != std::string::npos);
+    CHECK(err.find("\ncanopy: wrote ") != std::string::npos);
+    // --json: one object on stdout; its pixel hash is canopy hash's.
+    REQUIRE(run_canopy("render --size 40x30 --style regions --json -o " + a, &err, &out) == 0);
+    CHECK(out.rfind("{\"output\": \"" + a +
+                        "\", \"format\": \"png\", \"width\": 40, \"height\": 30, \"style\": "
+                        "\"regions\", \"tree\": \"broadleaf\", \"groups\": ",
+                    0) == 0);
+    CHECK(out.find("\"leaves\": 1215, \"segments\": 608, ") != std::string::npos);
+    std::string hashed;
+    REQUIRE(run_canopy("hash " + a, &err, &hashed) == 0);
+    CHECK(out.find("\"pixel_hash\": \"" + hashed.substr(0, 16) + "\"}\n") != std::string::npos);
+    CHECK(run_canopy("render --size 40x30 --json -o -", &err, &out) == 3);
+    CHECK(err == "canopy: --json: the image goes to standard output (-o -); write it to a file\n");
+    CHECK(out.empty());
+}
+
+TEST_CASE("--print-scene pins a render: the printed scene draws the same pixels", "[cli]") {
+    canopy::test::TmpDir dir("print-scene");
+    const std::string flags =
+        "--style blobs --control-points 12 --outline-direction 1,0 --azimuth 20 --size 72x64 "
+        "--background lightyellow --regions-layer Highlight:color=ff0000";
+    std::string err, scene;
+    REQUIRE(run_canopy("render " + flags + " -o " + dir.path + "/direct.png", &err) == 0);
+    REQUIRE(run_canopy("render " + flags + " -o " + dir.path + "/pinned.png --print-scene", &err, &scene) ==
+            0);
+    CHECK(err.empty()); // nothing drawn, nothing written
+    CHECK(!std::filesystem::exists(dir.path + "/pinned.png"));
+    CHECK(scene.find("\n[blobs]\ncontrol_points = 12\n") != std::string::npos);
+    CHECK(scene.find("\nazimuth = 20\n") != std::string::npos);
+    CHECK(scene.find("\n# elevation is unset (--elevation)\n") != std::string::npos);
+    CHECK(scene.find("\nlayer = [\"Highlight:color=ff0000\"]\n") != std::string::npos);
+    CHECK(scene.find("\n[tree]\npreset = \"broadleaf\"\n") != std::string::npos);
+    {
+        std::ofstream f(dir.path + "/pinned.toml");
+        f << scene;
+    }
+    REQUIRE(run_canopy("render " + dir.path + "/pinned.toml", &err) == 0);
+    std::string diff;
+    CHECK(run_canopy("diff " + dir.path + "/direct.png " + dir.path + "/pinned.png", &err, &diff) == 0);
 }

@@ -209,7 +209,7 @@ TEST_CASE("every scene in examples/ renders", "[cli][scene]") {
         const std::string out = tmp(f.stem().string() + ".png");
         std::string err;
         CHECK(run_canopy("render " + f.string() + " --size 96x96 -o " + out, &err) == 0);
-        CHECK(err.empty());
+        CHECK(canopy::test::without_wrote(err).empty());
         CHECK(slurp(out).substr(1, 3) == "PNG");
         fs::remove(out);
     }

@@ -221,7 +221,7 @@ TEST_CASE("canopy render -o: devices written in place, - is standard output", "[
     std::string err, out;
     REQUIRE(run_canopy("render --size 32x32 -o " + d / "a.png", &err) == 0);
     REQUIRE(run_canopy("render --size 32x32 -o -", &err, &out) == 0);
-    CHECK(err.empty());
+    CHECK(canopy::test::without_wrote(err).empty());
     CHECK(out == slurp(d / "a.png"));
     if (make_device(d / "null", 3) && make_device(d / "full", 7)) {
         CHECK(run_canopy("render --size 32x32 -o " + d / "null", &err) == 0);

@@ -43,7 +43,7 @@ TEST_CASE("the Quaternius trees render photoreal with their textures", "[mesh][c
         const std::string out = tmp(std::string(t.name) + ".png");
         std::string err;
         REQUIRE(run_canopy(args(t, out), &err) == 0);
-        CHECK(err.empty());
+        CHECK(canopy::test::without_wrote(err).empty());
         auto img = canopy::io::read_image(out);
         REQUIRE(img.ok());
         CHECK(canopy::test::check_golden(std::string("mesh_photo_") + t.name + "_128", *img) == "");

@@ -37,6 +37,20 @@ inline int run_canopy(const std::string& args, std::string* err = nullptr, std::
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// stderr without the "canopy: wrote FILE (...)" lines of successful renders:
+// what is left is every warning and error.
+inline std::string without_wrote(const std::string& err) {
+    std::string out;
+    size_t at = 0;
+    while (at < err.size()) {
+        size_t end = err.find('\n', at);
+        end = end == std::string::npos ? err.size() : end + 1;
+        if (err.compare(at, 14, "canopy: wrote ") != 0) out += err.substr(at, end - at);
+        at = end;
+    }
+    return out;
+}
+
 // A fresh temporary folder (tmp(name)), removed with everything in it when
 // the test ends.
 struct TmpDir {
