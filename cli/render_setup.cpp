@@ -34,6 +34,9 @@ int resolve_sources(RenderArgs& a, CLI::App& sub) {
         a.source.file = a.input;
     const bool cli_tree = (!a.input.empty() && scene_path.empty()) || !a.source.preset.empty() ||
                           !a.lsystem.empty() || !a.mesh.file.empty();
+    // What the command line itself gave (the scene file's values come next).
+    for (const CLI::Option* o : sub.get_options())
+        if (o->count() > 0) a.given.push_back(o);
     if (!scene_path.empty()) {
         auto scene = io::read_scene_file(scene_path);
         if (!scene) return report(scene.error());
@@ -131,6 +134,21 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
         return report(
             make_error(ErrorKind::InvalidInput, "--style: unknown style '" + quote_input(a.style) + "'"));
 
+    // A flag of another style is ignored: said, so a typo in --style or a
+    // flag meant for another style does not pass in silence.
+    if (!a.quiet) {
+        const std::string own =
+            std::string(1, char(out.style->name[0] - 'a' + 'A')) + out.style->name.substr(1) + " style";
+        for (const CLI::Option* o : a.given) {
+            const std::string& g = o->get_group();
+            if (g.size() > 6 && g.compare(g.size() - 6, 6, " style") == 0 && g != own)
+                print_warning("--" + o->get_lnames().front() + " is a " +
+                              ascii_lower(g.substr(0, g.size() - 6)) + " option: --style " + out.style->name +
+                              " ignores it");
+        }
+        if (!a.passes.empty() && !out.style->write_passes)
+            print_warning("--passes: the " + out.style->name + " style has no intermediate passes");
+    }
     scene::Scene& sc = out.scene;
     sc.tree = a.source;
     sc.tree.print = print_to_stderr;

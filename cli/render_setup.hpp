@@ -46,6 +46,7 @@ struct RenderArgs {
     // What the command says (stills only): no "wrote" line, the stages'
     // times, a JSON report, the resolved scene instead of a render.
     bool quiet = false, verbose = false, json = false, print_scene = false;
+    std::vector<const CLI::Option*> given; // options the command line gave (not the scene file)
 };
 
 // Which of render's options a command takes.

@@ -218,7 +218,8 @@ TEST_CASE("--print-scene pins a render: the printed scene draws the same pixels"
     REQUIRE(run_canopy("render " + flags + " -o " + dir.path + "/direct.png", &err) == 0);
     REQUIRE(run_canopy("render " + flags + " -o " + dir.path + "/pinned.png --print-scene", &err, &scene) ==
             0);
-    CHECK(err.empty()); // nothing drawn, nothing written
+    CHECK(err ==
+          "canopy: warning: --regions-layer is a regions option: --style blobs ignores it\n"); // no "wrote"
     CHECK(!std::filesystem::exists(dir.path + "/pinned.png"));
     CHECK(scene.find("\n[blobs]\ncontrol_points = 12\n") != std::string::npos);
     CHECK(scene.find("\nazimuth = 20\n") != std::string::npos);
@@ -232,4 +233,27 @@ TEST_CASE("--print-scene pins a render: the printed scene draws the same pixels"
     REQUIRE(run_canopy("render " + dir.path + "/pinned.toml", &err) == 0);
     std::string diff;
     CHECK(run_canopy("diff " + dir.path + "/direct.png " + dir.path + "/pinned.png", &err, &diff) == 0);
+}
+
+TEST_CASE("a flag the chosen style ignores is said; the scene file's tables are not", "[cli]") {
+    canopy::test::TmpDir dir("ignored-flags");
+    const std::string out = dir.path + "/a.png";
+    std::string err;
+    REQUIRE(
+        run_canopy("render --size 24x24 --control-points 12 --sides 5 --passes " + dir.path + "/p -o " + out,
+                   &err) == 0);
+    CHECK(canopy::test::without_wrote(err) ==
+          "canopy: warning: --control-points is a blobs option: --style photo ignores it\n"
+          "canopy: warning: --passes: the photo style has no intermediate passes\n");
+    REQUIRE(run_canopy("render --size 24x24 --style regions --sides 5 --regions-preset paper -o " + out,
+                       &err) == 0);
+    CHECK(canopy::test::without_wrote(err) ==
+          "canopy: warning: --sides is a photo option: --style regions ignores it\n");
+    {
+        std::ofstream f(dir.path + "/s.toml");
+        f << "style = \"photo\"\nsize = \"24x24\"\n[output]\nfile = \"a.png\"\n[blobs]\ncontrol_points = "
+             "12\n";
+    }
+    CHECK(run_canopy("render " + dir.path + "/s.toml", &err) == 0);
+    CHECK(canopy::test::without_wrote(err) == "");
 }
