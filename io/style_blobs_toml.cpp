@@ -88,6 +88,11 @@ Status read_blob_options(const toml::table& t, BlobOptions& o) {
                 s = at(node, "blobs.silhouettes: expected true or false");
             else
                 o.silhouettes = *node.value<bool>();
+        } else if (key == "attach_branches") {
+            if (!node.is_boolean())
+                s = at(node, "blobs.attach_branches: expected true or false");
+            else
+                o.attach_branches = *node.value<bool>();
         } else if (key == "silhouette_tone")
             num(o.silhouette_tone);
         else if (key == "detail")

@@ -11,7 +11,7 @@
 // outline_curve = "bspline" | "through-points",
 // outline_direction = [x, y], silhouettes, silhouette_tone, detail,
 // texture = "both" | "leaves" | "branches" | "none", texture_mapping =
-// "leaf" | "face", structure_level, division_diameter.
+// "leaf" | "face", structure_level, attach_branches, division_diameter.
 #pragma once
 
 #include <toml++/toml.h>

@@ -85,6 +85,10 @@ blobs::BlobScene posed_blob_scene(const blobs::BlobScene& rest, const plant::Mes
     s.leafy = rest.leafy;
     s.triangles = rest.triangles;
     s.structure_triangles = rest.structure_triangles;
+    if (!rest.segments.empty() && posed.segments.size() == rest.segments.size())
+        s.segments = posed.segments; // the groups' own branches sway with the tree
+    s.contour_sides = rest.contour_sides;
+    s.bark_material = rest.bark_material;
     return s;
 }
 

@@ -63,6 +63,11 @@ struct BlobOptions {
     double division_diameter = 0.0;
     // Structure branches drawn: generation 1 (trunk) up to this level; 0 = none.
     int structure_level = 4;
+    // Each group's own branches drawn from where they leave the structure up
+    // to where they enter its blob's outline (npr/blobs/attach.hpp), so no
+    // blob floats and no limb ends in a stump. The paper draws none of a
+    // group's branches ("omitting smaller ones in the leaf groups"): false.
+    bool attach_branches = true;
 
     // Shrink-wrap (§4.2.1).
     int control_points = 20;  // 3..limits::kMaxControlPoints

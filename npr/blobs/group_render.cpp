@@ -21,6 +21,8 @@ Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOpti
     if (!(division > 0.0)) division = 1.0; // no segments: every leaf is in the one group anyway
     BlobScene s;
     s.grouping = plant::group_leaves(model, division);
+    if (options.attach_branches) s.segments = model.segments;
+    s.contour_sides = model.contour_sides;
     plant::MeshOptions mo;
     plant::use_grouping(mo, s.grouping, true);
     for (uint32_t seg : s.grouping.structure)
@@ -36,7 +38,16 @@ Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOpti
         s.leaf_colour = mean_colour(s.mesh, plant::MeshElement::Leaf);
         s.bark_colour = mean_colour(s.mesh, plant::MeshElement::Branch);
         apply_texture_target(s.mesh, s.leaf_colour, s.bark_colour, options.texture_target);
-        return group_triangles(std::move(s));
+        s = group_triangles(std::move(s));
+        // The source's bark: the material of its first structure triangle
+        // (of any bark triangle when no structure is drawn).
+        const auto& el = s.mesh.triangle_element;
+        size_t bark = el.size();
+        if (!s.structure_triangles.empty()) bark = s.structure_triangles.front();
+        for (size_t t = 0; t < el.size() && bark == el.size(); ++t)
+            if (el[t].kind == plant::MeshElement::Branch) bark = t;
+        if (bark < el.size()) s.bark_material = s.mesh.mesh.material_of(bark);
+        return s;
     }
     auto mesh = plant::mesh_tree(model, mo);
     if (!mesh) return mesh.error();

@@ -31,6 +31,12 @@ struct BlobScene {
     std::vector<uint32_t> leafy;                  // group indices with at least one leaf and a triangle
     std::vector<std::vector<uint32_t>> triangles; // parallel to leafy
     std::vector<uint32_t> structure_triangles;    // structure branches up to options.structure_level
+    // For the groups' own branches (BlobOptions::attach_branches, attach.hpp):
+    // the tree's segments as this scene poses them (empty when the option was
+    // off), the mesher's sides and the structure's bark material.
+    std::vector<plant::Segment> segments;
+    int contour_sides = 8;
+    uint16_t bark_material = plant::kBarkMaterial;
 };
 
 // Groups the leaves, meshes the tree with group / structure ids (thin

@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "npr/blobs/attach.hpp"
 #include "npr/blobs/blend_mask.hpp"
 #include "npr/blobs/blob_shape.hpp"
 #include "npr/blobs/bspline.hpp"
@@ -107,6 +108,10 @@ struct BlobOut {
     Billboard billboard;
     BlobInfo info;
     Status status;
+    // The group's own branches up to its outline (attach.hpp): copies of the
+    // scene's segments, and which segment each is.
+    std::vector<plant::Segment> pieces;
+    std::vector<uint32_t> piece_source;
 };
 
 void side_view(const raster::Mesh& blob, const raster::Camera& cam, int w, int h, raster::ImageRGBA8& out) {
@@ -395,6 +400,11 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
         r.info.control_points.push_back(sw.points[i] + origin);
         if (!sw.landed[i]) ++r.info.missed_points;
     }
+    if (sh.opt.attach_branches && !sh.scene.segments.empty()) {
+        attached_pieces(sh.scene, k, sh.opt.structure_level, sh.camera, region, inside, r.pieces,
+                        r.piece_source);
+        times.attach += since(t);
+    }
 
     if (passes) {
         passes->id = group.id;
@@ -527,7 +537,6 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     raster::GBuffer sg;
     const VertexScreen vs = vertex_screen(tree, pool);
     const raster::Rect structure_region = screen_rect(tree, vs, scene.structure_triangles, 1);
-    const bool any_structure = structure_region.width > 0;
     Status structure_status;
     double structure_seconds = since(t);
     auto render_structure = [&] {
@@ -577,9 +586,22 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     std::vector<Billboard> billboards;
     std::vector<BlobInfo> infos;
     std::vector<int64_t> billboard_of(n, -1); // leafy index -> billboard
+    // The groups' own branches (attach.hpp), in group order, with the group's
+    // id and, per id, its billboard's depth.
+    std::vector<plant::Segment> pieces;
+    std::vector<uint32_t> piece_source, piece_object;
+    std::vector<float> push_depth;
     for (size_t k = 0; k < n; ++k) {
         if (!outs[k].status) return outs[k].status.error();
         if (!outs[k].visible) continue;
+        if (!outs[k].pieces.empty()) {
+            const uint32_t id = outs[k].billboard.id;
+            if (push_depth.size() <= id) push_depth.resize(size_t(id) + 1, 0.0f);
+            push_depth[id] = outs[k].billboard.depth;
+            pieces.insert(pieces.end(), outs[k].pieces.begin(), outs[k].pieces.end());
+            piece_source.insert(piece_source.end(), outs[k].piece_source.begin(), outs[k].piece_source.end());
+            piece_object.resize(pieces.size(), id);
+        }
         billboard_of[k] = int64_t(billboards.size());
         billboards.push_back(std::move(outs[k].billboard));
         infos.push_back(std::move(outs[k].info));
@@ -593,8 +615,19 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
         frame.times.shading += w.shading;
         frame.times.combine += w.combine;
         frame.times.outline += w.outline;
+        frame.times.attach += w.attach;
     }
     since(t);
+    if (!pieces.empty()) {
+        if (Status s = draw_attached(scene, pieces, piece_source, piece_object, push_depth, camera, options,
+                                     sg, frame.image, pool, budget);
+            !s)
+            return s.error();
+        if (passes) passes->structure = frame.image;
+        frame.times.attach += since(t);
+    }
+    // The structure's depth (with the attached branches), if any.
+    const raster::GBuffer* structure_depth = sg.width > 0 && sg.height > 0 ? &sg : nullptr;
     std::vector<size_t> order;
     if (plan) {
         // The animation's order and cross-fades.
@@ -609,10 +642,8 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     } else {
         order = painter_order(billboards);
     }
-    composite(billboards, order, any_structure ? &sg : nullptr, frame.image, pool);
-    if (trace)
-        trace_composite(billboards, order, any_structure ? &sg : nullptr, camera.width, camera.height, *trace,
-                        pool);
+    composite(billboards, order, structure_depth, frame.image, pool);
+    if (trace) trace_composite(billboards, order, structure_depth, camera.width, camera.height, *trace, pool);
     for (size_t k : order) frame.blobs.push_back(infos[k]);
     frame.times.composite = since(t);
     frame.times.total = std::chrono::duration<double>(Clock::now() - t0).count();

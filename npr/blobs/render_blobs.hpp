@@ -60,6 +60,7 @@ struct BlobInfo {
 struct BlobStageTimes {
     double structure = 0, group_render = 0, shrink_wrap = 0, spline = 0, geometry = 0, shading = 0,
            combine = 0, outline = 0, composite = 0, total = 0;
+    double attach = 0; // the groups' own branches: picked per blob (thread time), then drawn (wall)
 };
 
 struct BlobFrame {

@@ -28,6 +28,7 @@ silhouette_tone = 0.5
 texture = "leaves"
 texture_mapping = "face"
 structure_level = 2
+attach_branches = false
 division_diameter = 0.2
 scene_ambient = 0.4
 )",
@@ -45,6 +46,7 @@ scene_ambient = 0.4
     CHECK(o.texture_target == npr::blobs::TextureTarget::LeavesOnly);
     CHECK(o.texture_mapping == npr::blobs::TextureMapping::PerFace);
     CHECK(o.structure_level == 2);
+    CHECK(!o.attach_branches);
     CHECK(o.division_diameter == 0.2);
     CHECK(o.scene_lights.ambient == glm::vec3(0.4f));
 }
@@ -63,6 +65,9 @@ TEST_CASE("[blobs] errors name the key and its line", "[blobs][toml]") {
     s = read("[blobs]\ncontrol_points = 2.5\n", o);
     REQUIRE_FALSE(s.ok());
     CHECK(s.error().to_string() == "scene.toml:2:18: blobs.control_points: expected an integer");
+    s = read("[blobs]\nattach_branches = 1\n", o);
+    REQUIRE_FALSE(s.ok());
+    CHECK(s.error().message == "blobs.attach_branches: expected true or false");
     s = read("[blobs]\ntexture = \"bark\"\n", o);
     REQUIRE_FALSE(s.ok());
     CHECK(s.error().message ==

@@ -1,0 +1,259 @@
+#include "npr/blobs/attach.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "plant/mesher.hpp"
+#include "raster/shade.hpp"
+
+namespace canopy::npr::blobs {
+namespace {
+
+// The thinnest piece on screen: an 8-sided tube this thick covers a pixel
+// centre in every row and column it crosses.
+constexpr double kMinRadiusPixels = 0.6;
+
+// Projects points and tests them against one blob's outline mask.
+struct Sampler {
+    glm::mat4 view_proj{1.0f};
+    glm::vec3 right{1.0f, 0.0f, 0.0f}; // the camera's right, world space
+    int width = 0, height = 0;
+    raster::Rect region;
+    const uint8_t* inside = nullptr;
+
+    // Frame position (y down), as group_render's screen boxes; false at or
+    // behind the eye.
+    bool project(const glm::dvec3& p, glm::vec2& out) const {
+        const glm::vec4 c = view_proj * glm::vec4(glm::vec3(p), 1.0f);
+        if (!(c.w > 0.0f)) return false;
+        out.x = (c.x / c.w * 0.5f + 0.5f) * float(width);
+        out.y = (0.5f - c.y / c.w * 0.5f) * float(height);
+        return std::isfinite(out.x) && std::isfinite(out.y);
+    }
+    bool in(glm::vec2 q) const {
+        const float fx = std::floor(q.x) - float(region.x), fy = std::floor(q.y) - float(region.y);
+        if (!(fx >= 0.0f && fy >= 0.0f && fx < float(region.width) && fy < float(region.height)))
+            return false;
+        return inside[size_t(fy) * size_t(region.width) + size_t(fx)] != 0;
+    }
+    bool inside_at(const glm::dvec3& p, glm::vec2& q) const { return project(p, q) && in(q); }
+};
+
+// Where segment s is cut: -1 = its centre line never enters the outline, 0 =
+// its start is inside already (nothing of it is drawn), t in (0, 1] = it is
+// drawn from its start to start + t (end - start): the first sample inside,
+// then on while the line stays inside, up to 2 + twice its projected radius
+// pixels further.
+float cut_of(const Sampler& sa, const plant::Segment& s) {
+    glm::vec2 a, b;
+    int n = 256; // an end behind the eye: no screen length to go by
+    if (sa.project(s.start, a) && sa.project(s.end, b)) {
+        const float len = glm::length(b - a);
+        n = std::isfinite(len) ? int(std::clamp(std::ceil(len), 1.0f, 4096.0f)) : 256;
+    }
+    const glm::dvec3 d = s.end - s.start;
+    auto point = [&](int i) { return s.start + d * (double(i) / double(n)); };
+    int first = -1;
+    glm::vec2 at(0.0f);
+    for (int i = 0; i <= n && first < 0; ++i)
+        if (sa.inside_at(point(i), at)) first = i;
+    if (first <= 0) return float(first);
+    const double u = double(first) / double(n);
+    const double r = s.radius_start + (s.radius_end - s.radius_start) * u;
+    glm::vec2 side;
+    float over = 2.0f;
+    if (sa.project(point(first) + glm::dvec3(sa.right) * r, side)) {
+        const float r_px = glm::length(side - at);
+        if (std::isfinite(r_px)) over += 2.0f * std::min(r_px, 32.0f);
+    }
+    int last = first;
+    for (int i = first + 1; i <= n; ++i) {
+        glm::vec2 q;
+        if (!sa.inside_at(point(i), q) || glm::length(q - at) > over) break;
+        last = i;
+    }
+    return float(double(last) / double(n));
+}
+
+} // namespace
+
+void attached_pieces(const BlobScene& scene, size_t k, int structure_level, const raster::Camera& camera,
+                     raster::Rect region, const std::vector<uint8_t>& inside,
+                     std::vector<plant::Segment>& out, std::vector<uint32_t>& source) {
+    const plant::Grouping& gr = scene.grouping;
+    const std::vector<plant::Segment>& segs = scene.segments;
+    if (k >= scene.leafy.size() || segs.size() != gr.segment_group.size()) return;
+    if (region.width <= 0 || inside.size() != size_t(region.width) * size_t(region.height)) return;
+    const plant::LeafGroup& g = gr.groups[scene.leafy[k]];
+    if (g.root_on_structure || g.root_segment < 0 || g.segments.empty()) return;
+    const uint32_t root = uint32_t(g.root_segment);
+    if (root >= segs.size()) return;
+    // Attached only to a structure segment that is drawn.
+    const int32_t p = segs[root].parent;
+    if (p < 0 || uint32_t(p) >= root || gr.segment_group[size_t(p)] >= 0 ||
+        segs[size_t(p)].generation > structure_level)
+        return;
+
+    Sampler sa;
+    sa.view_proj = camera.view_proj();
+    sa.right = glm::transpose(glm::mat3(camera.view))[0];
+    sa.width = camera.width;
+    sa.height = camera.height;
+    sa.region = region;
+    sa.inside = inside.data();
+
+    // The group's segments are in model order, each after its parent.
+    const std::vector<uint32_t>& gs = g.segments;
+    const size_t n = gs.size();
+    auto local = [&](int32_t s) -> int32_t {
+        if (s < 0) return -1;
+        auto it = std::lower_bound(gs.begin(), gs.end(), uint32_t(s));
+        return it != gs.end() && *it == uint32_t(s) ? int32_t(it - gs.begin()) : -1;
+    };
+    std::vector<float> cut(n);
+    std::vector<int32_t> up(n);
+    std::vector<uint8_t> reach(n, 0), full(n, 0);
+    // Outward ends first: a segment reaches the outline when it enters it or
+    // a segment after it does.
+    for (size_t i = n; i-- > 0;) {
+        const int32_t pl = local(segs[gs[i]].parent);
+        up[i] = pl >= 0 && size_t(pl) < i ? pl : -1;
+        cut[i] = cut_of(sa, segs[gs[i]]);
+        if (cut[i] >= 0.0f) reach[i] = 1;
+        if (reach[i] && up[i] >= 0) reach[size_t(up[i])] = 1;
+    }
+    const int32_t root_local = local(int32_t(root));
+    for (size_t i = 0; i < n; ++i) {
+        const bool on = int32_t(i) == root_local || (up[i] >= 0 && full[size_t(up[i])]);
+        if (!on || !reach[i] || cut[i] == 0.0f) continue;
+        plant::Segment piece = segs[gs[i]];
+        if (cut[i] > 0.0f) {
+            const double t = double(cut[i]);
+            piece.end = piece.start + (piece.end - piece.start) * t;
+            piece.radius_end = piece.radius_start + (piece.radius_end - piece.radius_start) * t;
+        } else {
+            full[i] = 1;
+        }
+        out.push_back(piece);
+        source.push_back(gs[i]);
+    }
+}
+
+Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& pieces,
+                     const std::vector<uint32_t>& source, const std::vector<uint32_t>& object,
+                     const std::vector<float>& push_depth, const raster::Camera& camera,
+                     const BlobOptions& options, raster::GBuffer& structure, raster::ImageRGBA8& frame,
+                     raster::ThreadPool& pool, raster::WorkBudget* budget) {
+    if (pieces.empty()) return {};
+    if (source.size() != pieces.size() || object.size() != pieces.size())
+        return make_error(ErrorKind::Internal, "attached branches: lists of different lengths");
+    // The pieces as a tree of their own, parents renumbered (a piece's
+    // parent, when drawn, is an earlier piece of the same group).
+    plant::TreeModel m;
+    m.contour_sides = scene.contour_sides;
+    m.segments = pieces;
+    // At least kMinRadiusPixels thick on screen: a twig thinner than a pixel
+    // would be drawn as a dotted line, and its blob would float again.
+    {
+        Sampler sa;
+        sa.view_proj = camera.view_proj();
+        sa.right = glm::transpose(glm::mat3(camera.view))[0];
+        sa.width = camera.width;
+        sa.height = camera.height;
+        auto widen = [&](const glm::dvec3& p, double& r) {
+            glm::vec2 a, b;
+            if (!sa.project(p, a) || !sa.project(p + glm::dvec3(sa.right), b)) return;
+            const double per_unit = double(glm::length(b - a));
+            if (per_unit > 0.0 && std::isfinite(per_unit) && r * per_unit < kMinRadiusPixels)
+                r = kMinRadiusPixels / per_unit;
+        };
+        for (plant::Segment& s : m.segments) {
+            widen(s.start, s.radius_start);
+            widen(s.end, s.radius_end);
+        }
+    }
+    std::vector<int32_t> at(scene.segments.size(), -1);
+    for (size_t i = 0; i < source.size(); ++i)
+        if (source[i] < at.size()) at[source[i]] = int32_t(i);
+    for (plant::Segment& s : m.segments)
+        s.parent = s.parent >= 0 && size_t(s.parent) < at.size() ? at[size_t(s.parent)] : -1;
+    plant::MeshOptions mo;
+    mo.texture_size = 0;
+    mo.segment_object = object;
+    auto tm = plant::mesh_tree(m, mo);
+    if (!tm) return tm.error();
+    raster::Mesh& mesh = tm->mesh;
+    if (mesh.triangle_count() == 0) return {};
+    // The structure's bark.
+    const raster::Mesh& sm = scene.mesh.mesh;
+    if (scene.bark_material < sm.materials.size()) {
+        raster::Material mat = sm.materials[scene.bark_material];
+        if (mat.texture >= 0 && size_t(mat.texture) < sm.textures.size()) {
+            mesh.textures = {sm.textures[size_t(mat.texture)]};
+            mat.texture = 0;
+        } else {
+            mat.texture = -1;
+        }
+        mesh.materials = {mat};
+        mesh.material_ids.assign(mesh.triangle_count(), 0);
+    }
+
+    const raster::ClipMesh cm = raster::transform(mesh, camera, pool);
+    if (!cm.status) return cm.status.error();
+    std::vector<uint32_t> tris(mesh.triangle_count());
+    std::iota(tris.begin(), tris.end(), 0u);
+    const raster::Rect region = screen_rect(cm, tris, 1);
+    if (region.width <= 0) return {};
+    raster::GBuffer ag;
+    raster::DrawOptions d;
+    d.region = region;
+    d.budget = budget;
+    d.scalar_reference = options.scalar_reference;
+    if (Status s = raster::rasterize(cm, d, ag, pool); !s) return s;
+    raster::ShadeOptions so;
+    so.background = options.background;
+    so.scalar_reference = options.scalar_reference;
+    raster::ImageRGBA8 part;
+    raster::shade_phong(cm, ag, options.scene_lights, so, part, pool);
+
+    // One depth buffer over the structure and the pieces.
+    int x0 = region.x, y0 = region.y, x1 = region.x + region.width, y1 = region.y + region.height;
+    const bool had = structure.width > 0 && structure.height > 0 &&
+                     structure.depth.size() == size_t(structure.width) * size_t(structure.height);
+    if (had) {
+        x0 = std::min(x0, structure.origin_x);
+        y0 = std::min(y0, structure.origin_y);
+        x1 = std::max(x1, structure.origin_x + structure.width);
+        y1 = std::max(y1, structure.origin_y + structure.height);
+    }
+    raster::GBuffer both;
+    both.width = x1 - x0;
+    both.height = y1 - y0;
+    both.origin_x = x0;
+    both.origin_y = y0;
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    both.depth.assign(size_t(both.width) * size_t(both.height), kInf);
+    if (had)
+        for (int y = 0; y < structure.height; ++y)
+            std::copy_n(&structure.depth[structure.index(0, y)], size_t(structure.width),
+                        &both.depth[both.index(structure.origin_x - x0, structure.origin_y - y0 + y)]);
+    for (int y = 0; y < region.height; ++y)
+        for (int x = 0; x < region.width; ++x) {
+            const size_t i = ag.index(x, y);
+            if (ag.prim[i] == 0) continue;
+            const float da = ag.depth[i];
+            float& dd = both.depth[both.index(region.x - x0 + x, region.y - y0 + y)];
+            if (!(da < dd)) continue; // the structure is in front
+            std::copy_n(part.at(x, y), 4, frame.at(region.x + x, region.y + y));
+            const uint32_t id = ag.id[i];
+            const float push = id < push_depth.size() ? push_depth[id] : 0.0f;
+            const float behind = da > push ? da : std::nextafter(push, kInf);
+            dd = std::min(behind, dd); // never behind the structure it covers
+        }
+    structure = std::move(both);
+    return {};
+}
+
+} // namespace canopy::npr::blobs

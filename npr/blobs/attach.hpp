@@ -1,0 +1,66 @@
+// npr/blobs/attach: each group's own branches, drawn from where they leave
+// the structure up to where they enter the group's blob (Fig. 7, the bush:
+// without them its blobs float as a cap above a bare V of first-level
+// branches, and limbs end in cut stumps).
+//
+// The paper omits a group's thin branches ("we render only the larger
+// branches, omitting smaller ones in the leaf groups"): the blob stands for
+// them. But the blob is the leaves' outline, and the part of a group's
+// branches between the structure and that outline is then missing. The rule
+// (BlobOptions::attach_branches), per group, on the tree as drawn this frame
+// (posed by the wind in an animation):
+//   - start at the group's root segment, when its parent is a structure
+//     segment that is drawn (generation <= structure_level);
+//   - walk each chain outward, segment by segment; sample each segment's
+//     projected centre line at most a pixel apart and test the samples
+//     against the blob's outline mask (the filled outline polygon);
+//   - where a chain first enters the outline, cut it: the last segment ends
+//     a few pixels past the crossing (2 + twice its projected radius, never
+//     past where the line leaves the outline again), so the billboard covers
+//     its end and no stump shows, and nothing after the crossing is drawn, so
+//     no limb runs through the blob and out of its far side;
+//   - a chain that never enters the outline (a twig to leaves the outline
+//     leaves out) is not drawn at all: it would end in the air.
+// The pieces are meshed like the structure (plant::mesh_tree, its bark
+// material) and z-buffered against it; each takes its own blob's depth when
+// it is nearer than that, so its own billboard is always drawn over it and
+// other blobs order with it as with the group.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/status.hpp"
+#include "npr/blobs/blob_options.hpp"
+#include "npr/blobs/group_render.hpp"
+#include "plant/tree_model.hpp"
+#include "raster/camera.hpp"
+#include "raster/gbuffer.hpp"
+#include "raster/image.hpp"
+#include "raster/rasterizer.hpp"
+#include "raster/thread_pool.hpp"
+#include "raster/work_budget.hpp"
+
+namespace canopy::npr::blobs {
+
+// Appends to `out` the pieces of leafy group k's branches (above) for a blob
+// whose outline mask is `inside` (1 = inside the outline polygon), the size
+// of `region`, in frame pixels. Each piece is a copy of the scene's segment,
+// the last of a chain cut short; `source` gets each piece's segment index.
+void attached_pieces(const BlobScene& scene, size_t k, int structure_level, const raster::Camera& camera,
+                     raster::Rect region, const std::vector<uint8_t>& inside,
+                     std::vector<plant::Segment>& out, std::vector<uint32_t>& source);
+
+// Draws the pieces (their parents as scene segment indices, `source` their
+// own, `object` their group's id) under `lights` into `frame` (the structure
+// over the background) and into `structure` (the structure's G-buffer, which
+// becomes one holding only depth, over the structure and the pieces).
+// `push_depth[id]` is the depth of group id's billboard: a piece nearer than
+// it takes a depth just behind it.
+Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& pieces,
+                     const std::vector<uint32_t>& source, const std::vector<uint32_t>& object,
+                     const std::vector<float>& push_depth, const raster::Camera& camera,
+                     const BlobOptions& options, raster::GBuffer& structure, raster::ImageRGBA8& frame,
+                     raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr);
+
+} // namespace canopy::npr::blobs
