@@ -357,7 +357,12 @@ std::string scene_value_text(const CLI::Option& o) {
         const std::string d = o.get_default_str();
         if (!d.empty()) vals = {d};
     }
-    if (k == Kind::Flag) return (o.count() > 0 && o.as<bool>()) ? "true" : "false";
+    if (k == Kind::Flag) {
+        // Given: its value; else its captured default (a flag that is on by default), else off.
+        if (o.count() > 0) return o.as<bool>() ? "true" : "false";
+        const std::string d = ascii_lower(o.get_default_str());
+        return d == "true" || d == "1" ? "true" : "false";
+    }
     if (vals.empty()) return {};
     const auto quoted = quote_toml;
     if (k == Kind::Integer || k == Kind::Number) return vals.back();

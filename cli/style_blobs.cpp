@@ -250,7 +250,8 @@ Style blobs_style() {
             ->capture_default_str();
         app.add_flag("--attach-branches,!--no-attach-branches", o.attach_branches,
                      "blobs: draw each group's own branches from the structure up to its blob's outline "
-                     "(default on; off = the paper's look, where a group's branches are never drawn)");
+                     "(default on; off = the paper's look, where a group's branches are never drawn)")
+            ->default_str(o.attach_branches ? "true" : "false"); // --print-scene's value when not given
         app.add_option("--division-diameter", a->division_diameter,
                        "blobs: branch diameter below which leaves form a group, in the tree's units "
                        "(default: the preset's; for meshes and L-system files 0.35 of the thickest branch)")

@@ -226,6 +226,8 @@ TEST_CASE("--print-scene pins a render: the printed scene draws the same pixels"
     CHECK(scene.find("\n# elevation is unset (--elevation)\n") != std::string::npos);
     CHECK(scene.find("\nlayer = [\"Highlight:color=ff0000\"]\n") != std::string::npos);
     CHECK(scene.find("\n[tree]\npreset = \"broadleaf\"\n") != std::string::npos);
+    CHECK(scene.find("\nattach_branches = true\n") != std::string::npos); // a flag on by default
+    CHECK(scene.find("\nsilhouettes = false\n") != std::string::npos);
     {
         std::ofstream f(dir.path + "/pinned.toml");
         f << scene;
