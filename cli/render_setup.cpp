@@ -26,7 +26,23 @@ bool ends_with(const std::string& s, const char* suffix) {
 // Decides the tree source from the positional input and the scene file.
 int resolve_sources(RenderArgs& a, CLI::App& sub) {
     std::string scene_path;
-    if (ends_with(a.input, ".toml"))
+    if (a.input == "-") {
+        // Standard input has no extension to tell its kind by.
+        if (a.input_format == "toml")
+            scene_path = a.input;
+        else if (a.input_format == "obj")
+            a.mesh.file = a.input;
+        else if (a.input_format == "lsystem")
+            a.source.file = a.input;
+        else
+            return report(
+                make_error(ErrorKind::InvalidInput,
+                           "reading the tree from standard input (-) needs --input-format toml, lsystem "
+                           "or obj"));
+    } else if (!a.input_format.empty()) {
+        return report(make_error(ErrorKind::InvalidInput,
+                                 "--input-format is for standard input (-); a file's kind is its extension"));
+    } else if (ends_with(a.input, ".toml"))
         scene_path = a.input;
     else if (ends_with(a.input, ".obj"))
         a.mesh.file = a.input;
@@ -222,7 +238,11 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
                         const RenderOptionSet& set) {
     RenderArgs* args = &a;
     sub->add_option("input", args->input,
-                    "A scene file (.toml), an L-system (.l) or a mesh (.obj); without it, --preset is drawn");
+                    "A scene file (.toml), an L-system (.l) or a mesh (.obj); - reads standard input (with "
+                    "--input-format); without it, --preset is drawn");
+    sub->add_option("--input-format", args->input_format,
+                    "What standard input (input -) holds: toml (a scene file), lsystem or obj")
+        ->check(CLI::IsMember({"toml", "lsystem", "obj"}));
 
     std::string preset_help = "Built-in tree (default " + std::string(plant::kDefaultPreset) + "):";
     for (const auto& p : plant::presets()) preset_help += " " + std::string(p.name);

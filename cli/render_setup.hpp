@@ -26,7 +26,8 @@
 namespace canopy::cli {
 
 struct RenderArgs {
-    std::string input; // .l, .obj or .toml
+    std::string input;        // .l, .obj or .toml; - = standard input
+    std::string input_format; // for standard input: toml, lsystem or obj
     std::string lsystem;
     scene::TreeSpec source;
     scene::MeshSpec mesh;

@@ -58,6 +58,7 @@ bool outside_allowed(const io::SceneFile& f, const std::map<std::string, CLI::Op
 }
 
 std::string resolve(const io::SceneFile& f, const std::string& p) {
+    if (p == "-") return "./-"; // a file named "-" in a scene file, never standard input
     if (p.empty() || std::filesystem::path(p).is_absolute() || f.folder == ".") return p;
     return (std::filesystem::path(f.folder) / p).lexically_normal().string();
 }

@@ -39,7 +39,8 @@ namespace canopy::io {
 
 // Reads a whole regular file of at most `max_bytes` bytes
 // (ErrorKind::LimitExceeded past it, ErrorKind::Io if it is not a regular
-// file or cannot be read).
+// file or cannot be read). "-" reads standard input to its end, bounded the
+// same way (errors name "standard input").
 Result<std::string> read_file(const std::string& path, size_t max_bytes);
 
 // read_file for the text formats (OBJ, MTL, scene files, L-systems, view

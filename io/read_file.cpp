@@ -28,8 +28,30 @@ struct Fd {
 
 } // namespace
 
+// "-": standard input, read to its end (a pipe or a redirected file), at
+// most max_bytes. Blocking is right here: the user asked for it.
+static Result<std::string> read_standard_input(size_t max_bytes) {
+    std::string data;
+    char buf[65536];
+    for (;;) {
+        ssize_t n = ::read(0, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0)
+            return make_error(ErrorKind::Io, std::string("read failed: ") + std::strerror(errno),
+                              "standard input");
+        if (n == 0) break;
+        if (data.size() + size_t(n) > max_bytes)
+            return make_error(ErrorKind::LimitExceeded,
+                              "more than the " + std::to_string(max_bytes) + " bytes allowed",
+                              "standard input");
+        data.append(buf, size_t(n));
+    }
+    return data;
+}
+
 Result<std::string> read_file(const std::string& path, size_t max_bytes) {
     if (path.empty()) return make_error(ErrorKind::Io, "the file name is empty");
+    if (path == "-") return read_standard_input(max_bytes);
     // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a
     // writer; it has no effect on the regular files that are read.
     Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};

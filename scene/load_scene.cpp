@@ -98,7 +98,7 @@ Result<std::unique_ptr<LoadedScene>> load_scene(const Scene& s) {
         out->mesh = std::move(*m);
         out->warnings = out->mesh->scene.warnings;
         out->warnings.insert(out->warnings.end(), out->mesh->warnings.begin(), out->mesh->warnings.end());
-        out->name = s.mesh.file;
+        out->name = s.mesh.file == "-" ? "<stdin>" : s.mesh.file;
         if (out->mesh->tree.mesh.indices.empty())
             return make_error(ErrorKind::InvalidInput, "the mesh has no triangles", out->name);
     } else {

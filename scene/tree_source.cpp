@@ -83,11 +83,13 @@ Result<TreeSource> load_tree(const TreeSpec& args) {
     auto functions = read_function_files(args);
     if (!functions) return functions.error();
     grow.function_texts = std::move(*functions);
-    auto grown = plant::grow_tree(*text, args.file, view_text, args.view_file, grow,
+    // Standard input ("-") is named as compilers name it.
+    const std::string name = args.file == "-" ? "<stdin>" : args.file;
+    auto grown = plant::grow_tree(*text, name, view_text, args.view_file, grow,
                                   include_reader(args.file, args.allow_outside));
     if (!grown) return grown.error();
     src.tree = std::move(*grown);
-    src.name = args.file;
+    src.name = name;
     return src;
 }
 

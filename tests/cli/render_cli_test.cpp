@@ -259,3 +259,44 @@ TEST_CASE("a flag the chosen style ignores is said; the scene file's tables are 
     CHECK(run_canopy("render " + dir.path + "/s.toml", &err) == 0);
     CHECK(canopy::test::without_wrote(err) == "");
 }
+
+TEST_CASE("- reads the tree or an image from standard input", "[cli]") {
+    canopy::test::TmpDir dir("stdin");
+    const std::string l = std::string(CANOPY_TEST_DATA) + "/lsystems/abop/fig1.25-bush.l";
+    const std::string a = dir.path + "/a.png", b = dir.path + "/b.png";
+    std::string err, out;
+    REQUIRE(run_canopy("render - --input-format lsystem --size 48x40 -o " + a + " < " + l, &err) == 0);
+    REQUIRE(run_canopy("render " + l + " --size 48x40 -o " + b, &err) == 0);
+    CHECK(run_canopy("diff " + a + " " + b, &err, &out) == 0);
+    // A scene file; its relative paths start in the folder canopy runs in.
+    {
+        std::ofstream f(dir.path + "/s.toml");
+        f << "style = \"regions\"\nsize = \"48x40\"\n[output]\nfile = \"" << b << "\"\n[tree]\nlsystem = \""
+          << l << "\"\nallow_outside_paths = true\n";
+    }
+    REQUIRE(run_canopy("render - --input-format toml < " + dir.path + "/s.toml", &err) == 0);
+    CHECK(run_canopy("diff " + a + " " + b, &err, &out) == 1); // regions, not photo
+    // Images: canopy hash - and canopy diff - B.
+    std::string hashed;
+    REQUIRE(run_canopy("hash - < " + a, &err, &hashed) == 0);
+    std::string direct;
+    REQUIRE(run_canopy("hash " + a, &err, &direct) == 0);
+    CHECK(hashed.substr(0, 16) == direct.substr(0, 16));
+    CHECK(hashed.substr(16) == "  -\n");
+    CHECK(run_canopy("diff - " + a + " < " + a, &err, &out) == 0);
+    // Without --input-format, and with it for a file: refused, nothing written.
+    CHECK(run_canopy("render - -o " + dir.path + "/c.png < " + l, &err) == 3);
+    CHECK(err ==
+          "canopy: reading the tree from standard input (-) needs --input-format toml, lsystem or obj\n");
+    CHECK(run_canopy("render " + l + " --input-format obj -o " + dir.path + "/c.png", &err) == 3);
+    CHECK(err == "canopy: --input-format is for standard input (-); a file's kind is its extension\n");
+    CHECK(!std::filesystem::exists(dir.path + "/c.png"));
+    // Errors name standard input as compilers do.
+    {
+        std::ofstream f(dir.path + "/bad.l");
+        f << "axiom: F\nderivation length: 1\nF -> F F(\n";
+    }
+    CHECK(run_canopy("render - --input-format lsystem -o " + dir.path + "/c.png < " + dir.path + "/bad.l",
+                     &err) == 3);
+    CHECK(err == "canopy: <stdin>:3:10: expected an expression, found the end of the line\n");
+}
