@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/render_setup.hpp"
 #include "cli/scene_file.hpp"
 #include "cli/test_scene.hpp"
@@ -73,18 +74,26 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
         return report(make_error(ErrorKind::InvalidInput,
                                  "--json: the image goes to standard output (-o -); write it to a file"));
     const auto t0 = std::chrono::steady_clock::now();
+    ProgressLine progress(!a.quiet && !a.print_scene && ProgressLine::stderr_is_terminal());
+    progress.stage("loading the tree");
     PreparedRender p;
-    if (int code = prepare_render(a, styles, sub, p); code != kExitOk) return code;
+    const int prepared = prepare_render(a, styles, sub, p);
+    if (prepared != kExitOk) return progress.finish(), prepared;
     if (a.test_scene) return render_test_scene(a, p.size, p.ctx.output_format, *p.pool);
     if (Status st = p.style->configure(p.scene); !st) return report(st.error());
     if (a.print_scene) return print_scene(sub, a);
+    progress.stage("drawing " + p.style->name + " " + std::to_string(p.size.width) + "x" +
+                   std::to_string(p.size.height));
     // The library draws the still (scene/render.hpp): a program that links
     // it gets these very pixels from the same Scene.
     StillPasses passes;
     scene::RenderStats stats;
     scene::RenderOptions ro;
     ro.pool = p.pool.get();
-    if (!a.quiet) ro.warn = print_warning;
+    if (!a.quiet)
+        ro.warn = [&progress](std::string_view w) {
+            progress.print_above("canopy: warning: " + std::string(w));
+        };
     ro.stats = &stats;
     const bool want_passes = !p.ctx.passes_dir.empty();
     if (want_passes) {
@@ -93,7 +102,8 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     }
     const auto t1 = std::chrono::steady_clock::now();
     auto image = scene::render(p.scene, *p.loaded, ro);
-    if (!image) return report(image.error());
+    if (!image) return progress.finish(), report(image.error());
+    progress.stage("writing " + (a.output == "-" ? std::string("standard output") : a.output));
     if (a.verbose)
         std::fprintf(stderr, "canopy: drew %s %dx%d in %.3f s (%zu groups, %zu triangles)\n",
                      p.style->name.c_str(), image->width, image->height, seconds_since(t1), stats.groups,
@@ -103,6 +113,7 @@ int run_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
             return report(st.error());
     if (Status st = io::write_image(p.ctx.output, *image, p.ctx.output_format); !st)
         return report(st.error());
+    progress.finish();
     const double seconds = seconds_since(t0);
     if (!a.quiet)
         std::fprintf(stderr, "canopy: wrote %s (%dx%d, %s, %.2f s)\n",

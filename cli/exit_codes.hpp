@@ -14,6 +14,7 @@ enum ExitCode : int {
     kExitIo = 5,           // a file could not be read or written
     kExitUnsupported = 6,  // well-formed but not something Canopy reads
     kExitInternal = 70,    // a bug in Canopy
+    kExitCancelled = 130,  // the work was stopped before its end (as a shell reports Ctrl-C)
 };
 
 inline int exit_code_for(const Error& e) {
@@ -28,6 +29,8 @@ inline int exit_code_for(const Error& e) {
         return kExitIo;
     case ErrorKind::Internal:
         return kExitInternal;
+    case ErrorKind::Cancelled:
+        return kExitCancelled;
     }
     return kExitInternal;
 }

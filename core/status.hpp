@@ -22,6 +22,7 @@ enum class ErrorKind {
     Unsupported,   // well-formed, but not something Canopy reads
     Io,            // the file system refused (missing file, read-only folder, ...)
     Internal,      // a bug in Canopy; please report
+    Cancelled,     // the caller asked the work to stop (scene::RenderOptions::cancel, progress)
 };
 
 struct Error {

@@ -12,6 +12,19 @@ ThreadPool::ThreadPool(int threads) {
     for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }
 
+ThreadPool::ThreadPool(Executor& host) : host_(&host) {}
+
+namespace {
+bool usable(const Executor* host) {
+    return host && host->workers() >= 1 && host->workers() <= limits::kMaxThreads;
+}
+} // namespace
+
+int ThreadPool::size() const {
+    if (host_) return usable(host_) ? host_->workers() : 1;
+    return int(workers_.size()) + 1;
+}
+
 ThreadPool::~ThreadPool() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -23,7 +36,11 @@ ThreadPool::~ThreadPool() {
 
 void ThreadPool::run(uint32_t count, const std::function<void(uint32_t, int)>& fn) {
     if (count == 0) return;
-    if (workers_.empty() || count == 1) {
+    if (usable(host_)) {
+        host_->run(count, fn);
+        return;
+    }
+    if (host_ || workers_.empty() || count == 1) {
         for (uint32_t i = 0; i < count; ++i) fn(i, 0);
         return;
     }

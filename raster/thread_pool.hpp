@@ -16,16 +16,35 @@
 
 namespace canopy::raster {
 
+// A host's own threads, for a program that must not have Canopy start any
+// (a game engine's job system, a server's worker pool). run(count, fn) calls
+// fn(item, worker) once for every item in [0, count), in any order and on any
+// of its threads, with `worker` in [0, workers()), and returns when all are
+// done. A worker index names scratch memory: two items with the same index
+// must never run at the same time. workers() outside 1..limits::kMaxThreads
+// is not used: the pool then runs every item on the calling thread. The pixels do not depend on how the host
+// schedules the items.
+class Executor {
+  public:
+    virtual ~Executor() = default;
+    virtual int workers() const = 0;
+    virtual void run(uint32_t count, const std::function<void(uint32_t item, int worker)>& fn) = 0;
+};
+
+// Thread safety: one run() at a time (the pool is not reentrant); a pool
+// may serve many renders one after another.
 class ThreadPool {
   public:
     // threads <= 0 means one per hardware core. The calling thread works too,
     // so ThreadPool(1) starts no thread at all.
     explicit ThreadPool(int threads = 1);
+    // Runs every job on `host` instead (it must outlive the pool); starts no thread.
+    explicit ThreadPool(Executor& host);
     ~ThreadPool();
     ThreadPool(const ThreadPool&) = delete;
     ThreadPool& operator=(const ThreadPool&) = delete;
 
-    int size() const { return int(workers_.size()) + 1; }
+    int size() const;
 
     // Runs fn(item, worker) for item in [0, count), worker in [0, size()).
     // Returns when every item is done.
@@ -34,6 +53,7 @@ class ThreadPool {
   private:
     void worker_loop(int index);
 
+    Executor* host_ = nullptr;
     std::vector<std::thread> workers_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;

@@ -26,15 +26,22 @@ struct WorkBudget {
     uint64_t limit = 0;            // pixel visits allowed in all; 0 = no bound
     std::atomic<uint64_t> used{0}; // charged so far
     std::string message;           // the error's message ("" = "the drawing passes its work budget of N ...")
+    // Set (from any thread) to stop the work: the next charge fails with
+    // ErrorKind::Cancelled. Every draw charges before it covers a pixel.
+    const std::atomic<bool>* cancel = nullptr;
 
     WorkBudget() = default;
     WorkBudget(uint64_t l, std::string m) : limit(l), message(std::move(m)) {}
 };
 
 // Adds `amount` to the budget's use; LimitExceeded once the use passes the
-// limit (also for every later charge). A null budget or limit 0 never fails.
+// limit (also for every later charge), Cancelled once `cancel` is set. A
+// null budget never fails, nor limit 0 uncancelled.
 inline Status charge(WorkBudget* b, uint64_t amount) {
-    if (b == nullptr || b->limit == 0) return {};
+    if (b == nullptr) return {};
+    if (b->cancel && b->cancel->load(std::memory_order_relaxed))
+        return make_error(ErrorKind::Cancelled, "the render was cancelled");
+    if (b->limit == 0) return {};
     const uint64_t before = b->used.fetch_add(amount, std::memory_order_relaxed);
     const uint64_t after = before + amount < before ? UINT64_MAX : before + amount;
     if (after <= b->limit) return {};

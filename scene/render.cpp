@@ -9,6 +9,13 @@
 namespace canopy::scene {
 namespace {
 
+// The stage is starting: false when the caller asked to stop.
+Status enter(const RenderOptions& options, Stage stage) {
+    if ((options.cancel && options.cancel->load()) || (options.progress && !options.progress(stage)))
+        return make_error(ErrorKind::Cancelled, "the render was cancelled");
+    return {};
+}
+
 Result<raster::ImageRGBA8> draw(const Scene& scene, const LoadedScene& loaded, const RenderOptions& options,
                                 raster::ThreadPool& pool) {
     DrawContext ctx = loaded.draw();
@@ -18,6 +25,7 @@ Result<raster::ImageRGBA8> draw(const Scene& scene, const LoadedScene& loaded, c
     // The work budget: max_work times the image's pixels (scene/work_limits.hpp).
     raster::WorkBudget budget(work_budget_pixels(scene.max_work, scene.width, scene.height),
                               work_budget_message(scene.max_work, scene.width, scene.height));
+    budget.cancel = options.cancel;
     ctx.budget = &budget;
     RenderStats stats;
     stats.leaves = loaded.tree().leaves.size();
@@ -63,6 +71,7 @@ Result<raster::ImageRGBA8> render(const Scene& scene, const LoadedScene& loaded,
     if (Status st = validate_scene(scene); !st) return st.error();
     if (loaded.camera.width != scene.width || loaded.camera.height != scene.height)
         return make_error(ErrorKind::InvalidInput, "scene: the loaded scene was framed for another size");
+    if (Status st = enter(options, Stage::Draw); !st) return st.error();
     try {
         if (options.pool) return draw(scene, loaded, options, *options.pool);
         raster::ThreadPool pool(options.threads);
@@ -75,6 +84,8 @@ Result<raster::ImageRGBA8> render(const Scene& scene, const LoadedScene& loaded,
 }
 
 Result<raster::ImageRGBA8> render(const Scene& scene, const RenderOptions& options) {
+    if (Status st = validate_scene(scene); !st) return st.error();
+    if (Status st = enter(options, Stage::Load); !st) return st.error();
     try {
         auto loaded = load_scene(scene);
         if (!loaded) return loaded.error();

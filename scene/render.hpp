@@ -20,6 +20,9 @@
 // as ErrorKind::LimitExceeded).
 #pragma once
 
+#include <atomic>
+#include <functional>
+
 #include "core/status.hpp"
 #include "npr/blobs/render_blobs.hpp"
 #include "npr/regions/render_regions.hpp"
@@ -39,6 +42,16 @@ struct RenderStats {
     size_t triangles = 0; // photo: the mesh's; regions: the frame's; blobs: 0
 };
 
+// Where a render is, for a progress display.
+enum class Stage : uint8_t {
+    Load, // reading or growing the tree and framing it (render(scene) only)
+    Draw, // the style drawing the frame
+};
+
+// Called on the calling thread as each stage starts; false stops the render
+// (ErrorKind::Cancelled, nothing drawn after it).
+using ProgressFn = std::function<bool(Stage stage)>;
+
 struct RenderOptions {
     // Worker threads when no pool is given: 0 = one per core. The pixels do
     // not depend on it.
@@ -49,6 +62,11 @@ struct RenderOptions {
     npr::blobs::BlobPasses* blob_passes = nullptr;
     npr::regions::RegionPasses* region_passes = nullptr;
     RenderStats* stats = nullptr; // filled when given
+    ProgressFn progress;          // empty = none
+    // Set from any thread to stop the render: it ends with
+    // ErrorKind::Cancelled at its next draw (every draw checks before it
+    // covers a pixel), and no partial image is returned.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 // Loads, frames and draws the scene.

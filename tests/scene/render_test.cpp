@@ -4,6 +4,8 @@
 // with messages that name the field.
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -164,4 +166,82 @@ TEST_CASE("warnings go to the caller's sink, not to a stream", "[scene]") {
     said.clear();
     REQUIRE(scene::render(s, o));
     CHECK(said.empty());
+}
+
+namespace {
+
+// A host's job system, as a program would bring it: three "workers" run
+// one after another on the calling thread, items in reverse order.
+struct ReverseExecutor : raster::Executor {
+    int runs = 0;
+    int workers() const override { return 3; }
+    void run(uint32_t count, const std::function<void(uint32_t, int)>& fn) override {
+        ++runs;
+        for (uint32_t i = count; i-- > 0;) fn(i, int(i % 3));
+    }
+};
+
+} // namespace
+
+TEST_CASE("a host's executor runs the work and gives the same bytes", "[scene]") {
+    scene::Scene s;
+    s.width = 96;
+    s.height = 80;
+    for (scene::Style style : {scene::Style::Photo, scene::Style::Blobs, scene::Style::Regions}) {
+        s.style = style;
+        ReverseExecutor host;
+        raster::ThreadPool pool(host);
+        CHECK(pool.size() == 3);
+        scene::RenderOptions o;
+        o.pool = &pool;
+        auto img = scene::render(s, o);
+        REQUIRE(img);
+        CHECK(host.runs > 0);
+        CHECK(img->pixels == library_pixels(s).pixels);
+    }
+}
+
+TEST_CASE("progress is told each stage; a false return or the cancel flag stops the render", "[scene]") {
+    scene::Scene s;
+    s.width = s.height = 64;
+    s.style = scene::Style::Blobs;
+    std::vector<scene::Stage> seen;
+    scene::RenderOptions o;
+    o.progress = [&](scene::Stage st) {
+        seen.push_back(st);
+        return true;
+    };
+    REQUIRE(scene::render(s, o));
+    CHECK(seen == std::vector<scene::Stage>{scene::Stage::Load, scene::Stage::Draw});
+    // Stopped at the draw: an error, no image.
+    o.progress = [](scene::Stage st) { return st != scene::Stage::Draw; };
+    auto stopped = scene::render(s, o);
+    REQUIRE_FALSE(stopped);
+    CHECK(stopped.error().kind == ErrorKind::Cancelled);
+    CHECK(stopped.error().message == "the render was cancelled");
+    // The flag, set from another thread while drawing, is seen by the next
+    // draw; set before, nothing is loaded.
+    std::atomic<bool> cancel{true};
+    scene::RenderOptions c;
+    c.cancel = &cancel;
+    auto r = scene::render(s, c);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().kind == ErrorKind::Cancelled);
+    // Set once drawing has begun: the draws themselves see it (raster::charge).
+    std::atomic<bool> late{false};
+    scene::RenderOptions m;
+    m.cancel = &late;
+    m.progress = [&](scene::Stage st) {
+        if (st == scene::Stage::Draw) late = true;
+        return true;
+    };
+    auto mid = scene::render(s, m);
+    REQUIRE_FALSE(mid);
+    CHECK(mid.error().kind == ErrorKind::Cancelled);
+    // The draws themselves check it (raster::charge), not only the stages.
+    raster::WorkBudget budget(0, "");
+    budget.cancel = &cancel;
+    CHECK(raster::charge(&budget, 1).error().kind == ErrorKind::Cancelled);
+    cancel = false;
+    CHECK(raster::charge(&budget, 1).ok());
 }
