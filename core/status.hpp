@@ -53,7 +53,7 @@ inline Error make_error(ErrorKind kind, std::string message, std::string file = 
 }
 
 // Status: success, or an Error.
-class Status {
+class [[nodiscard]] Status {
   public:
     Status() = default;
     Status(Error e) : error_(std::move(e)) {}
@@ -67,7 +67,7 @@ class Status {
 
 // Result<T>: a value, or an Error.
 template <typename T>
-class Result {
+class [[nodiscard]] Result {
   public:
     Result(T value) : v_(std::move(value)) {}
     Result(Error e) : v_(std::move(e)) {}
