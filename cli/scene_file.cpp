@@ -33,7 +33,7 @@ std::optional<std::string> table_of_group(const std::string& group) {
 bool is_path_option(const std::string& lname) {
     static const std::set<std::string> paths = {"lsystem",      "mesh",     "view-file",
                                                 "textures-dir", "output",   "passes",
-                                                "regions-file", "painting", "functions"};
+                                                "regions-file", "regions-painting", "functions"};
     return paths.count(lname) != 0;
 }
 

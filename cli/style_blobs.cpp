@@ -167,75 +167,75 @@ Style blobs_style() {
     s.kind = scene::Style::Blobs;
     s.add_options = [a](CLI::App& app) {
         BlobOptions& o = a->o;
-        app.add_option("--control-points", o.control_points, "blobs: shrink-wrap control points per blob")
+        app.add_option("--blobs-control-points,--control-points", o.control_points, "blobs: shrink-wrap control points per blob")
             ->check(field_check(&BlobOptions::control_points))
             ->capture_default_str();
-        app.add_option("--shrink-step", o.shrink_step, "blobs: share of the distance to the centre per step")
+        app.add_option("--blobs-shrink-step,--shrink-step", o.shrink_step, "blobs: share of the distance to the centre per step")
             ->check(field_check(&BlobOptions::shrink_step))
             ->capture_default_str();
-        app.add_option("--spline-samples", o.spline_samples, "blobs: outline points per B-spline span")
+        app.add_option("--blobs-spline-samples,--spline-samples", o.spline_samples, "blobs: outline points per B-spline span")
             ->check(field_check(&BlobOptions::spline_samples))
             ->capture_default_str();
-        app.add_option("--gaussian-width", o.gaussian_width,
+        app.add_option("--blobs-gaussian-width,--gaussian-width", o.gaussian_width,
                        "blobs: peak sigma as a share of the blob radius")
             ->check(field_check(&BlobOptions::gaussian_width))
             ->capture_default_str();
-        app.add_option("--blob-height", o.blob_height, "blobs: height-field height in grid units (of 10)")
+        app.add_option("--blobs-blob-height,--blob-height", o.blob_height, "blobs: height-field height in grid units (of 10)")
             ->check(field_check(&BlobOptions::blob_height))
             ->capture_default_str();
         app.add_option(
-               "--blend-light", a->blend_light,
+               "--blobs-blend-light,--blend-light", a->blend_light,
                "blobs: blend light direction X,Y,Z relative to the viewer (default 1,1,0.35: right and up)")
             ->check(number_list(3))
             ->check(library_check<std::string>([](BlobOptions& b, const std::string& t) {
                 parse_numbers(t, 3, &b.blend_light.direction.x);
             }));
-        app.add_option("--blend-strength", o.blend_light.strength, "blobs: blend light strength")
+        app.add_option("--blobs-blend-strength,--blend-strength", o.blend_light.strength, "blobs: blend light strength")
             ->check(blend_check(&npr::blobs::BlendLight::strength))
             ->capture_default_str();
-        app.add_option("--blend-diffuse", o.blend_light.diffuse, "blobs: blend light diffuse share")
+        app.add_option("--blobs-blend-diffuse,--blend-diffuse", o.blend_light.diffuse, "blobs: blend light diffuse share")
             ->check(blend_check(&npr::blobs::BlendLight::diffuse))
             ->capture_default_str();
-        app.add_option("--blend-ambient", o.blend_light.ambient, "blobs: blend light ambient share")
+        app.add_option("--blobs-blend-ambient,--blend-ambient", o.blend_light.ambient, "blobs: blend light ambient share")
             ->check(blend_check(&npr::blobs::BlendLight::ambient))
             ->capture_default_str();
-        app.add_option("--scene-light", a->scene_light, "blobs: key scene light direction X,Y,Z (world)")
+        app.add_option("--blobs-scene-light,--scene-light", a->scene_light, "blobs: key scene light direction X,Y,Z (world)")
             ->check(number_list(3));
-        app.add_option("--scene-ambient", a->scene_ambient, "blobs: scene ambient grey (default 0.3)");
-        app.add_option("--outline-color", a->outline_color, "blobs: outline colour #rrggbb (default black)")
+        app.add_option("--blobs-scene-ambient,--scene-ambient", a->scene_ambient, "blobs: scene ambient grey (default 0.3)");
+        app.add_option("--blobs-outline-color,--outline-color", a->outline_color, "blobs: outline colour #rrggbb (default black)")
             ->check(color_check());
-        app.add_option("--outline-mix", o.outline_mix,
+        app.add_option("--blobs-outline-mix,--outline-mix", o.outline_mix,
                        "blobs: outline = mix(blob colour, outline colour, this)")
             ->check(field_check(&BlobOptions::outline_mix))
             ->capture_default_str();
-        app.add_option("--outline-width", o.outline_width,
+        app.add_option("--blobs-outline-width,--outline-width", o.outline_width,
                        "blobs: outline width, pixels at a --outline-reference frame (scaled with the image)")
             ->check(field_check(&BlobOptions::outline_width))
             ->capture_default_str();
-        app.add_option("--outline-curve", a->outline_curve,
+        app.add_option("--blobs-outline-curve,--outline-curve", a->outline_curve,
                        "blobs: the outline through the shrink-wrapped points: bspline (the paper's, inside "
                        "them) or through-points (passes through them: more leaves inside)")
             ->check(CLI::IsMember({"bspline", "through-points"}))
             ->capture_default_str();
         app.add_option(
-               "--outline-reference", o.outline_reference,
+               "--blobs-outline-reference,--outline-reference", o.outline_reference,
                "blobs: frame size (shorter side, pixels) the outline widths are for; a frame of s pixels "
                "draws them s/this as wide (0 = fixed pixels)")
             ->check(field_check(&BlobOptions::outline_reference))
             ->capture_default_str();
-        app.add_option("--outline-wide-width", o.outline_wide_width,
+        app.add_option("--blobs-outline-wide-width,--outline-wide-width", o.outline_wide_width,
                        "blobs: outline width on the side facing --outline-direction")
             ->check(field_check(&BlobOptions::outline_wide_width))
             ->capture_default_str();
-        app.add_option("--outline-direction", a->outline_direction,
+        app.add_option("--blobs-outline-direction,--outline-direction", a->outline_direction,
                        "blobs: screen direction X,Y (y up) of the wide outline (default -1,0: left)")
             ->check(number_list(2));
-        app.add_flag("--silhouettes", o.silhouettes, "blobs: draw each leaf's silhouette on the detail");
-        app.add_option("--silhouette-tone", o.silhouette_tone,
+        app.add_flag("--blobs-silhouettes,--silhouettes", o.silhouettes, "blobs: draw each leaf's silhouette on the detail");
+        app.add_option("--blobs-silhouette-tone,--silhouette-tone", o.silhouette_tone,
                        "blobs: silhouette colour -1 black .. 0 leaf average .. 1 white")
             ->check(field_check(&BlobOptions::silhouette_tone))
             ->capture_default_str();
-        app.add_option("--detail", o.detail, "blobs: detail amount 0..1 (1 = the paper's blend)")
+        app.add_option("--blobs-detail,--detail", o.detail, "blobs: detail amount 0..1 (1 = the paper's blend)")
             ->check(field_check(&BlobOptions::detail))
             ->capture_default_str();
         app.add_option("--blobs-texture", a->texture, "blobs: textured parts: both, leaves, branches, none")
@@ -245,14 +245,14 @@ Style blobs_style() {
                        "blobs: leaf texture stretched over each leaf (leaf) or on every face (face)")
             ->check(CLI::IsMember({"leaf", "face"}))
             ->capture_default_str();
-        app.add_option("--structure-level", o.structure_level,
+        app.add_option("--blobs-structure-level,--structure-level", o.structure_level,
                        "blobs: structure branches drawn up to this generation (0 = none)")
             ->capture_default_str();
-        app.add_flag("--attach-branches,!--no-attach-branches", o.attach_branches,
+        app.add_flag("--blobs-attach-branches,--attach-branches,!--no-attach-branches", o.attach_branches,
                      "blobs: draw each group's own branches from the structure up to its blob's outline "
                      "(default on; off = the paper's look, where a group's branches are never drawn)")
             ->default_str(o.attach_branches ? "true" : "false"); // --print-scene's value when not given
-        app.add_option("--division-diameter", a->division_diameter,
+        app.add_option("--blobs-division-diameter,--division-diameter", a->division_diameter,
                        "blobs: branch diameter below which leaves form a group, in the tree's units "
                        "(default: the preset's; for meshes and L-system files 0.35 of the thickest branch)")
             ->check(positive_number());

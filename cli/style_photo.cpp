@@ -40,16 +40,16 @@ Style photo_style() {
     s.help = "photoreal: textured bark and leaves under Phong lights";
     s.kind = scene::Style::Photo;
     s.add_options = [args](CLI::App& app) {
-        app.add_option("--sides", args->sides, "photo: sides of each branch cylinder (0 = the view file's)")
+        app.add_option("--photo-sides,--sides", args->sides, "photo: sides of each branch cylinder (0 = the view file's)")
             ->check(CLI::Range(0, 64))
             ->capture_default_str();
-        app.add_option("--key-light", args->key_light,
+        app.add_option("--photo-key-light,--key-light", args->key_light,
                        "photo: direction X,Y,Z toward the key light, world space (default 0.6,0.9,0.7)")
             ->check(number_list(3));
-        app.add_option("--ambient", args->ambient,
+        app.add_option("--photo-ambient,--ambient", args->ambient,
                        "photo: ambient light, a grey level (default a cool grey, 0.22 to 0.26)")
             ->check(CLI::Range(0.0, 1.0));
-        app.add_option("--leaf-thickness", args->leaf_thickness,
+        app.add_option("--photo-leaf-thickness,--leaf-thickness", args->leaf_thickness,
                        "photo: leaf thickness as a fraction of leaf size (0 = single sheet)")
             ->check(CLI::Range(0.0, 0.5))
             ->capture_default_str();

@@ -245,16 +245,16 @@ Style regions_style() {
         app.add_option("--regions-file", args->file,
                        "regions: TOML file whose [regions] table refines the preset (docs/regions.md); "
                        "the flags below refine it again");
-        app.add_option("--light-latitude", args->latitude,
+        app.add_option("--regions-light-latitude,--light-latitude", args->latitude,
                        "regions: light degrees above the horizon (default 40)")
             ->check(CLI::Range(-90.0, 90.0));
         app.add_option(
-               "--light-longitude", args->longitude,
+               "--regions-light-longitude,--light-longitude", args->longitude,
                "regions: light degrees around the up axis (0 = behind the viewer, + = right; default 50)")
             ->check(CLI::Range(-360.0, 360.0));
-        app.add_flag("--world-light", args->world_light,
+        app.add_flag("--regions-world-light,--world-light", args->world_light,
                      "regions: longitude in world space (0 = +z, 90 = +x) instead of from the camera");
-        app.add_option("--facing-rate", args->facing_rate,
+        app.add_option("--regions-facing-rate,--facing-rate", args->facing_rate,
                        "regions: leaves turn toward the camera by this share in [0, 1] (default: the "
                        "preset's; 0 for a mesh)")
             ->check(CLI::Range(0.0, 1.0));
@@ -266,31 +266,31 @@ Style regions_style() {
                            : "expected RRGGBB, #RRGGBB or a CSS colour name, got '" + quote_input(t) + "'";
             },
             "RRGGBB");
-        app.add_option("--base-color", args->base_color,
+        app.add_option("--regions-base-color,--base-color", args->base_color,
                        "regions: the ground colour under every layer, RRGGBB (default: the preset's)")
             ->check(hex);
         app.add_flag("--regions-clear-layers", args->clear_layers,
                      "regions: drop the preset's layers (build your own with --regions-layer)");
         app.add_option("--regions-layer", args->layer_edits, kLayerHelp)->check(layer_edit_check());
-        app.add_option("--branches", args->branches,
+        app.add_option("--regions-branches,--branches", args->branches,
                        "regions: palette, photoreal or hidden (default palette)")
             ->check(CLI::IsMember({"palette", "photoreal", "hidden"}));
-        app.add_option("--branch-color", args->branch_color,
+        app.add_option("--regions-branch-color,--branch-color", args->branch_color,
                        "regions: flat branch colour RRGGBB (default 4A3E32)")
             ->check(hex);
-        app.add_option("--branch-shade", args->branch_shade,
+        app.add_option("--regions-branch-shade,--branch-shade", args->branch_shade,
                        "regions: branch colour factor on the side away from the light, [0, 1] (default 0.62)")
             ->check(CLI::Range(0.0, 1.0));
-        app.add_option("--painting", args->painting,
+        app.add_option("--regions-painting,--painting", args->painting,
                        "regions: background image (PNG/JPEG) the tree is laid over");
-        app.add_option("--painting-scale", args->painting_scale,
+        app.add_option("--regions-painting-scale,--painting-scale", args->painting_scale,
                        "regions: resize the painting by this factor before the tree goes on it")
             ->check(CLI::Range(0.01, 16.0))
             ->capture_default_str();
-        app.add_option("--tree-x", args->tree_x, "regions: tree centre across the painting, 0..1")
+        app.add_option("--regions-tree-x,--tree-x", args->tree_x, "regions: tree centre across the painting, 0..1")
             ->check(CLI::Range(0.0, 1.0))
             ->capture_default_str();
-        app.add_option("--tree-y", args->tree_y, "regions: tree centre down the painting, 0..1")
+        app.add_option("--regions-tree-y,--tree-y", args->tree_y, "regions: tree centre down the painting, 0..1")
             ->check(CLI::Range(0.0, 1.0))
             ->capture_default_str();
     };

@@ -245,12 +245,12 @@ TEST_CASE("a flag the chosen style ignores is said; the scene file's tables are 
         run_canopy("render --size 24x24 --control-points 12 --sides 5 --passes " + dir.path + "/p -o " + out,
                    &err) == 0);
     CHECK(canopy::test::without_wrote(err) ==
-          "canopy: warning: --control-points is a blobs option: --style photo ignores it\n"
+          "canopy: warning: --blobs-control-points is a blobs option: --style photo ignores it\n"
           "canopy: warning: --passes: the photo style has no intermediate passes\n");
     REQUIRE(run_canopy("render --size 24x24 --style regions --sides 5 --regions-preset paper -o " + out,
                        &err) == 0);
     CHECK(canopy::test::without_wrote(err) ==
-          "canopy: warning: --sides is a photo option: --style regions ignores it\n");
+          "canopy: warning: --photo-sides is a photo option: --style regions ignores it\n");
     {
         std::ofstream f(dir.path + "/s.toml");
         f << "style = \"photo\"\nsize = \"24x24\"\n[output]\nfile = \"a.png\"\n[blobs]\ncontrol_points = "

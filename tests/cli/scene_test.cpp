@@ -128,7 +128,7 @@ TEST_CASE("scene-file mistakes name the file, line, column and key", "[cli][scen
         {"[camera]\nfov = \"wide\"\n", 3, "2:1: camera.fov: expected a number, got a string"},
         {"[camera]\nfov = 200\n", 3, "2:1: camera.fov: --fov: Value 200 not in range 5.000000 to 120.000000"},
         {"[blobs]\nblend_light = [1, 2]\n", 3,
-         "2:1: blobs.blend_light: --blend-light: expected 3 comma-separated numbers, got '1,2'"},
+         "2:1: blobs.blend_light: --blobs-blend-light: expected 3 comma-separated numbers, got '1,2'"},
         {"[blobs]\nsilhouettes = 1\n", 3, "2:1: blobs.silhouettes: expected true or false, got an integer"},
         {"[tree]\nsteps = 1.5\n", 3, "2:1: tree.steps: expected an integer, got a number"},
         {"[lights]\nx = 1\n", 3,

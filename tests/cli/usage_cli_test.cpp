@@ -24,6 +24,7 @@ std::vector<std::string> float_options(const std::string& sub) {
         std::istringstream words(line);
         std::string flag, type;
         words >> flag >> type;
+        flag = flag.substr(0, flag.find(',')); // "--photo-ambient,--ambient": the name, then its alias
         if (flag.rfind("--", 0) == 0 && type.rfind("FLOAT", 0) == 0) flags.push_back(flag);
     }
     return flags;
@@ -48,7 +49,7 @@ TEST_CASE("every float option refuses nan, inf and values out of float range", "
     std::string err;
     CHECK(run_canopy("render --size 8x8 --style blobs --scene-ambient 1e39 -o /tmp/never-written.png",
                      &err) == 2);
-    CHECK(err == "canopy: --scene-ambient: '1e39' is out of float range (see --help)\n");
+    CHECK(err == "canopy: --blobs-scene-ambient: '1e39' is out of float range (see --help)\n");
     CHECK(run_canopy("render --size 8x8 --style blobs --blend-light 1,nan,1 -o /tmp/never-written.png",
                      &err) == 2);
 }
@@ -74,18 +75,22 @@ TEST_CASE("style options from a scene file keep file:line:col:key", "[cli][scene
         CHECK(run_canopy("render " + scene + " --size 8x8 -o /tmp/never-written.png", &err) == 3);
         return err;
     };
-    CHECK(refusal("style = \"blobs\"\n[blobs]\ncontrol_points = 1\n") ==
-          "canopy: " + scene +
-              ":3:1: blobs.control_points: --control-points: control points: expected 3 to 512, got 1\n");
+    CHECK(
+        refusal("style = \"blobs\"\n[blobs]\ncontrol_points = 1\n") ==
+        "canopy: " + scene +
+            ":3:1: blobs.control_points: --blobs-control-points: control points: expected 3 to 512, got 1\n");
     CHECK(refusal("[blobs]\n\ndivision_diameter = -1\n") ==
           "canopy: " + scene +
-              ":3:1: blobs.division_diameter: --division-diameter: expected a positive number, got '-1'\n");
+              ":3:1: blobs.division_diameter: --blobs-division-diameter: expected a positive number, got "
+              "'-1'\n");
     CHECK(refusal("[blobs]\nblend_light = [0, 0, 0]\n") ==
           "canopy: " + scene +
-              ":2:1: blobs.blend_light: --blend-light: blend light: expected a nonzero direction and finite "
+              ":2:1: blobs.blend_light: --blobs-blend-light: blend light: expected a nonzero direction and "
+              "finite "
               "shares\n");
     CHECK(refusal("[blobs]\nscene_ambient = 1e39\n") ==
-          "canopy: " + scene + ":2:1: blobs.scene_ambient: --scene-ambient: '1e+39' is out of float range\n");
+          "canopy: " + scene +
+              ":2:1: blobs.scene_ambient: --blobs-scene-ambient: '1e+39' is out of float range\n");
     CHECK(refusal("[[regions.layers]]\nname = \"A\"\nopacity = 7\n") ==
           "canopy: " + scene +
               ":2:1: regions.layers[1].name: --regions-layer: 'A:opacity=7': opacity must be in [0, 1], got "
@@ -172,4 +177,36 @@ TEST_CASE("a mistyped subcommand or flag gets a 'did you mean'", "[cli][usage]")
     // Nothing close: no guess.
     CHECK(run_canopy("render --zzzzzz", &err) == 2);
     CHECK(err == "canopy: The following argument was not expected: --zzzzzz (see --help)\n");
+}
+
+TEST_CASE("every style option is --STYLE-KEY, its scene key; the older names still work", "[cli]") {
+    std::string err, keys;
+    REQUIRE(run_canopy("render --list-keys", &err, &keys) == 0);
+    std::istringstream in(keys);
+    int style_keys = 0;
+    for (std::string key, flag; in >> key >> flag;) {
+        std::string rest;
+        std::getline(in, rest);
+        const size_t dot = key.find('.');
+        if (dot == std::string::npos) continue;
+        const std::string table = key.substr(0, dot);
+        if (table != "photo" && table != "blobs" && table != "regions") continue;
+        std::string expected = "--" + key;
+        for (char& c : expected)
+            if (c == '.' || c == '_') c = '-';
+        INFO(key);
+        CHECK(flag == expected);
+        ++style_keys;
+    }
+    CHECK(style_keys == 46);
+    canopy::test::TmpDir dir("aliases");
+    REQUIRE(
+        run_canopy("render --size 40x40 --style blobs --blobs-control-points 12 --regions-tree-x 0.4 -q -o " +
+                       dir.path + "/new.png",
+                   &err) == 0);
+    REQUIRE(run_canopy("render --size 40x40 --style blobs --control-points 12 --tree-x 0.4 -q -o " +
+                           dir.path + "/old.png",
+                       &err) == 0);
+    std::string out;
+    CHECK(run_canopy("diff " + dir.path + "/new.png " + dir.path + "/old.png", &err, &out) == 0);
 }

@@ -94,7 +94,7 @@ TEST_CASE("canopy render --style blobs: a bad flag value is a usage error naming
     std::ifstream in(err);
     std::string line;
     std::getline(in, line);
-    CHECK(line == "canopy: --blend-light: expected 3 comma-separated numbers, got '1,2' (see --help)");
+    CHECK(line == "canopy: --blobs-blend-light: expected 3 comma-separated numbers, got '1,2' (see --help)");
 }
 
 TEST_CASE("outline widths scale with the frame: a 384-pixel frame draws them 1.5 times as wide", "[blobs]") {
