@@ -35,7 +35,7 @@ struct BlobArgs {
     BlobOptions o;
     std::optional<double> division_diameter;
     std::string blend_light, scene_light, outline_color, outline_direction,
-        texture = "both", texture_mapping = "leaf", outline_curve = "bspline";
+        texture = "both", texture_mapping = "leaf", outline_curve = "bspline", outline_fit = "leaves";
     std::optional<float> scene_ambient;
 };
 
@@ -88,6 +88,12 @@ Status finish(const BlobArgs& a, BlobOptions& o) {
     else
         return usage("--outline-curve: expected bspline or through-points, got '" +
                      quote_input(a.outline_curve) + "'");
+    if (a.outline_fit == "leaves")
+        o.outline_fit = npr::blobs::OutlineFit::Leaves;
+    else if (a.outline_fit == "paper")
+        o.outline_fit = npr::blobs::OutlineFit::Paper;
+    else
+        return usage("--outline-fit: expected leaves or paper, got '" + quote_input(a.outline_fit) + "'");
     return npr::blobs::validate_blob_options(o);
 }
 
@@ -216,6 +222,12 @@ Style blobs_style() {
                        "blobs: the outline through the shrink-wrapped points: bspline (the paper's, inside "
                        "them) or through-points (passes through them: more leaves inside)")
             ->check(CLI::IsMember({"bspline", "through-points"}))
+            ->capture_default_str();
+        app.add_option("--outline-fit", a->outline_fit,
+                       "blobs: leaves (the points move out to the outermost leaf on each ray and the "
+                       "outline is pushed out over every leaf pixel: all of the group inside) or paper "
+                       "(the paper's shrink-wrap as it is: about a third of the leaves poke out)")
+            ->check(CLI::IsMember({"leaves", "paper"}))
             ->capture_default_str();
         app.add_option(
                "--outline-reference", o.outline_reference,

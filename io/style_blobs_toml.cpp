@@ -137,6 +137,17 @@ Status read_blob_options(const toml::table& t, BlobOptions& o) {
                     s = at(node, "blobs.outline_curve: expected \"bspline\" or \"through-points\", got \"" +
                                      v + "\"");
             }
+        } else if (key == "outline_fit") {
+            std::string v;
+            s = string(node, "blobs." + key, v);
+            if (s) {
+                if (v == "leaves")
+                    o.outline_fit = npr::blobs::OutlineFit::Leaves;
+                else if (v == "paper")
+                    o.outline_fit = npr::blobs::OutlineFit::Paper;
+                else
+                    s = at(node, "blobs.outline_fit: expected \"leaves\" or \"paper\", got \"" + v + "\"");
+            }
         } else if (key == "structure_level")
             s = integer(node, key, o.structure_level);
         else if (key == "division_diameter") {

@@ -8,7 +8,7 @@
 // blob_height, blend_light = [x, y, z], blend_strength, blend_diffuse,
 // blend_ambient, scene_light = [x, y, z], scene_ambient, outline_color =
 // "#rrggbb", outline_mix, outline_width, outline_wide_width, outline_reference,
-// outline_curve = "bspline" | "through-points",
+// outline_curve = "bspline" | "through-points", outline_fit = "leaves" | "paper",
 // outline_direction = [x, y], silhouettes, silhouette_tone, detail,
 // texture = "both" | "leaves" | "branches" | "none", texture_mapping =
 // "leaf" | "face", structure_level, attach_branches, division_diameter.

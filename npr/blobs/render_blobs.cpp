@@ -17,6 +17,7 @@
 #include "npr/blobs/height_field.hpp"
 #include "npr/blobs/limits.hpp"
 #include "npr/blobs/outline.hpp"
+#include "npr/blobs/outline_fit.hpp"
 #include "npr/blobs/shrink_wrap.hpp"
 #include "npr/common/draw.hpp"
 #include "npr/common/polygon.hpp"
@@ -52,12 +53,13 @@ struct Shared {
     OutlineStyle outline;
     glm::vec3 ink_colour;
     raster::WorkBudget* budget = nullptr;
+    int pad = 0; // room around a group's box for its outline (the regions' pad)
 };
 
 // One worker's buffers, reused from blob to blob (they grow to the largest
 // region the worker meets), so a blob allocates only its billboard.
 struct Scratch {
-    raster::GBuffer group, blob;
+    raster::GBuffer group, blob, spare;
     CoverageMask cov;
     std::vector<uint8_t> inside, need;
     std::vector<uint32_t> prim;
@@ -150,33 +152,99 @@ struct Wrap {
     glm::vec2 centre{0.0f};
     float radius = 0.0f;
     ShrinkWrap sw;
+    size_t outside = 0; // covered pixels outside the fitted outline (OutlineFit::Leaves)
 };
 
-// Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap;
-// with `shade` the render keeps what the detail pass needs (barycentrics).
+// The region grown to hold the outline through `points` (region pixels)
+// with `pad` pixels of room, clamped to the frame.
+raster::Rect room_for_outline(raster::Rect region, const std::vector<glm::vec2>& points,
+                              const BlobOptions& opt, int pad, int fw, int fh) {
+    const std::vector<glm::vec2> poly = bspline_closed(points, opt.spline_samples, true, opt.outline_curve);
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (const glm::vec2& p : poly) {
+        x0 = std::min(x0, p.x);
+        y0 = std::min(y0, p.y);
+        x1 = std::max(x1, p.x);
+        y1 = std::max(y1, p.y);
+    }
+    if (!(x1 >= x0 && y1 >= y0)) return region;
+    const float lim = 1e6f;
+    const int bx0 = std::max(0, std::min(region.x, region.x + int(std::floor(std::max(x0, -lim))) - pad));
+    const int by0 = std::max(0, std::min(region.y, region.y + int(std::floor(std::max(y0, -lim))) - pad));
+    const int bx1 = std::min(
+        fw, std::max(region.x + region.width, region.x + int(std::ceil(std::min(x1, lim))) + pad + 1));
+    const int by1 = std::min(
+        fh, std::max(region.y + region.height, region.y + int(std::ceil(std::min(y1, lim))) + pad + 1));
+    return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
+}
+
+// Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap
+// and the fit (BlobOptions::outline_fit); with `shade` the render keeps what
+// the detail pass needs (barycentrics). A fitted outline that leaves less
+// than `pad` pixels of the region around it grows the region (charging
+// `budget` the new pixels): the group's pixels are moved into the bigger
+// buffer (the region already held all of them, so the new pixels are empty,
+// as a render there would leave them), the points with them, and the fit
+// checks the moved outline.
 Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
-                  raster::Rect region, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc, Wrap& w,
-                  raster::WorkBudget* budget) {
+                  raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc,
+                  Wrap& w, raster::WorkBudget* budget) {
     raster::ThreadPool one(1);
     raster::GBuffer& g = sc.group;
     if (Status s = group_render(tree, tris, region, g, one, budget, closed, shade); !s) return s;
-    const int W = region.width, H = region.height;
-    const size_t npix = size_t(W) * size_t(H);
     CoverageMask& cov = sc.cov;
-    cov.width = W;
-    cov.height = H;
-    cov.covered.resize(npix);
-    {
+    auto coverage = [&] {
+        const size_t npix = size_t(region.width) * size_t(region.height);
+        cov.width = region.width;
+        cov.height = region.height;
+        cov.covered.resize(npix);
         const uint32_t* id = g.id.data();
         uint8_t* covered = cov.covered.data();
         for (size_t i = 0; i < npix; ++i) covered[i] = id[i] != 0;
-    }
-    w.depth = min_depth(g.depth.data(), npix);
+    };
+    coverage();
+    w.depth = min_depth(g.depth.data(), size_t(region.width) * size_t(region.height));
     w.on_screen = std::isfinite(w.depth);
     if (!w.on_screen || !shrink) return {};
     w.centre = coverage_centroid(cov);
     w.radius = enclosing_radius(cov, w.centre);
     w.sw = shrink_wrap(cov, w.centre, w.radius, opt.control_points, opt.shrink_step, opt.scalar_reference);
+    if (opt.outline_fit != OutlineFit::Leaves) return {};
+    outermost_points(cov, w.sw);
+    w.outside =
+        fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference, sc.inside);
+    const raster::Rect grown =
+        room_for_outline(region, w.sw.points, opt, pad, tree.camera.width, tree.camera.height);
+    if (grown.x == region.x && grown.y == region.y && grown.width == region.width &&
+        grown.height == region.height)
+        return {};
+    const int64_t more =
+        int64_t(grown.width) * int64_t(grown.height) - int64_t(region.width) * int64_t(region.height);
+    if (Status s = raster::charge(budget, uint64_t(std::max<int64_t>(more, 0))); !s) return s;
+    raster::GBuffer& ng = sc.spare;
+    ng.resize(grown.width, grown.height);
+    ng.origin_x = grown.x;
+    ng.origin_y = grown.y;
+    const int dx = region.x - grown.x, dy = region.y - grown.y;
+    for (int y = 0; y < region.height; ++y) {
+        const size_t from = size_t(y) * size_t(region.width);
+        const size_t to = size_t(y + dy) * size_t(grown.width) + size_t(dx);
+        const size_t len = size_t(region.width);
+        std::copy_n(g.depth.begin() + ptrdiff_t(from), len, ng.depth.begin() + ptrdiff_t(to));
+        std::copy_n(g.id.begin() + ptrdiff_t(from), len, ng.id.begin() + ptrdiff_t(to));
+        std::copy_n(g.prim.begin() + ptrdiff_t(from), len, ng.prim.begin() + ptrdiff_t(to));
+        std::copy_n(g.b1.begin() + ptrdiff_t(from), len, ng.b1.begin() + ptrdiff_t(to));
+        std::copy_n(g.b2.begin() + ptrdiff_t(from), len, ng.b2.begin() + ptrdiff_t(to));
+    }
+    std::swap(g, ng);
+    region = grown;
+    coverage();
+    const glm::vec2 shift = glm::vec2(float(dx), float(dy));
+    w.centre += shift;
+    w.sw.centre = w.centre;
+    for (glm::vec2& p : w.sw.points) p += shift;
+    w.outside =
+        fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference, sc.inside);
     return {};
 }
 
@@ -216,8 +284,8 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     if (region.width <= 0) return r;
     raster::GBuffer& g = sc.group;
     Wrap w;
-    if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.opt, !planned, true, sc,
-                              w, sh.budget);
+    if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.pad, sh.opt, !planned,
+                              true, sc, w, sh.budget);
         !s) {
         r.status = s;
         return r;
@@ -482,6 +550,11 @@ Status validate_blob_options(const BlobOptions& o) {
     if (!(o.outline_reference >= 0.0f && o.outline_reference <= 16384.0f))
         return bad("outline reference: expected 0 to 16384 pixels, got " +
                    std::to_string(o.outline_reference));
+    if (o.outline_fit != OutlineFit::Paper && o.outline_fit != OutlineFit::Leaves)
+        return bad("outline fit: expected paper or leaves, got " + std::to_string(int(o.outline_fit)));
+    if (o.outline_curve != OutlineCurve::BSpline && o.outline_curve != OutlineCurve::ThroughPoints)
+        return bad("outline curve: expected bspline or through-points, got " +
+                   std::to_string(int(o.outline_curve)));
     if (!(o.outline_mix >= 0.0f && o.outline_mix <= 1.0f))
         return bad("outline mix: expected a number in [0, 1], got " + std::to_string(o.outline_mix));
     if (!(o.detail >= 0.0f && o.detail <= 1.0f))
@@ -555,6 +628,7 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     // the order: each blob has its own output).
     const size_t n = scene.leafy.size();
     const int pad = int(std::ceil(sh.outline.wide)) + 3;
+    sh.pad = pad;
     std::vector<raster::Rect> regions(n);
     std::vector<uint32_t> order_of_work(n);
     pool.run(uint32_t(n), [&](uint32_t k, int) {
@@ -663,12 +737,12 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
     std::vector<Status> status(n);
     std::vector<Scratch> scratch(size_t(pool.size()));
     pool.run(uint32_t(n), [&](uint32_t k, int worker) {
-        const raster::Rect region = screen_rect(tree, vs, scene.triangles[k], pad);
+        raster::Rect region = screen_rect(tree, vs, scene.triangles[k], pad);
         BlobShape& b = out[k];
         b.id = scene.grouping.groups[scene.leafy[k]].id;
         if (region.width <= 0) return;
         Wrap w;
-        status[k] = wrap_group(tree, scene.triangles[k], scene.mesh.closed_leaves, region, options, true,
+        status[k] = wrap_group(tree, scene.triangles[k], scene.mesh.closed_leaves, region, pad, options, true,
                                false, scratch[size_t(worker)], w, budget);
         if (!status[k] || !w.on_screen) return;
         const glm::vec2 origin(float(region.x), float(region.y));

@@ -179,7 +179,8 @@ TEST_CASE("attach: a branch is drawn from the trunk up to its blob's outline and
     const glm::vec2 a = project(cam, {0.15, 1, 0}), b = project(cam, {3.0, 1, 0});
     const int y = int(std::floor(a.y));
     REQUIRE(int(std::floor(b.y)) == y);
-    int before = 0, drawn_on = 0, drawn_off = 0, after = 0, after_drawn = 0, entered_at = -1, left_at = -1;
+    int before = 0, drawn_on = 0, drawn_off = 0, after = 0, after_drawn = 0, entered_at = -1, left_at = -1,
+        last_drawn_off = -1;
     for (int x = int(std::ceil(a.x)); x <= int(std::floor(b.x)); ++x) {
         const bool in = mask[size_t(y) * size_t(cam.width) + size_t(x)] != 0;
         if (in && entered_at < 0) entered_at = x;
@@ -187,6 +188,7 @@ TEST_CASE("attach: a branch is drawn from the trunk up to its blob's outline and
         if (entered_at < 0) {
             ++before;
             drawn_on += !background(on->image, x, y);
+            if (!background(off->image, x, y)) last_drawn_off = x;
             drawn_off += !background(off->image, x, y);
         } else if (left_at >= 0 && x > left_at + 4) { // past the outline's fringe on the far side
             ++after;
@@ -199,8 +201,11 @@ TEST_CASE("attach: a branch is drawn from the trunk up to its blob's outline and
     REQUIRE(before > 20);
     REQUIRE(after > 20);
     CHECK(drawn_on == before); // no pixel of the way to the blob is missing
-    CHECK(drawn_off == 0);     // the paper's look: the blob floats beside the trunk
-    CHECK(after_drawn == 0);   // nothing of the branch past the blob
+    // The paper's look: the blob floats beside the trunk (but for the
+    // outline's soft outer fringe, the one pixel before the outline).
+    CHECK(drawn_off <= 1);
+    CHECK((drawn_off == 0 || last_drawn_off == entered_at - 1));
+    CHECK(after_drawn == 0); // nothing of the branch past the blob
     // The pieces themselves: one chain, the last piece cut a few pixels inside.
     auto scene = build_blob_scene(m, o);
     REQUIRE(scene.ok());
@@ -222,7 +227,13 @@ TEST_CASE("attach: a branch is drawn from the trunk up to its blob's outline and
 TEST_CASE("attach: the bush's blobs hang on their branches, seen from four sides", "[blobs][attach]") {
     const plant::GrownTree& t = test::grown("bush");
     const plant::Preset* p = plant::find_preset("bush");
+    // The paper's outlines float highest above the V, so they are what the
+    // branches must reach (the fitted ones reach down to more of the bush's
+    // branch forks, and a blob whose chain starts inside its outline has no
+    // gap to check: fewer blobs checked).
+    const OutlineFit fit = GENERATE(OutlineFit::Paper, OutlineFit::Leaves);
     BlobOptions o;
+    o.outline_fit = fit;
     o.division_diameter = p->division_diameter;
     auto scene = build_blob_scene(t.model, o);
     REQUIRE(scene.ok());
@@ -243,14 +254,19 @@ TEST_CASE("attach: the bush's blobs hang on their branches, seen from four sides
         auto on = render_blobs(*scene, o, cam, pool);
         REQUIRE(on.ok());
         const GapCheck c = gaps(*scene, t.model, o, cam, *on);
-        INFO("side " << side << ": " << c.checked << " blobs checked");
-        CHECK(c.checked >= 8); // of the bush's 9 blobs on second-level branches
-        CHECK(c.worst <= 2);   // thin branches may miss a pixel, never more
+        INFO("fit " << int(fit) << ", side " << side << ": " << c.checked << " blobs checked");
+        CHECK(c.checked >=
+              (fit == OutlineFit::Paper ? 8 : 6)); // of the bush's 9 blobs on second-level branches
+        CHECK(c.worst <= 2);                       // thin branches may miss a pixel, never more
         auto off = render_blobs(*bare, off_o, cam, pool);
         REQUIRE(off.ok());
         worst_off = std::max(worst_off, gaps(*bare, t.model, off_o, cam, *off).worst);
     }
-    CHECK(worst_off > 20); // without them the cap floats
+    INFO("fit " << int(fit));
+    if (fit == OutlineFit::Paper)
+        CHECK(worst_off > 20); // without them the paper's cap floats
+    else
+        CHECK(worst_off <= 2); // the fitted outlines hold the leaves down to where they leave the structure
 }
 
 TEST_CASE("attach: in the wind the branches follow the posed tree", "[blobs][attach]") {
@@ -276,6 +292,7 @@ TEST_CASE("attach: in the wind the branches follow the posed tree", "[blobs][att
     auto f = render_blobs(scene, o, cam, pool);
     REQUIRE(f.ok());
     const GapCheck c = gaps(scene, posed, o, cam, *f);
-    CHECK(c.checked >= 8); // of the bush's 9 blobs on second-level branches
+    CHECK(c.checked >=
+          6); // of the bush's 9 blobs on second-level branches (the rest start inside their outline)
     CHECK(c.worst <= 2);
 }

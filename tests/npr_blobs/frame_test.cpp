@@ -122,13 +122,14 @@ TEST_CASE("outline widths scale with the frame: a 384-pixel frame draws them 1.5
           "outline reference: expected 0 to 16384 pixels, got -1.000000");
 }
 
-TEST_CASE("outline curves: the one through the points keeps more of each group's leaves inside", "[blobs]") {
+TEST_CASE("outline curves: through the paper's points keeps more of each group's leaves inside", "[blobs]") {
     // Each group's covered pixels inside its own outline (the group drawn
     // alone, the outline filled), over the default tree at 256x256.
     const auto& t = test::grown("broadleaf");
     const raster::Camera cam = test::preset_camera("broadleaf", 256, 256);
     raster::ThreadPool pool(1);
     BlobOptions o;
+    o.outline_fit = OutlineFit::Paper; // the shrink-wrapped points as the paper finds them
     auto scene = build_blob_scene(t.model, o);
     REQUIRE(scene.ok());
     auto shapes = blob_shapes(*scene, o, cam, pool);
