@@ -464,6 +464,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     r.info.id = group.id;
     r.info.region = region;
     r.info.depth = depth;
+    r.info.outside_pixels = planned ? 0 : w.outside;
     for (size_t i = 0; i < sw.points.size(); ++i) {
         r.info.control_points.push_back(sw.points[i] + origin);
         if (!sw.landed[i]) ++r.info.missed_points;

@@ -54,6 +54,11 @@ struct BlobInfo {
     float depth = 1.0f;
     std::vector<glm::vec2> control_points; // frame pixels
     int missed_points = 0;                 // control points that met no leaf
+    // Covered pixels of the group left outside its outline by the fit
+    // (BlobOptions::outline_fit = Leaves; 0 unless its passes ran out). 0
+    // with the paper's fit, which does not count them, and in an animation's
+    // in-betweens, whose outlines come from the keyframes.
+    size_t outside_pixels = 0;
 };
 
 // Seconds per stage, summed over groups (thread time), and the wall time.

@@ -94,6 +94,7 @@ std::vector<Share> frame_shares(const char* preset, const BlobOptions& o) {
     REQUIRE(scene.ok());
     std::vector<Share> out;
     for (const BlobInfo& b : f->blobs) {
+        CHECK(b.outside_pixels == 0); // the fit's own count, in the group's rectangle
         size_t k = 0;
         while (scene->grouping.groups[scene->leafy[k]].id != b.id) ++k;
         const auto poly = bspline_closed(b.control_points, o.spline_samples, false, o.outline_curve);
@@ -328,4 +329,48 @@ TEST_CASE("outline fit: the option, its key and its flag", "[blobs][fit][cli]") 
     bool found = false;
     while (std::getline(in, line)) found = found || line == "outline_fit = \"leaves\"";
     CHECK(found);
+}
+
+TEST_CASE("outline fit: a leaf sticking out between two rays becomes a local, smooth lobe", "[blobs][fit]") {
+    // A disc of radius 30 and, between rays 0 and 1 (at 9 degrees), a thin
+    // stalk out to radius 52 that neither ray meets.
+    CoverageMask m;
+    m.width = m.height = 160;
+    m.covered.assign(160 * 160, 0);
+    const glm::vec2 c(80.5f, 80.5f);
+    const glm::vec2 dir(0.98769f, -0.15643f); // 9 degrees, counter-clockwise on screen
+    for (int y = 0; y < 160; ++y)
+        for (int x = 0; x < 160; ++x) {
+            const glm::vec2 p = glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - c;
+            const float along = glm::dot(p, dir), across = std::abs(p.x * dir.y - p.y * dir.x);
+            m.covered[size_t(y) * 160 + size_t(x)] =
+                glm::length(p) <= 30.0f || (along > 0.0f && along <= 52.0f && across <= 1.5f);
+        }
+    const glm::vec2 centre = coverage_centroid(m);
+    const float r = enclosing_radius(m, centre);
+    ShrinkWrap sw = shrink_wrap(m, centre, r, 20, 0.2f);
+    outermost_points(m, sw);
+    const ShrinkWrap before = sw;
+    std::vector<uint8_t> in;
+    CHECK(fit_to_leaves(m, sw, 8, OutlineCurve::BSpline, false, in) == 0);
+    CHECK(inside_count(bspline_closed(sw.points, 8), m) == covered_count(m));
+    // The points around the stalk move far out; the others only the pixel
+    // or two that take the disc's rim inside the spline (kFitMargin past
+    // the rim's pixel centres), and none inward.
+    for (int k = 0; k < 20; ++k) {
+        INFO("point " << k);
+        const float r0 = glm::length(before.points[size_t(k)] - centre);
+        const float r1 = glm::length(sw.points[size_t(k)] - centre);
+        CHECK(r1 >= r0);
+        if (k == 0 || k == 1) CHECK(r1 - r0 > 10.0f);
+        if (k >= 3 && k <= 18) CHECK(r1 - r0 < 3.5f);
+    }
+    // No spike: the polygon turns by less than 30 degrees from edge to edge.
+    const auto poly = bspline_closed(sw.points, 8);
+    for (size_t i = 0; i < poly.size(); ++i) {
+        const glm::vec2 a = poly[(i + 1) % poly.size()] - poly[i];
+        const glm::vec2 b = poly[(i + 2) % poly.size()] - poly[(i + 1) % poly.size()];
+        const float cosine = glm::dot(a, b) / (glm::length(a) * glm::length(b));
+        CHECK(cosine > 0.866f);
+    }
 }
