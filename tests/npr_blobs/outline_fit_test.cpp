@@ -201,7 +201,7 @@ TEST_CASE("outline fit: every group's leaf pixels inside its own blob", "[blobs]
                 inside += s.inside;
             }
             CHECK(inside == covered);
-            // The paper's fit, for the record: a third (tree) and a fifth (bush) outside.
+            // The paper's fit, for the record: a third of the tree's outside, more of the bush's.
             o.outline_fit = OutlineFit::Paper;
             size_t paper_covered = 0, paper_inside = 0;
             for (const Share& s : frame_shares(preset, o)) {
@@ -209,7 +209,10 @@ TEST_CASE("outline fit: every group's leaf pixels inside its own blob", "[blobs]
                 paper_inside += s.inside;
             }
             CHECK(paper_covered == covered);
-            CHECK(double(paper_inside) < 0.9 * double(paper_covered));
+            const bool tree = std::string(preset) == "broadleaf", bspline = curve == OutlineCurve::BSpline;
+            CHECK(covered == (tree ? 10872u : 8013u));
+            // 65 % and 71 % of the tree's, 61 % and 63 % of the bush's.
+            CHECK(paper_inside == (tree ? (bspline ? 7107u : 7701u) : (bspline ? 4855u : 5078u)));
         }
     }
 }
