@@ -35,7 +35,7 @@ struct BlobArgs {
     BlobOptions o;
     std::optional<double> division_diameter;
     std::string blend_light, scene_light, outline_color, outline_direction,
-        texture = "both", texture_mapping = "leaf", outline_curve = "bspline", outline_fit = "leaves";
+        texture = "both", texture_mapping = "leaf", outline_curve = "bspline", outline_fit = "paper";
     std::optional<float> scene_ambient;
 };
 
@@ -173,20 +173,24 @@ Style blobs_style() {
     s.kind = scene::Style::Blobs;
     s.add_options = [a](CLI::App& app) {
         BlobOptions& o = a->o;
-        app.add_option("--blobs-control-points,--control-points", o.control_points, "blobs: shrink-wrap control points per blob")
+        app.add_option("--blobs-control-points,--control-points", o.control_points,
+                       "blobs: shrink-wrap control points per blob")
             ->check(field_check(&BlobOptions::control_points))
             ->capture_default_str();
-        app.add_option("--blobs-shrink-step,--shrink-step", o.shrink_step, "blobs: share of the distance to the centre per step")
+        app.add_option("--blobs-shrink-step,--shrink-step", o.shrink_step,
+                       "blobs: share of the distance to the centre per step")
             ->check(field_check(&BlobOptions::shrink_step))
             ->capture_default_str();
-        app.add_option("--blobs-spline-samples,--spline-samples", o.spline_samples, "blobs: outline points per B-spline span")
+        app.add_option("--blobs-spline-samples,--spline-samples", o.spline_samples,
+                       "blobs: outline points per B-spline span")
             ->check(field_check(&BlobOptions::spline_samples))
             ->capture_default_str();
         app.add_option("--blobs-gaussian-width,--gaussian-width", o.gaussian_width,
                        "blobs: peak sigma as a share of the blob radius")
             ->check(field_check(&BlobOptions::gaussian_width))
             ->capture_default_str();
-        app.add_option("--blobs-blob-height,--blob-height", o.blob_height, "blobs: height-field height in grid units (of 10)")
+        app.add_option("--blobs-blob-height,--blob-height", o.blob_height,
+                       "blobs: height-field height in grid units (of 10)")
             ->check(field_check(&BlobOptions::blob_height))
             ->capture_default_str();
         app.add_option(
@@ -196,19 +200,25 @@ Style blobs_style() {
             ->check(library_check<std::string>([](BlobOptions& b, const std::string& t) {
                 parse_numbers(t, 3, &b.blend_light.direction.x);
             }));
-        app.add_option("--blobs-blend-strength,--blend-strength", o.blend_light.strength, "blobs: blend light strength")
+        app.add_option("--blobs-blend-strength,--blend-strength", o.blend_light.strength,
+                       "blobs: blend light strength")
             ->check(blend_check(&npr::blobs::BlendLight::strength))
             ->capture_default_str();
-        app.add_option("--blobs-blend-diffuse,--blend-diffuse", o.blend_light.diffuse, "blobs: blend light diffuse share")
+        app.add_option("--blobs-blend-diffuse,--blend-diffuse", o.blend_light.diffuse,
+                       "blobs: blend light diffuse share")
             ->check(blend_check(&npr::blobs::BlendLight::diffuse))
             ->capture_default_str();
-        app.add_option("--blobs-blend-ambient,--blend-ambient", o.blend_light.ambient, "blobs: blend light ambient share")
+        app.add_option("--blobs-blend-ambient,--blend-ambient", o.blend_light.ambient,
+                       "blobs: blend light ambient share")
             ->check(blend_check(&npr::blobs::BlendLight::ambient))
             ->capture_default_str();
-        app.add_option("--blobs-scene-light,--scene-light", a->scene_light, "blobs: key scene light direction X,Y,Z (world)")
+        app.add_option("--blobs-scene-light,--scene-light", a->scene_light,
+                       "blobs: key scene light direction X,Y,Z (world)")
             ->check(number_list(3));
-        app.add_option("--blobs-scene-ambient,--scene-ambient", a->scene_ambient, "blobs: scene ambient grey (default 0.3)");
-        app.add_option("--blobs-outline-color,--outline-color", a->outline_color, "blobs: outline colour #rrggbb (default black)")
+        app.add_option("--blobs-scene-ambient,--scene-ambient", a->scene_ambient,
+                       "blobs: scene ambient grey (default 0.3)");
+        app.add_option("--blobs-outline-color,--outline-color", a->outline_color,
+                       "blobs: outline colour #rrggbb (default black)")
             ->check(color_check());
         app.add_option("--blobs-outline-mix,--outline-mix", o.outline_mix,
                        "blobs: outline = mix(blob colour, outline colour, this)")
@@ -223,10 +233,10 @@ Style blobs_style() {
                        "them) or through-points (passes through them: more leaves inside)")
             ->check(CLI::IsMember({"bspline", "through-points"}))
             ->capture_default_str();
-        app.add_option("--outline-fit", a->outline_fit,
-                       "blobs: leaves (the points move out to the outermost leaf on each ray and the "
-                       "outline is pushed out over every leaf pixel: all of the group inside) or paper "
-                       "(the paper's shrink-wrap as it is: about a third of the leaves poke out)")
+        app.add_option("--blobs-outline-fit,--outline-fit", a->outline_fit,
+                       "blobs: paper (the paper's shrink-wrap as it is: about a third of the leaves poke "
+                       "out) or leaves (the points move out to the outermost leaf on each ray and the "
+                       "outline is pushed out over every leaf pixel: all of the group inside)")
             ->check(CLI::IsMember({"leaves", "paper"}))
             ->capture_default_str();
         app.add_option(
@@ -242,12 +252,14 @@ Style blobs_style() {
         app.add_option("--blobs-outline-direction,--outline-direction", a->outline_direction,
                        "blobs: screen direction X,Y (y up) of the wide outline (default -1,0: left)")
             ->check(number_list(2));
-        app.add_flag("--blobs-silhouettes,--silhouettes", o.silhouettes, "blobs: draw each leaf's silhouette on the detail");
+        app.add_flag("--blobs-silhouettes,--silhouettes", o.silhouettes,
+                     "blobs: draw each leaf's silhouette on the detail");
         app.add_option("--blobs-silhouette-tone,--silhouette-tone", o.silhouette_tone,
                        "blobs: silhouette colour -1 black .. 0 leaf average .. 1 white")
             ->check(field_check(&BlobOptions::silhouette_tone))
             ->capture_default_str();
-        app.add_option("--blobs-detail,--detail", o.detail, "blobs: detail amount 0..1 (1 = the paper's blend)")
+        app.add_option("--blobs-detail,--detail", o.detail,
+                       "blobs: detail amount 0..1 (1 = the paper's blend)")
             ->check(field_check(&BlobOptions::detail))
             ->capture_default_str();
         app.add_option("--blobs-texture", a->texture, "blobs: textured parts: both, leaves, branches, none")

@@ -103,11 +103,12 @@ struct BlobOptions {
     // through them (more of the group's leaves inside; bspline.hpp).
     OutlineCurve outline_curve = OutlineCurve::BSpline;
     // How the outline meets the leaves (outline_fit.hpp). The paper's
-    // shrink-wrap keeps 65 % of a group's leaf pixels inside its blob on the
-    // default tree (the rest poke out, and leave holes in the crown); Leaves
-    // moves the points out to the outermost leaf along each ray and pushes
-    // the curve out wherever a leaf pixel is still outside: every one inside.
-    OutlineFit outline_fit = OutlineFit::Leaves;
+    // shrink-wrap (the default: the paper's look) keeps 65 % of a group's
+    // leaf pixels inside its blob on the default tree (the rest poke out, and
+    // leave holes in the crown); Leaves moves the points out to the outermost
+    // leaf along each ray and pushes the curve out wherever a leaf pixel is
+    // still outside: every one inside, fuller and heavier blobs.
+    OutlineFit outline_fit = OutlineFit::Paper;
     // The frame size the widths are for (its shorter side, pixels): a frame
     // of s pixels draws them s / outline_reference times as wide (at most
     // limits::kMaxOutlineWidth), so an outline is the same share of the

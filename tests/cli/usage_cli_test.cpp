@@ -198,7 +198,7 @@ TEST_CASE("every style option is --STYLE-KEY, its scene key; the older names sti
         CHECK(flag == expected);
         ++style_keys;
     }
-    CHECK(style_keys == 46);
+    CHECK(style_keys == 47);
     canopy::test::TmpDir dir("aliases");
     REQUIRE(
         run_canopy("render --size 40x40 --style blobs --blobs-control-points 12 --regions-tree-x 0.4 -q -o " +

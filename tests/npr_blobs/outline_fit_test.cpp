@@ -191,7 +191,8 @@ TEST_CASE("outline fit: every group's leaf pixels inside its own blob", "[blobs]
             INFO(preset << ", curve " << int(curve));
             BlobOptions o = preset_options(preset);
             o.outline_curve = curve;
-            CHECK(o.outline_fit == OutlineFit::Leaves); // the default
+            CHECK(o.outline_fit == OutlineFit::Paper); // the default: the paper's look
+            o.outline_fit = OutlineFit::Leaves;
             size_t covered = 0, inside = 0;
             const auto shares = frame_shares(preset, o);
             CHECK(shares.size() >= 21);
@@ -223,9 +224,11 @@ TEST_CASE("outline fit: the holes inside the crown mostly close", "[blobs][fit]"
     // masks counts twice).
     BlobOptions paper = preset_options("broadleaf"), leaves = paper;
     paper.outline_fit = OutlineFit::Paper;
+    leaves.outline_fit = OutlineFit::Leaves;
     const Holes tree_paper = crown_holes("broadleaf", paper), tree_leaves = crown_holes("broadleaf", leaves);
     paper = leaves = preset_options("bush");
     paper.outline_fit = OutlineFit::Paper;
+    leaves.outline_fit = OutlineFit::Leaves;
     const Holes bush_paper = crown_holes("bush", paper), bush_leaves = crown_holes("bush", leaves);
     CHECK(tree_paper.enclosed == 98);
     CHECK(tree_leaves.enclosed == 37);
@@ -306,31 +309,31 @@ TEST_CASE("outline fit: the option, its key and its flag", "[blobs][fit][cli]") 
     const std::string bin = CANOPY_BINARY, dir = "/tmp/canopy-outline-fit-test";
     REQUIRE(std::system(("mkdir -p " + dir).c_str()) == 0);
     const std::string base = bin + " render --style blobs --size 96x96 -q -o " + dir;
-    REQUIRE(std::system((base + "/leaves.png").c_str()) == 0);
-    REQUIRE(std::system((base + "/paper.png --outline-fit paper").c_str()) == 0);
+    REQUIRE(std::system((base + "/leaves.png --outline-fit leaves").c_str()) == 0);
+    REQUIRE(std::system((base + "/paper.png").c_str()) == 0); // the default
     {
-        std::ofstream f(dir + "/paper.toml");
-        f << "[blobs]\noutline_fit = \"paper\"\n";
+        std::ofstream f(dir + "/leaves.toml");
+        f << "[blobs]\noutline_fit = \"leaves\"\n";
     }
-    REQUIRE(std::system((bin + " render " + dir + "/paper.toml --style blobs --size 96x96 -q -o " + dir +
-                         "/paper_file.png")
+    REQUIRE(std::system((bin + " render " + dir + "/leaves.toml --style blobs --size 96x96 -q -o " + dir +
+                         "/leaves_file.png")
                             .c_str()) == 0);
     CHECK(std::system((bin + " render --style blobs --outline-fit tight -q -o " + dir + "/x.png 2>/dev/null")
                           .c_str()) != 0);
     auto leaves = io::read_image(dir + "/leaves.png");
     auto paper_png = io::read_image(dir + "/paper.png");
-    auto paper_file = io::read_image(dir + "/paper_file.png");
+    auto leaves_file = io::read_image(dir + "/leaves_file.png");
     REQUIRE(leaves.ok());
     REQUIRE(paper_png.ok());
-    REQUIRE(paper_file.ok());
+    REQUIRE(leaves_file.ok());
     CHECK(leaves->pixels != paper_png->pixels);
-    CHECK(paper_png->pixels == paper_file->pixels);
+    CHECK(leaves->pixels == leaves_file->pixels);
     // --print-scene names the default.
     REQUIRE(std::system((bin + " render --style blobs --print-scene > " + dir + "/scene.txt").c_str()) == 0);
     std::ifstream in(dir + "/scene.txt");
     std::string line;
     bool found = false;
-    while (std::getline(in, line)) found = found || line == "outline_fit = \"leaves\"";
+    while (std::getline(in, line)) found = found || line == "outline_fit = \"paper\"";
     CHECK(found);
 }
 
