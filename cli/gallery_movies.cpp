@@ -14,6 +14,7 @@
 #include "npr/animate/keyframes.hpp"
 #include "npr/blobs/render_blobs.hpp"
 #include "raster/camera.hpp"
+#include "scene/load_scene.hpp"
 #include "scene/tree_source.hpp"
 
 namespace canopy::cli {
@@ -52,16 +53,7 @@ Result<std::unique_ptr<Subject>> load_subject(const char* preset) {
     auto scene = npr::blobs::build_blob_scene(model, s->options);
     if (!scene) return scene.error();
     s->scene = std::move(*scene);
-    for (const auto& seg : model.segments) {
-        s->points.emplace_back(seg.start);
-        s->points.emplace_back(seg.end);
-        s->pad = std::max(s->pad, float(seg.radius_start));
-    }
-    for (const auto& leaf : model.leaves) {
-        s->points.emplace_back(leaf.position);
-        s->pad = std::max(s->pad, float(leaf.size));
-    }
-    for (const auto& p : model.polygon_points) s->points.emplace_back(p);
+    s->pad = scene::framing_points(model, s->points);
     angles_of(s->src.camera_direction, s->start.azimuth, s->start.elevation);
     return s;
 }

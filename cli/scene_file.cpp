@@ -31,9 +31,9 @@ std::optional<std::string> table_of_group(const std::string& group) {
 // --texture binding's file is not one: it is searched for in the OBJ's folder
 // and the textures_dir folders, as on the command line.
 bool is_path_option(const std::string& lname) {
-    static const std::set<std::string> paths = {"lsystem",      "mesh",     "view-file",
-                                                "textures-dir", "output",   "passes",
-                                                "regions-file", "regions-painting", "functions"};
+    static const std::set<std::string> paths = {"lsystem",  "mesh",   "view-file",    "textures-dir",
+                                                "output",   "passes", "regions-file", "regions-painting",
+                                                "functions"};
     return paths.count(lname) != 0;
 }
 

@@ -40,7 +40,8 @@ Style photo_style() {
     s.help = "photoreal: textured bark and leaves under Phong lights";
     s.kind = scene::Style::Photo;
     s.add_options = [args](CLI::App& app) {
-        app.add_option("--photo-sides,--sides", args->sides, "photo: sides of each branch cylinder (0 = the view file's)")
+        app.add_option("--photo-sides,--sides", args->sides,
+                       "photo: sides of each branch cylinder (0 = the view file's)")
             ->check(CLI::Range(0, 64))
             ->capture_default_str();
         app.add_option("--photo-key-light,--key-light", args->key_light,

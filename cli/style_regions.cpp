@@ -287,10 +287,12 @@ Style regions_style() {
                        "regions: resize the painting by this factor before the tree goes on it")
             ->check(CLI::Range(0.01, 16.0))
             ->capture_default_str();
-        app.add_option("--regions-tree-x,--tree-x", args->tree_x, "regions: tree centre across the painting, 0..1")
+        app.add_option("--regions-tree-x,--tree-x", args->tree_x,
+                       "regions: tree centre across the painting, 0..1")
             ->check(CLI::Range(0.0, 1.0))
             ->capture_default_str();
-        app.add_option("--regions-tree-y,--tree-y", args->tree_y, "regions: tree centre down the painting, 0..1")
+        app.add_option("--regions-tree-y,--tree-y", args->tree_y,
+                       "regions: tree centre down the painting, 0..1")
             ->check(CLI::Range(0.0, 1.0))
             ->capture_default_str();
     };

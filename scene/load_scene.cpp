@@ -55,6 +55,21 @@ DrawContext LoadedScene::draw() const {
     return ctx;
 }
 
+float framing_points(const plant::TreeModel& model, std::vector<glm::vec3>& pts) {
+    float pad = 0.0f;
+    for (const auto& seg : model.segments) {
+        pts.emplace_back(seg.start);
+        pts.emplace_back(seg.end);
+        pad = std::max(pad, float(seg.radius_start));
+    }
+    for (const auto& leaf : model.leaves) {
+        pts.emplace_back(leaf.position);
+        pad = std::max(pad, float(leaf.size));
+    }
+    for (const auto& p : model.polygon_points) pts.emplace_back(p);
+    return pad;
+}
+
 Status validate_scene(const Scene& s) {
     const int max_side = raster::limits::kMaxTargetSize;
     if (s.width < 1 || s.height < 1 || s.width > max_side || s.height > max_side)
@@ -129,16 +144,7 @@ Result<std::unique_ptr<LoadedScene>> load_scene(const Scene& s) {
         pts.reserve(m.indices.size());
         for (uint32_t i : m.indices) pts.push_back(m.positions[i]); // only what triangles use
     } else {
-        for (const auto& seg : model.segments) {
-            pts.emplace_back(seg.start);
-            pts.emplace_back(seg.end);
-            pad = std::max(pad, float(seg.radius_start));
-        }
-        for (const auto& leaf : model.leaves) {
-            pts.emplace_back(leaf.position);
-            pad = std::max(pad, float(leaf.size));
-        }
-        for (const auto& p : model.polygon_points) pts.emplace_back(p);
+        pad = framing_points(model, pts);
     }
     out->frame_pad = pad;
     if (Status st = raster::check_frameable(pts, pad); !st)

@@ -47,6 +47,12 @@ struct LoadedScene {
     LoadedScene& operator=(const LoadedScene&) = delete;
 };
 
+// Appends what the framing of a grown tree must hold (its segment ends,
+// leaves and polygon points) to `points`; returns the pad every point is
+// grown by (the largest branch radius or leaf size). A mesh is framed by its
+// vertices instead.
+float framing_points(const plant::TreeModel& tree, std::vector<glm::vec3>& points);
+
 // Checks the Scene's own fields (size, camera ranges, max_work, one tree
 // source), without reading anything.
 Status validate_scene(const Scene& scene);

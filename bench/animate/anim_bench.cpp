@@ -41,6 +41,7 @@
 #include "raster/gbuffer.hpp"
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
+#include "scene/load_scene.hpp"
 
 using namespace canopy;
 namespace anim = npr::animate;
@@ -118,18 +119,9 @@ int main(int argc, char** argv) {
     if (!grown) return 1;
     const plant::TreeModel& model = grown->model;
 
-    // The framing points `canopy animate` uses (cli/render_setup.cpp).
+    // The framing points `canopy animate` uses (scene/load_scene.hpp).
     std::vector<glm::vec3> pts;
-    float pad = 0.0f;
-    for (const auto& seg : model.segments) {
-        pts.emplace_back(seg.start);
-        pts.emplace_back(seg.end);
-        pad = std::max(pad, float(seg.radius_start));
-    }
-    for (const auto& leaf : model.leaves) {
-        pts.emplace_back(leaf.position);
-        pad = std::max(pad, float(leaf.size));
-    }
+    const float pad = scene::framing_points(model, pts);
     const glm::dvec3 dir = preset->camera_direction;
     anim::View start;
     start.azimuth = dmath::atan2(dir.x, dir.z) * (180.0 / dmath::kPi);

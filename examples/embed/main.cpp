@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
     scene.height = 240;
     scene.camera.azimuth = 30.0;
     canopy::scene::RenderOptions options;
-    options.warn = [](std::string_view w) { std::fprintf(stderr, "warning: %.*s\n", int(w.size()), w.data()); };
+    options.warn = [](std::string_view w) {
+        std::fprintf(stderr, "warning: %.*s\n", int(w.size()), w.data());
+    };
     auto image = canopy::scene::render(scene, options);
     if (!image) return std::fprintf(stderr, "embed: %s\n", image.error().to_string().c_str()), 1;
     auto png = canopy::io::encode_png(*image); // in memory: a host may send it anywhere
