@@ -37,9 +37,11 @@ $(CLANG_DIR)/CMakeCache.txt:
 build-clang: setup $(CLANG_DIR)/CMakeCache.txt
 	@cmake --build $(CLANG_DIR) -j $(JOBS)
 
-demo: build
-	./$(GCC_DIR)/canopy render -o canopy.png
-	@echo "wrote canopy.png"
+# Only the program, then the default tree in the three styles side by side
+# (scripts/demo.sh: demo/*.png and demo/index.html).
+demo: setup $(GCC_DIR)/CMakeCache.txt
+	@cmake --build $(GCC_DIR) -j $(JOBS) --target canopy
+	@CANOPY=$(GCC_DIR)/canopy scripts/demo.sh
 
 # Every test, built by gcc and by clang: the golden images are compared by
 # pixel hash, so passing under both proves both compilers give identical pixels.
