@@ -83,9 +83,7 @@ Style photo_style() {
             StyleContext c = ctx;
             c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
             // Each frame its own budget: passing never depends on the frames before.
-            std::unique_ptr<raster::WorkBudget> budget;
-            if (ctx.budget)
-                budget = std::make_unique<raster::WorkBudget>(ctx.budget->limit, ctx.budget->message);
+            const auto budget = raster::fresh_budget(ctx.budget);
             c.budget = budget.get();
             raster::Mesh posed;
             if (motion->moving) {

@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -33,6 +34,16 @@ struct WorkBudget {
     WorkBudget() = default;
     WorkBudget(uint64_t l, std::string m) : limit(l), message(std::move(m)) {}
 };
+
+// A budget with b's limit, message and cancel flag and nothing used yet
+// (null for a null one): each frame of a shot, and each keyframe, gets its
+// own, so whether one passes never depends on the frames before it.
+inline std::unique_ptr<WorkBudget> fresh_budget(const WorkBudget* b) {
+    if (b == nullptr) return nullptr;
+    auto f = std::make_unique<WorkBudget>(b->limit, b->message);
+    f->cancel = b->cancel;
+    return f;
+}
 
 // Adds `amount` to the budget's use; LimitExceeded once the use passes the
 // limit (also for every later charge), Cancelled once `cancel` is set. A

@@ -24,11 +24,7 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
                                            const raster::WorkBudget* budget, const BlobSceneAt* scene_at) {
     if (Status s = validate_blob_animation(animation); !s) return s.error();
     // A fresh budget per frame and per keyframe (a null one stays null).
-    auto fresh = [budget]() -> std::unique_ptr<raster::WorkBudget> {
-        if (budget == nullptr) return nullptr;
-        return std::make_unique<raster::WorkBudget>(budget->limit, budget->message);
-    };
-    const auto frame_budget = fresh();
+    const auto frame_budget = raster::fresh_budget(budget);
     const raster::Camera camera = camera_at(shot, framing, double(frame));
     std::optional<blobs::BlobScene> moved;
     if (scene_at && *scene_at) {
@@ -49,7 +45,7 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
         const int k = span.keys[j];
         auto it = cache.keys.find(k);
         if (it == cache.keys.end()) {
-            const auto key_budget = fresh();
+            const auto key_budget = raster::fresh_budget(budget);
             const int kf = k * every;
             std::optional<blobs::BlobScene> key_scene;
             if (scene_at && *scene_at) {
