@@ -3,9 +3,11 @@
 #include "raster/rasterizer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "raster/pipeline.hpp"
@@ -53,19 +55,21 @@ Status validate(const Mesh& m, ThreadPool* pool) {
     // A plain reduction first (vectorised, by blocks), the culprit only on failure.
     const size_t ni = m.indices.size(), block = size_t(1) << 18;
     const uint32_t nblocks = uint32_t((ni + block - 1) / block);
-    std::vector<uint32_t> block_max(nblocks, 0);
-    const auto scan = [&](uint32_t b, int) {
+    // Per worker, not per block: a maximum does not depend on the order, and
+    // a fixed array costs no allocation.
+    std::array<uint32_t, limits::kMaxThreads> worker_max{};
+    const auto scan = [&](uint32_t b, int worker) {
         uint32_t mx = 0;
         for (size_t i = size_t(b) * block, end = std::min(ni, i + block); i < end; ++i)
             mx = std::max(mx, m.indices[i]);
-        block_max[b] = mx;
+        worker_max[size_t(worker)] = std::max(worker_max[size_t(worker)], mx);
     };
     if (pool)
         pool->run(nblocks, scan);
     else
         for (uint32_t b = 0; b < nblocks; ++b) scan(b, 0);
     uint32_t max_index = 0;
-    for (uint32_t mx : block_max) max_index = std::max(max_index, mx);
+    for (uint32_t mx : worker_max) max_index = std::max(max_index, mx);
     if (ni > 0 && max_index >= nv)
         for (size_t i = 0; i < m.indices.size(); ++i)
             if (m.indices[i] >= nv) return bad("index " + std::to_string(i) + " is out of range");
@@ -181,6 +185,21 @@ struct Chunk {
     std::vector<uint32_t> fill; // scratch: where each tile's next item goes
 };
 
+} // namespace
+
+struct DrawScratch::Impl {
+    std::vector<std::unique_ptr<detail::TileBuffer>> buffers; // per worker, made when first needed
+    std::vector<Chunk> chunks;
+    std::vector<uint64_t> part; // estimate_work's per-chunk sums
+};
+
+DrawScratch::DrawScratch() : impl(std::make_unique<Impl>()) {}
+DrawScratch::~DrawScratch() = default;
+DrawScratch::DrawScratch(DrawScratch&&) noexcept = default;
+DrawScratch& DrawScratch::operator=(DrawScratch&&) noexcept = default;
+
+namespace {
+
 uint32_t tile_box(int x0, int y0, int x1, int y1) {
     const int t = limits::kTileSize;
     return uint32_t(x0 / t) | uint32_t(y0 / t) << 8 | uint32_t(x1 / t) << 16 | uint32_t(y1 / t) << 24;
@@ -273,7 +292,7 @@ static Status check_draw(const ClipMesh& cm, const DrawOptions& opt, Rect& regio
 // (non-finite) or wholly beyond one side of the view. Sums per chunk, in
 // chunk order, so the total is the same for any thread count.
 static uint64_t estimate_work(const ClipMesh& cm, const DrawOptions& opt, const detail::DrawContext& dc,
-                              uint64_t total, ThreadPool& pool) {
+                              uint64_t total, ThreadPool& pool, std::vector<uint64_t>& part) {
     const detail::PixelBox& wb = dc.wbox;
     if (wb.x1 < wb.x0 || wb.y1 < wb.y0) return 0;
     const uint64_t whole = uint64_t(wb.x1 - wb.x0 + 1) * uint64_t(wb.y1 - wb.y0 + 1);
@@ -282,7 +301,7 @@ static uint64_t estimate_work(const ClipMesh& cm, const DrawOptions& opt, const 
     constexpr uint32_t kOutSides = detail::kOutLeft | detail::kOutRight | detail::kOutBottom |
                                    detail::kOutTop | detail::kOutNear | detail::kOutFar;
     const uint32_t nchunks = uint32_t((total + limits::kChunkTriangles - 1) / limits::kChunkTriangles);
-    std::vector<uint64_t> part(nchunks, 0);
+    part.assign(nchunks, 0);
     pool.run(nchunks, [&](uint32_t c, int) {
         uint64_t sum = 0;
         const uint64_t begin = uint64_t(c) * limits::kChunkTriangles;
@@ -332,11 +351,21 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
     const int tiles_x = (region.width + limits::kTileSize - 1) / limits::kTileSize;
     const int tiles_y = (region.height + limits::kTileSize - 1) / limits::kTileSize;
     const uint32_t ntiles = uint32_t(tiles_x * tiles_y);
-    std::vector<std::unique_ptr<detail::TileBuffer>> buffers(size_t(pool.size()));
-    std::vector<Chunk> chunks;
+    std::optional<DrawScratch> own;
+    DrawScratch::Impl& scratch = *(opt.scratch ? opt.scratch : &own.emplace())->impl;
+    auto& buffers = scratch.buffers;
+    if (buffers.size() < size_t(pool.size())) buffers.resize(size_t(pool.size()));
+    // Every worker's, now: which worker covers a tile varies from draw to
+    // draw, so a buffer made on first use would make a kept scratch allocate
+    // again in a later frame.
+    if (total > 0)
+        for (auto& b : buffers)
+            if (!b) b = std::make_unique<detail::TileBuffer>();
+    auto& chunks = scratch.chunks;
     const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
     if (opt.budget)
-        if (Status s = charge(opt.budget, estimate_work(cm, opt, dc, total, pool)); !s) return s;
+        if (Status s = charge(opt.budget, estimate_work(cm, opt, dc, total, pool, scratch.part)); !s)
+            return s;
 
     if (clear && total == 0 && out) {
         out->clear();
@@ -430,7 +459,6 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                 return;
             }
             auto& buf = buffers[size_t(worker)];
-            if (!buf) buf = std::make_unique<detail::TileBuffer>();
             detail::CoverContext ctx;
             ctx.mesh = &mesh;
             ctx.tile_x = int(t % uint32_t(tiles_x)) * limits::kTileSize;

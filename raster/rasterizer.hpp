@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -59,6 +60,21 @@ struct Rect {
     int x = 0, y = 0, width = 0, height = 0;
 };
 
+// The memory a draw works in (bins per chunk of triangles, one tile buffer
+// per worker). A draw without one allocates its own and frees it; an
+// application drawing frame after frame keeps one and, once it has grown
+// to the largest draw, pays no allocation. Thread safety: one draw at a
+// time per scratch. Movable, not copyable.
+class DrawScratch {
+  public:
+    DrawScratch();
+    ~DrawScratch();
+    DrawScratch(DrawScratch&&) noexcept;
+    DrawScratch& operator=(DrawScratch&&) noexcept;
+    struct Impl;
+    std::unique_ptr<Impl> impl;
+};
+
 struct DrawOptions {
     Cull cull = Cull::None;
     // Frame pixels the G-buffer covers; width 0 = the whole frame. Drawing a
@@ -79,6 +95,8 @@ struct DrawOptions {
     // and skips two divisions and two stores per pixel: depth, id and prim
     // are the same bytes either way; b1 and b2 are then not written at all.
     bool barycentrics = true;
+    // Where the draw keeps its bins and tile buffers; nullptr = its own, freed after.
+    DrawScratch* scratch = nullptr;
 };
 
 // Clears `out` to the region's size and draws into it.

@@ -34,7 +34,7 @@ ThreadPool::~ThreadPool() {
     for (auto& t : workers_) t.join();
 }
 
-void ThreadPool::run(uint32_t count, const std::function<void(uint32_t, int)>& fn) {
+void ThreadPool::run(uint32_t count, TaskRef fn) {
     if (count == 0) return;
     if (usable(host_)) {
         host_->run(count, fn);
@@ -62,7 +62,7 @@ void ThreadPool::run(uint32_t count, const std::function<void(uint32_t, int)>& f
 void ThreadPool::worker_loop(int index) {
     uint64_t seen = 0;
     for (;;) {
-        const std::function<void(uint32_t, int)>* job;
+        const TaskRef* job;
         uint32_t count;
         {
             std::unique_lock<std::mutex> lock(mutex_);

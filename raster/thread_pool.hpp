@@ -9,12 +9,33 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace canopy::raster {
+
+// The work of one run(): fn(item, worker), borrowed from the caller, whose
+// callable outlives the run (a lambda at the call site does). Unlike
+// std::function it never allocates, so a repeated frame's many runs cost no
+// heap (docs/embedding.md).
+class TaskRef {
+  public:
+    template <typename F, typename = std::enable_if_t<!std::is_same_v<std::decay_t<F>, TaskRef> &&
+                                                      std::is_invocable_v<F&, uint32_t, int>>>
+    TaskRef(F&& fn) noexcept // NOLINT: implicit, like std::function's
+        : object_(const_cast<void*>(static_cast<const void*>(std::addressof(fn)))),
+          call_([](void* o, uint32_t item, int worker) {
+              (*static_cast<std::remove_reference_t<F>*>(o))(item, worker);
+          }) {}
+    void operator()(uint32_t item, int worker) const { call_(object_, item, worker); }
+
+  private:
+    void* object_;
+    void (*call_)(void*, uint32_t, int);
+};
 
 // A host's own threads, for a program that must not have Canopy start any
 // (a game engine's job system, a server's worker pool). run(count, fn) calls
@@ -28,7 +49,7 @@ class Executor {
   public:
     virtual ~Executor() = default;
     virtual int workers() const = 0;
-    virtual void run(uint32_t count, const std::function<void(uint32_t item, int worker)>& fn) = 0;
+    virtual void run(uint32_t count, TaskRef fn) = 0;
 };
 
 // Thread safety: one run() at a time (the pool is not reentrant); a pool
@@ -48,7 +69,7 @@ class ThreadPool {
 
     // Runs fn(item, worker) for item in [0, count), worker in [0, size()).
     // Returns when every item is done.
-    void run(uint32_t count, const std::function<void(uint32_t item, int worker)>& fn);
+    void run(uint32_t count, TaskRef fn);
 
   private:
     void worker_loop(int index);
@@ -57,7 +78,7 @@ class ThreadPool {
     std::vector<std::thread> workers_;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
-    const std::function<void(uint32_t, int)>* job_ = nullptr;
+    const TaskRef* job_ = nullptr;
     uint32_t count_ = 0;
     std::atomic<uint32_t> next_{0};
     int busy_ = 0;

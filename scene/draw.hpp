@@ -11,12 +11,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/status.hpp"
+#include "npr/blobs/group_render.hpp"
 #include "npr/blobs/render_blobs.hpp"
 #include "npr/regions/render_regions.hpp"
 #include "plant/mesher.hpp"
@@ -26,6 +28,7 @@
 #include "raster/gbuffer.hpp"
 #include "raster/image.hpp"
 #include "raster/mesh.hpp"
+#include "raster/rasterizer.hpp"
 #include "raster/thread_pool.hpp"
 #include "raster/work_budget.hpp"
 #include "scene/scene.hpp"
@@ -34,6 +37,25 @@ namespace canopy::scene {
 
 // Receives a warning's text (one line, no "warning:" prefix).
 using WarnFn = std::function<void(std::string_view)>;
+
+// What a draw keeps from one frame to the next, so that drawing the same
+// scene again allocates nothing (scene::Renderer holds one; docs/embedding.md).
+// A cache serves one scene: one tree, one style's options, one size.
+// Thread safety: one draw at a time.
+struct DrawCache {
+    std::optional<plant::TreeMesh> photo_mesh; // the photo style's mesh of a grown tree
+    raster::ClipMesh clip;                     // the frame's mesh through the camera
+    raster::DrawScratch draw;                  // the rasterizer's bins and tile buffers
+    // The region style: its geometry for the scene's camera, the frame's
+    // memory, and the painting as read (and scaled).
+    // The blob style: its options as drawn and its groups and mesh.
+    std::optional<npr::blobs::BlobOptions> blob_options;
+    std::optional<npr::blobs::BlobScene> blob_scene;
+    std::optional<npr::regions::RegionOptions> region_options;
+    std::optional<npr::regions::RegionGeometry> region_geometry;
+    npr::regions::RegionScratch regions;
+    std::optional<raster::ImageRGBA8> painting;
+};
 
 struct DrawContext {
     const plant::TreeModel* tree = nullptr; // the tree to draw
@@ -48,6 +70,7 @@ struct DrawContext {
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
     raster::WorkBudget* budget = nullptr;         // every draw and per-pixel pass charges it
     WarnFn warn;                                  // empty = warnings dropped
+    DrawCache* cache = nullptr;                   // kept across frames of one scene; nullptr = none
 };
 
 // The photo style's mesh of a grown tree.
@@ -57,6 +80,9 @@ Result<plant::TreeMesh> photo_mesh(const PhotoOptions& options, const plant::Tre
 // grown tree meshed here (or given meshed, `premeshed`).
 Result<raster::ImageRGBA8> draw_photo(const PhotoOptions& options, const DrawContext& ctx,
                                       const plant::TreeMesh* premeshed = nullptr);
+// The same into `out`, whose storage is reused when it has the frame's size.
+[[nodiscard]] Status draw_photo_into(const PhotoOptions& options, const DrawContext& ctx,
+                                     raster::ImageRGBA8& out, const plant::TreeMesh* premeshed = nullptr);
 
 // The blob options a draw uses: the spec's, with the tree's own division
 // diameter unless the spec sets one and the context's background; validated.
@@ -73,6 +99,7 @@ struct RegionExtras {
     raster::GBuffer* gbuffer = nullptr;                   // kept from frame to frame
     const npr::regions::RegionShading* shading = nullptr; // the shot's, when its shading tree stays
     bool trace_leaves = false;                            // fill the frame's per-leaf trace
+    raster::ImageRGBA8* image = nullptr; // draw the frame here (RegionFrame::image left empty)
 };
 
 // The region style; with `passes`, its passes and the paints' shares. The

@@ -1,6 +1,7 @@
 // The blob style (Dudley & Grimm): leaf groups as outlined colour washes
 // with photoreal detail showing through, composited with the trunk.
 #include <algorithm>
+#include <optional>
 
 #include "scene/draw.hpp"
 
@@ -27,12 +28,21 @@ Result<npr::blobs::BlobOptions> blob_options(const BlobsSpec& spec, const DrawCo
 
 Result<npr::blobs::BlobFrame> draw_blobs(const BlobsSpec& spec, const DrawContext& ctx,
                                          npr::blobs::BlobPasses* passes) {
-    auto o = blob_options(spec, ctx);
-    if (!o) return o.error();
-    // A mesh from a file is drawn with its own triangles.
-    auto scene = npr::blobs::build_blob_scene(*ctx.tree, *o,
-                                              {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
-    if (!scene) return scene.error();
+    // The options and the groups, made once for a scene drawn again (ctx.cache).
+    std::optional<npr::blobs::BlobOptions> own_options;
+    std::optional<npr::blobs::BlobScene> own_scene;
+    auto& o = ctx.cache ? ctx.cache->blob_options : own_options;
+    auto& scene = ctx.cache ? ctx.cache->blob_scene : own_scene;
+    if (!o || !scene) {
+        auto opt = blob_options(spec, ctx);
+        if (!opt) return opt.error();
+        // A mesh from a file is drawn with its own triangles.
+        auto built = npr::blobs::build_blob_scene(
+            *ctx.tree, *opt, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
+        if (!built) return built.error();
+        o = std::move(*opt);
+        scene = std::move(*built);
+    }
     return npr::blobs::render_blobs(*scene, *o, ctx.camera, *ctx.pool, passes, ctx.budget);
 }
 

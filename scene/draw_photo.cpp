@@ -31,23 +31,33 @@ Result<plant::TreeMesh> photo_mesh(const PhotoOptions& options, const plant::Tre
     return plant::mesh_tree(tree, mo);
 }
 
-Result<raster::ImageRGBA8> draw_photo(const PhotoOptions& options, const DrawContext& ctx,
-                                      const plant::TreeMesh* premeshed) {
+Status draw_photo_into(const PhotoOptions& options, const DrawContext& ctx, raster::ImageRGBA8& out,
+                       const plant::TreeMesh* premeshed) {
     std::optional<plant::TreeMesh> tm;
     if (!ctx.mesh && !premeshed) {
-        auto m = photo_mesh(options, *ctx.tree);
-        if (!m) return m.error();
-        tm = std::move(*m);
-        premeshed = &*tm;
+        std::optional<plant::TreeMesh>& keep = ctx.cache ? ctx.cache->photo_mesh : tm;
+        if (!keep) {
+            auto m = photo_mesh(options, *ctx.tree);
+            if (!m) return m.error();
+            keep = std::move(*m);
+        }
+        premeshed = &*keep;
     }
-    raster::ClipMesh cm = raster::transform(ctx.mesh ? *ctx.mesh : premeshed->mesh, ctx.camera, *ctx.pool);
-    raster::ImageRGBA8 img;
+    std::optional<raster::ClipMesh> own;
+    raster::ClipMesh& cm = ctx.cache ? ctx.cache->clip : own.emplace();
+    raster::transform(ctx.mesh ? *ctx.mesh : premeshed->mesh, ctx.camera, *ctx.pool, cm);
     raster::ShadeOptions so;
     so.background = ctx.background;
     raster::DrawOptions draw;
     draw.budget = ctx.budget;
-    if (Status st = raster::render_phong(cm, draw, options.lights, so, img, *ctx.pool); !st)
-        return st.error();
+    if (ctx.cache) draw.scratch = &ctx.cache->draw;
+    return raster::render_phong(cm, draw, options.lights, so, out, *ctx.pool);
+}
+
+Result<raster::ImageRGBA8> draw_photo(const PhotoOptions& options, const DrawContext& ctx,
+                                      const plant::TreeMesh* premeshed) {
+    raster::ImageRGBA8 img;
+    if (Status st = draw_photo_into(options, ctx, img, premeshed); !st) return st.error();
     return img;
 }
 

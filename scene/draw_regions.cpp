@@ -3,6 +3,7 @@
 // painting.
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "io/image_io.hpp"
@@ -48,25 +49,35 @@ npr::regions::RegionOptions RegionsSpec::default_region_options() {
 Result<npr::regions::RegionFrame> draw_regions(const RegionsSpec& spec, const DrawContext& ctx,
                                                npr::regions::RegionPasses* passes,
                                                const RegionExtras& extras) {
-    npr::regions::RegionOptions o = spec.options;
-    if (ctx.mesh && !spec.facing_rate_set) o.facing_rate = 0.0;
-    raster::ImageRGBA8 painting;
-    if (!spec.painting.empty()) {
-        auto img = io::read_image(spec.painting);
-        if (!img) return img.error();
-        painting = std::move(*img);
-        if (spec.painting_scale != 1.0) {
-            if (painting.width * spec.painting_scale > kMaxPaintingSide ||
-                painting.height * spec.painting_scale > kMaxPaintingSide)
-                return make_error(ErrorKind::InvalidInput,
-                                  "--painting-scale: the scaled painting would exceed " +
-                                      std::to_string(kMaxPaintingSide) + " pixels a side");
-            painting = scaled(painting, spec.painting_scale);
+    // The options as drawn, and the painting as read (and scaled): made once
+    // for a scene drawn again (ctx.cache), whose copy would allocate.
+    std::optional<npr::regions::RegionOptions> own_options;
+    std::optional<raster::ImageRGBA8> own_painting;
+    auto& options = ctx.cache ? ctx.cache->region_options : own_options;
+    auto& painting = ctx.cache ? ctx.cache->painting : own_painting;
+    if (!options) {
+        npr::regions::RegionOptions o = spec.options;
+        if (ctx.mesh && !spec.facing_rate_set) o.facing_rate = 0.0;
+        if (!spec.painting.empty()) {
+            auto img = io::read_image(spec.painting);
+            if (!img) return img.error();
+            raster::ImageRGBA8 p = std::move(*img);
+            if (spec.painting_scale != 1.0) {
+                if (p.width * spec.painting_scale > kMaxPaintingSide ||
+                    p.height * spec.painting_scale > kMaxPaintingSide)
+                    return make_error(ErrorKind::InvalidInput,
+                                      "--painting-scale: the scaled painting would exceed " +
+                                          std::to_string(kMaxPaintingSide) + " pixels a side");
+                p = scaled(p, spec.painting_scale);
+            }
+            painting = std::move(p);
+            o.background = &*painting;
+            o.background_x = int(spec.tree_x * painting->width) - ctx.camera.width / 2;
+            o.background_y = int(spec.tree_y * painting->height) - ctx.camera.height / 2;
         }
-        o.background = &painting;
-        o.background_x = int(spec.tree_x * painting.width) - ctx.camera.width / 2;
-        o.background_y = int(spec.tree_y * painting.height) - ctx.camera.height / 2;
+        options = std::move(o);
     }
+    const npr::regions::RegionOptions& o = *options;
     // A mesh from a file is painted with its own triangles.
     npr::regions::SourceMesh source{ctx.mesh, ctx.mesh_triangle_leaf};
     npr::regions::RegionRenderOptions ro;
@@ -75,21 +86,37 @@ Result<npr::regions::RegionFrame> draw_regions(const RegionsSpec& spec, const Dr
     ro.gbuffer = extras.gbuffer;
     ro.shading = extras.shading;
     ro.trace_leaves = extras.trace_leaves;
-    auto f = npr::regions::render_regions(*ctx.tree, o, ctx.camera, *ctx.pool, source, passes, ro);
+    ro.image = extras.image;
+    const auto frame = [&]() -> Result<npr::regions::RegionFrame> {
+        if (!ctx.cache || extras.shading_tree || extras.shading)
+            return npr::regions::render_regions(*ctx.tree, o, ctx.camera, *ctx.pool, source, passes, ro);
+        // A repeated frame of one scene: the geometry (facing, clusters,
+        // mesh) is the camera's, made once.
+        auto& geo = ctx.cache->region_geometry;
+        if (!geo) {
+            auto g = npr::regions::prepare_region_geometry(*ctx.tree, o, ctx.camera, source, nullptr, nullptr,
+                                                           ctx.pool);
+            if (!g) return g.error();
+            geo = std::move(*g);
+        }
+        ro.scratch = &ctx.cache->regions;
+        return npr::regions::render_regions(*geo, o, ctx.camera, *ctx.pool, passes, ro);
+    };
+    auto f = frame();
     if (!f) return f.error();
     if (f->cut_pixels > 0 && ctx.warn && !(extras.warned && extras.warned->exchange(true))) {
         char m[256];
         std::snprintf(m, sizeof m,
                       "--painting: %zu pixels of the tree fall outside the %dx%d painting and are cut off "
                       "(enlarge it with --painting-scale, or place the tree with --tree-x/--tree-y)",
-                      f->cut_pixels, painting.width, painting.height);
+                      f->cut_pixels, painting->width, painting->height);
         ctx.warn(m);
     }
     if (!o.background && ctx.background.a > 0.0f) {
         // The background colour (white unless given, as every style) under the tree.
         const uint8_t bg[4] = {raster::to_u8(ctx.background.r), raster::to_u8(ctx.background.g),
                                raster::to_u8(ctx.background.b), 255};
-        auto& px = f->image.pixels;
+        auto& px = (extras.image ? *extras.image : f->image).pixels;
         for (size_t i = 0; i < px.size(); i += 4)
             if (px[i + 3] == 0)
                 for (int k = 0; k < 4; ++k) px[i + size_t(k)] = bg[k];

@@ -22,6 +22,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 
 #include "core/status.hpp"
 #include "npr/blobs/render_blobs.hpp"
@@ -67,6 +68,38 @@ struct RenderOptions {
     // ErrorKind::Cancelled at its next draw (every draw checks before it
     // covers a pixel), and no partial image is returned.
     const std::atomic<bool>* cancel = nullptr;
+};
+
+// One scene drawn again and again (a preview, a server answering the same
+// request, a benchmark): the Renderer keeps what a frame derives from the
+// scene (the photo style's mesh, the blob groups, the region geometry) and
+// the memory every draw works in, so that from the second frame on, with
+// the same pool and an image of the frame's size, a frame allocates nothing
+// on the heap (tests/scene/alloc_test.cpp counts). Its pixels are render()'s.
+//
+//     auto loaded = canopy::scene::load_scene(s);      // once
+//     canopy::scene::Renderer r(s, **loaded);
+//     canopy::raster::ImageRGBA8 image;
+//     for (;;) if (!r.render(image, options)) ...       // each frame
+//
+// Thread safety: one render() at a time per Renderer; the LoadedScene is
+// only read and must outlive it.
+class Renderer {
+  public:
+    Renderer(const Scene& scene, const LoadedScene& loaded);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    const Scene& scene() const;
+    // Draws the scene into `image` (made the scene's size; its storage is
+    // reused when it has it already).
+    [[nodiscard]] Status render(raster::ImageRGBA8& image, const RenderOptions& options = {});
+
+    struct State; // opaque: what the frames keep
+
+  private:
+    std::unique_ptr<State> state_;
 };
 
 // Loads, frames and draws the scene.

@@ -1,6 +1,6 @@
 // canopy_memory_bench: what a repeated frame costs an embedder in heap: for
 // each style and size, one scene loaded once (scene::load_scene) and drawn
-// twice through scene::render on one thread; the second frame's heap
+// twice by one scene::Renderer on one thread; the second frame's heap
 // allocations (calls to operator new and their bytes, counted by the
 // replacement below) and this process's peak RSS so far. docs/embedding.md.
 // Not a test: the zero-allocation target of issue 16 is not met yet, and
@@ -48,11 +48,13 @@ int main() {
             raster::ThreadPool pool(1);
             scene::RenderOptions o;
             o.pool = &pool;
-            if (auto first = scene::render(s, **loaded, o); !first) return 1;
+            scene::Renderer renderer(s, **loaded);
+            raster::ImageRGBA8 image;
+            if (Status first = renderer.render(image, o); !first) return 1;
             g_calls = 0;
             g_bytes = 0;
             g_counting = true;
-            auto second = scene::render(s, **loaded, o);
+            Status second = renderer.render(image, o);
             g_counting = false;
             if (!second) return 1;
             std::printf("%-8s %4d | %11llu %11.1f\n", scene::style_name(style), size,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "npr/regions/clusters.hpp"
 #include "npr/regions/facing.hpp"
@@ -35,11 +36,13 @@ void for_bands(const raster::GBuffer& g, raster::ThreadPool& pool, Fn fn) {
 // the sign of the face normal . light.
 struct BranchPaint {
     uint32_t id = 0;
-    std::vector<uint32_t> front, back;
+    const uint32_t *front = nullptr, *back = nullptr;
+    size_t count = 0; // triangles
 };
 
+// Fills `front` and `back` (per triangle) and returns the paint over them.
 BranchPaint branch_paint(const raster::Mesh& mesh, uint32_t branch_id, const RegionOptions& o,
-                         glm::dvec3 light);
+                         glm::dvec3 light, std::vector<uint32_t>& front, std::vector<uint32_t>& back);
 
 // Resolves a per-object table (index 0 = empty) into a new frame-sized
 // image; with `branches`, their pixels are painted in the same pass over
@@ -51,7 +54,7 @@ raster::ImageRGBA8 resolve(const raster::GBuffer& g, const std::vector<uint32_t>
         resolve_ids(g.id.data() + first, count, table.data(), uint32_t(table.size()),
                     img.pixels.data() + 4 * first, scalar);
         if (!branches) return;
-        const size_t nt = branches->front.size();
+        const size_t nt = branches->count;
         for (size_t i = first; i < first + count; ++i) {
             if (g.id[i] != branches->id) continue;
             const uint32_t p = g.prim[i];
@@ -89,7 +92,7 @@ struct ResolveTiles final : raster::TileConsumer {
             const bool branch_row = resolve_tile_row(id, prim, size_t(v.width), table->data(),
                                                      uint32_t(table->size()), out, ids, watch, scalar);
             if (branches && branch_row) {
-                const size_t nt = branches->front.size();
+                const size_t nt = branches->count;
                 for (int j = 0; j < v.width; ++j) {
                     if (ids[j] != branches->id) continue;
                     const size_t t = size_t((prim[j] & ~raster::kBackFaceBit) - 1);
@@ -122,12 +125,10 @@ glm::vec3 rgb(Rgb8 c) {
 }
 
 BranchPaint branch_paint(const raster::Mesh& mesh, uint32_t branch_id, const RegionOptions& o,
-                         glm::dvec3 light) {
+                         glm::dvec3 light, std::vector<uint32_t>& front, std::vector<uint32_t>& back) {
     const size_t nt = mesh.triangle_count();
-    BranchPaint bp;
-    bp.id = branch_id;
-    bp.front.assign(nt, 0);
-    bp.back.assign(nt, 0);
+    front.assign(nt, 0);
+    back.assign(nt, 0);
     const glm::vec3 lit = rgb(o.branch_color), dark = lit * o.branch_shade;
     const uint32_t lit_c = pack_rgba(lit), dark_c = pack_rgba(dark);
     for (size_t t = 0; t < nt; ++t) {
@@ -135,10 +136,10 @@ BranchPaint branch_paint(const raster::Mesh& mesh, uint32_t branch_id, const Reg
         const glm::dvec3 a = mesh.positions[mesh.indices[3 * t]], b = mesh.positions[mesh.indices[3 * t + 1]],
                          c = mesh.positions[mesh.indices[3 * t + 2]];
         const double d = glm::dot(glm::cross(b - a, c - a), light);
-        bp.front[t] = d > 0.0 ? lit_c : dark_c;
-        bp.back[t] = d < 0.0 ? lit_c : dark_c;
+        front[t] = d > 0.0 ? lit_c : dark_c;
+        back[t] = d < 0.0 ? lit_c : dark_c;
     }
-    return bp;
+    return {branch_id, front.data(), back.data(), nt};
 }
 
 raster::LightSet bark_lights(glm::dvec3 light) {
@@ -385,35 +386,46 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     frame.leaves = nl;
     frame.light = light_direction(options.light_latitude, options.light_longitude,
                                   options.light_relative_to_camera ? &camera : nullptr);
+    std::optional<RegionScratch> own_scratch;
+    RegionScratch& sc = render.scratch ? *render.scratch : own_scratch.emplace();
+    raster::ImageRGBA8& out = render.image ? *render.image : frame.image;
 
     // Per leaf: SLFs, masks, colours.
-    SlfTable slfs = slfs_for_light(geo.slf_basis, frame.light);
+    SlfTable& slfs = sc.slfs;
+    slfs_for_light(geo.slf_basis, frame.light, slfs);
     std::vector<std::vector<float>> masks;
-    std::vector<uint32_t> colours =
-        leaf_colours(options, slfs, passes || render.trace_leaves ? &masks : nullptr);
+    std::vector<uint32_t>& colours = sc.colours;
+    leaf_colours(options, slfs, colours, passes || render.trace_leaves ? &masks : nullptr);
 
     const uint32_t branch_id = geo.branch_id;
     frame.triangles = geo.mesh.triangle_count();
-    raster::ClipMesh cm = raster::transform(geo.mesh, camera, pool);
+    raster::ClipMesh& cm = sc.clip;
+    raster::transform(geo.mesh, camera, pool, cm);
     raster::DrawOptions dopt;
     dopt.scalar_reference = scalar;
     dopt.budget = render.budget;
+    dopt.scratch = &sc.draw;
     // Only the photoreal bark is shaded (and so interpolated).
     dopt.barycentrics = options.branches == BranchStyle::Photoreal;
 
     // Leaves (and transparent empties) by table; then branches.
-    std::vector<uint32_t> table(nl + 1);
+    std::vector<uint32_t>& table = sc.table;
+    table.resize(nl + 1);
     table[0] = 0;
     std::copy(colours.begin(), colours.end(), table.begin() + 1);
     BranchPaint paint;
     if (options.branches == BranchStyle::Palette)
-        paint = branch_paint(geo.mesh, branch_id, options, frame.light);
+        paint = branch_paint(geo.mesh, branch_id, options, frame.light, sc.branch_front, sc.branch_back);
 
     // Most frames need nothing of the G-buffer but this one lookup: resolved
     // tile by tile as the rasterizer finishes each.
     if (!passes && options.branches != BranchStyle::Photoreal &&
         frame.triangles <= raster::limits::kBatchTriangles) {
-        raster::ImageRGBA8 img(camera.width, camera.height);
+        // Drawn straight into the output unless it goes over a painting.
+        raster::ImageRGBA8& img = options.background ? sc.tree : out;
+        img.width = camera.width;
+        img.height = camera.height;
+        img.pixels.assign(size_t(camera.width) * size_t(camera.height) * 4, 0); // untouched tiles stay clear
         std::vector<std::vector<uint32_t>> counts;
         if (render.trace_leaves) counts.assign(size_t(pool.size()), std::vector<uint32_t>(nl, 0));
         ResolveTiles tiles;
@@ -430,10 +442,7 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
             for (const auto& c : counts)
                 for (size_t i = 0; i < nl; ++i) frame.leaf_pixels[i] += c[i];
         }
-        if (options.background)
-            frame.cut_pixels = over_background(img, options, frame.image);
-        else
-            frame.image = std::move(img);
+        if (options.background) frame.cut_pixels = over_background(img, options, out);
         return frame;
     }
 
@@ -486,9 +495,9 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     }
 
     if (options.background)
-        frame.cut_pixels = over_background(img, options, frame.image);
+        frame.cut_pixels = over_background(img, options, out);
     else
-        frame.image = std::move(img);
+        out = std::move(img);
     return frame;
 }
 

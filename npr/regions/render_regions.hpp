@@ -25,6 +25,7 @@
 #include "raster/gbuffer.hpp"
 #include "raster/image.hpp"
 #include "raster/mesh.hpp"
+#include "raster/rasterizer.hpp"
 #include "raster/thread_pool.hpp"
 #include "raster/work_budget.hpp"
 
@@ -72,6 +73,18 @@ struct RegionShading {
 // shading_tree); refuses a tree whose leaf-cluster pairs pass the limit.
 Result<RegionShading> prepare_region_shading(const plant::TreeModel& shading_tree);
 
+// The memory a frame works in, for a caller that draws the same geometry
+// frame after frame (scene::Renderer): once it has grown to the frame, the
+// frame allocates nothing. Thread safety: one frame at a time.
+struct RegionScratch {
+    SlfTable slfs;
+    std::vector<uint32_t> colours, table;            // per leaf; the id lookup
+    std::vector<uint32_t> branch_front, branch_back; // per triangle: the branches' paint
+    raster::ClipMesh clip;
+    raster::DrawScratch draw;
+    raster::ImageRGBA8 tree; // the tree alone, before it goes over a painting
+};
+
 struct RegionRenderOptions {
     bool scalar_reference = false; // scalar kernels instead of SIMD (tests)
     // When a frame needs a G-buffer (passes, photoreal branches; a plain
@@ -94,6 +107,11 @@ struct RegionRenderOptions {
     // are the same; a shading of another leaf count is refused, of another
     // tree with as many leaves is the caller's mistake.
     const RegionShading* shading = nullptr;
+    // Kept from frame to frame; nullptr = the frame's own.
+    RegionScratch* scratch = nullptr;
+    // The frame is drawn here (its storage reused when it has the frame's
+    // size) and RegionFrame::image is left empty; nullptr = into RegionFrame::image.
+    raster::ImageRGBA8* image = nullptr;
 };
 
 // What a frame needs that depends only on the eye, the facing rate and the

@@ -239,12 +239,13 @@ SlfBasis slf_basis(const plant::TreeModel& model, const plant::Clusters& cluster
     return slf_basis(slf_fixed(model, clusters), model, clusters, camera);
 }
 
-SlfTable slfs_for_light(const SlfBasis& b, glm::dvec3 light) {
-    SlfTable t;
+void slfs_for_light(const SlfBasis& b, glm::dvec3 light, SlfTable& t) {
     t.leaves = b.leaves;
-    std::vector<float> d(b.leaves);
-    for (size_t i = 0; i < b.leaves; ++i) d[i] = lambert(b.seen[i], light);
-    for (int g = 0; g < kGenerations; ++g) t.values[size_t(Slf::Diffuse)][size_t(g)] = d;
+    for (int g = 0; g < kGenerations; ++g) {
+        auto& d = t.values[size_t(Slf::Diffuse)][size_t(g)];
+        d.resize(b.leaves);
+        for (size_t i = 0; i < b.leaves; ++i) d[i] = lambert(b.seen[i], light);
+    }
     for (int g = 0; g < kGenerations; ++g) {
         auto& out = t.values[size_t(Slf::Spherical)][size_t(g)];
         const auto& nrm = b.spherical[size_t(g)];
@@ -254,6 +255,11 @@ SlfTable slfs_for_light(const SlfBasis& b, glm::dvec3 light) {
     t.values[size_t(Slf::Centre)] = b.centre;
     t.values[size_t(Slf::Age)] = b.age;
     t.values[size_t(Slf::View)] = b.view;
+}
+
+SlfTable slfs_for_light(const SlfBasis& b, glm::dvec3 light) {
+    SlfTable t;
+    slfs_for_light(b, light, t);
     return t;
 }
 

@@ -108,6 +108,8 @@ SlfBasis slf_basis(const SlfFixed& fixed, const plant::TreeModel& faced, const p
 
 // The five SLFs under `light`: the same values as compute_slfs.
 SlfTable slfs_for_light(const SlfBasis& basis, glm::dvec3 light);
+// The same into `out`, reusing its memory (a repeated frame allocates nothing).
+void slfs_for_light(const SlfBasis& basis, glm::dvec3 light, SlfTable& out);
 
 // All five (the diffuse values repeated for each g).
 SlfTable compute_slfs(const plant::TreeModel& model, const plant::Clusters& clusters, glm::dvec3 light,

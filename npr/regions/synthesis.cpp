@@ -1,5 +1,7 @@
 #include "npr/regions/synthesis.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -50,19 +52,28 @@ uint32_t pack_grey(float v) {
     return pack_rgba(glm::vec3(v), 1.0f);
 }
 
-std::vector<uint32_t> leaf_colours(const RegionOptions& options, const SlfTable& slfs,
-                                   std::vector<std::vector<float>>* masks_out) {
-    const size_t nl = options.layers.size();
-    std::vector<uint32_t> out(slfs.leaves);
-    std::vector<float> masks(nl);
+void leaf_colours(const RegionOptions& options, const SlfTable& slfs, std::vector<uint32_t>& out,
+                  std::vector<std::vector<float>>* masks_out) {
+    // validate_layers bounds the count; beyond it (never validated) the
+    // extra layers are left out rather than written past the array.
+    const size_t nl = std::min(options.layers.size(), limits::kMaxLayers);
+    out.resize(slfs.leaves);
+    std::array<float, limits::kMaxLayers> masks{};
     if (masks_out) masks_out->assign(nl, std::vector<float>(slfs.leaves, 0.0f));
+    const std::span<const RegionLayer> layers(options.layers.data(), nl);
     for (size_t i = 0; i < slfs.leaves; ++i) {
         for (size_t k = 0; k < nl; ++k) {
             masks[k] = layer_mask(options.layers[k], slfs, i);
             if (masks_out) (*masks_out)[k][i] = masks[k];
         }
-        out[i] = pack_rgba(composite(options.base_color, options.layers, masks));
+        out[i] = pack_rgba(composite(options.base_color, layers, std::span<const float>(masks.data(), nl)));
     }
+}
+
+std::vector<uint32_t> leaf_colours(const RegionOptions& options, const SlfTable& slfs,
+                                   std::vector<std::vector<float>>* masks_out) {
+    std::vector<uint32_t> out;
+    leaf_colours(options, slfs, out, masks_out);
     return out;
 }
 
@@ -123,21 +134,22 @@ Status validate_layers(std::span<const RegionLayer> layers) {
                                                         std::to_string(limits::kMaxLayers) + " allowed");
     for (size_t k = 0; k < layers.size(); ++k) {
         const RegionLayer& l = layers[k];
-        std::string where = "regions: layer " + std::to_string(k + 1) + " ('" + l.name + "')";
+        // Built only for a message: a valid layer costs no allocation.
+        const auto where = [&] { return "regions: layer " + std::to_string(k + 1) + " ('" + l.name + "')"; };
         for (int s = 0; s < kSlfCount; ++s)
             for (int g = 0; g < kGenerations; ++g) {
                 float w = l.weights[size_t(s)][size_t(g)];
                 if (!std::isfinite(w) || w < 0.0f)
-                    return make_error(ErrorKind::InvalidInput, where + ": " + std::string(slf_name(Slf(s))) +
-                                                                   " weight W" + std::to_string(g + 1) +
-                                                                   " must be a finite number >= 0, got " +
-                                                                   std::to_string(w));
+                    return make_error(ErrorKind::InvalidInput,
+                                      where() + ": " + std::string(slf_name(Slf(s))) + " weight W" +
+                                          std::to_string(g + 1) + " must be a finite number >= 0, got " +
+                                          std::to_string(w));
             }
         if (!std::isfinite(l.contrast.min_point) || !std::isfinite(l.contrast.max_point))
-            return make_error(ErrorKind::InvalidInput, where + ": contrast points must be finite");
+            return make_error(ErrorKind::InvalidInput, where() + ": contrast points must be finite");
         if (!(l.opacity >= 0.0f && l.opacity <= 1.0f))
             return make_error(ErrorKind::InvalidInput,
-                              where + ": opacity must be in [0, 1], got " + std::to_string(l.opacity));
+                              where() + ": opacity must be in [0, 1], got " + std::to_string(l.opacity));
     }
     return {};
 }

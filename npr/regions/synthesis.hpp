@@ -36,6 +36,9 @@ uint32_t pack_grey(float v); // (v, v, v, 255)
 // layer's mask per leaf: (*masks_out)[k][leaf].
 std::vector<uint32_t> leaf_colours(const RegionOptions& options, const SlfTable& slfs,
                                    std::vector<std::vector<float>>* masks_out = nullptr);
+// The same into `out`, reusing its memory.
+void leaf_colours(const RegionOptions& options, const SlfTable& slfs, std::vector<uint32_t>& out,
+                  std::vector<std::vector<float>>* masks_out = nullptr);
 
 // Per leaf the paint that shows most in its composite: 0 = the base colour,
 // k = layer k (1-based), by each one's share of the result (layer k's

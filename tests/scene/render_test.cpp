@@ -175,7 +175,7 @@ namespace {
 struct ReverseExecutor : raster::Executor {
     int runs = 0;
     int workers() const override { return 3; }
-    void run(uint32_t count, const std::function<void(uint32_t, int)>& fn) override {
+    void run(uint32_t count, raster::TaskRef fn) override {
         ++runs;
         for (uint32_t i = count; i-- > 0;) fn(i, int(i % 3));
     }
