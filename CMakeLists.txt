@@ -48,6 +48,7 @@ add_subdirectory(plant)
 add_subdirectory(npr)
 add_subdirectory(io)
 add_subdirectory(scene)
+add_subdirectory(gallery)
 if(CANOPY_CLI)
   add_subdirectory(cli)
 endif()
@@ -55,7 +56,7 @@ endif()
 # Canopy::canopy: every module, for `target_link_libraries(app PRIVATE Canopy::canopy)`
 # here (add_subdirectory) and after find_package(Canopy CONFIG).
 add_library(canopy_all INTERFACE)
-target_link_libraries(canopy_all INTERFACE canopy_scene canopy_io canopy_npr canopy_plant canopy_raster canopy_core)
+target_link_libraries(canopy_all INTERFACE canopy_gallery canopy_scene canopy_io canopy_npr canopy_plant canopy_raster canopy_core)
 set_target_properties(canopy_all PROPERTIES EXPORT_NAME canopy)
 add_library(Canopy::canopy ALIAS canopy_all)
 

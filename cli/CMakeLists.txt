@@ -6,7 +6,7 @@ file(GLOB_RECURSE cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER cli_srcs EXCLUDE REGEX "/main\\.cpp$")
 add_library(canopy_cli STATIC ${cli_srcs})
 target_include_directories(canopy_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(canopy_cli PUBLIC canopy_scene canopy_io canopy_npr canopy_plant canopy_raster canopy_core CLI11::CLI11
+target_link_libraries(canopy_cli PUBLIC canopy_gallery canopy_scene canopy_io canopy_npr canopy_plant canopy_raster canopy_core CLI11::CLI11
                                          PkgConfig::HWY PkgConfig::LIBDEFLATE)
 # stb's versions for --version (cli/version_text.cpp): stb says them only in
 # each header's first line ("stb_image - v2.27 - ...").

@@ -10,15 +10,15 @@
 #include "cli/exit_codes.hpp"
 #include "cli/gallery_movies.hpp"
 #include "cli/gallery_wind.hpp"
-#include "cli/style_regions.hpp"
+#include "gallery/blob_figures.hpp"
+#include "gallery/figure.hpp"
+#include "gallery/region_figures.hpp"
+#include "io/apng.hpp"
+#include "io/files.hpp"
 #include "io/image_io.hpp"
 #include "raster/limits.hpp"
 
 namespace canopy::cli {
-
-// Defined in cli/style_blobs.cpp.
-Status write_blob_gallery(const std::string& dir, raster::ThreadPool& pool,
-                          std::vector<std::pair<std::string, std::string>>& entries);
 
 namespace {
 
@@ -141,6 +141,41 @@ std::string index_html(const Entries& blobs, const Entries& regions, const Galle
     return h;
 }
 
+// Writes each figure the gallery module hands over as DIR/NAME.png (an
+// animated PNG for a movie) and keeps it, without its pixels, for the page.
+struct FigureWriter {
+    std::string dir;
+    std::vector<gallery::Figure> kept;
+
+    Status operator()(gallery::Figure&& f) {
+        if (f.images.empty())
+            return make_error(ErrorKind::Internal, "gallery: figure " + f.name + " has no image");
+        const std::string path = dir + "/" + f.name + ".png";
+        if (f.kind == gallery::FigureKind::Movie) {
+            io::ApngEncoder enc({1, f.fps, 0});
+            for (const raster::ImageRGBA8& frame : f.images)
+                if (Status s = enc.add(frame); !s) return s;
+            auto bytes = enc.finish();
+            if (!bytes) return bytes.error();
+            if (Status s = io::write_file_atomic(path, *bytes); !s) return s;
+        } else if (Status s = io::write_png(path, f.images.front()); !s) {
+            return s;
+        }
+        f.images = {};
+        kept.push_back(std::move(f));
+        return {};
+    }
+};
+
+// The (file, caption) pairs of one paper's stills, in the order they came.
+Entries stills_of(const std::vector<gallery::Figure>& figures, gallery::Paper paper) {
+    Entries e;
+    for (const gallery::Figure& f : figures)
+        if (f.paper == paper && f.kind == gallery::FigureKind::Still)
+            e.emplace_back(f.name + ".png", f.caption);
+    return e;
+}
+
 struct GalleryArgs {
     std::string dir = "gallery";
     int threads = 0;
@@ -151,19 +186,21 @@ int run_gallery(const GalleryArgs& a) {
     std::filesystem::create_directories(a.dir, ec);
     if (ec) return report(make_error(ErrorKind::Io, "cannot create the folder: " + ec.message(), a.dir));
     raster::ThreadPool pool(a.threads);
-    Entries blobs;
-    if (Status s = write_blob_gallery(a.dir, pool, blobs); !s) return report(s.error());
+    FigureWriter writer{a.dir, {}};
+    const gallery::FigureSink sink = [&writer](gallery::Figure&& f) { return writer(std::move(f)); };
+    if (Status s = gallery::blob_figures(pool, sink); !s) return report(s.error());
+    const Entries blobs = stills_of(writer.kept, gallery::Paper::DudleyGrimm);
     auto movies = write_gallery_movies(a.dir, pool);
     if (!movies) return report(movies.error());
-    auto regions = write_region_gallery(a.dir, pool);
-    if (!regions) return report(regions.error());
+    if (Status s = gallery::region_figures(pool, sink); !s) return report(s.error());
+    const Entries regions = stills_of(writer.kept, gallery::Paper::Akagi);
     auto wind = write_gallery_wind(a.dir, a.threads);
     if (!wind) return report(wind.error());
-    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(blobs, *regions, *movies, *wind));
+    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(blobs, regions, *movies, *wind));
         !s)
         return report(s.error());
     std::printf("wrote %zu images, %zu movies and %s/index.html\n",
-                blobs.size() + regions->size() + (movies->fig6_file.empty() ? 0 : 1),
+                blobs.size() + regions.size() + (movies->fig6_file.empty() ? 0 : 1),
                 2 * movies->rows.size() + wind->size(), a.dir.c_str());
     int frames = 0;
     double seconds = 0.0;

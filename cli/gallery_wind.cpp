@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
-#include "cli/landscape.hpp"
+#include "gallery/landscape.hpp"
 #include "io/apng.hpp"
 #include "io/files.hpp"
 #include "io/image_io.hpp"
@@ -65,8 +65,8 @@ struct Spec {
 } // namespace
 
 Result<std::vector<GalleryWindMovie>> write_gallery_wind(const std::string& dir, int threads) {
-    if (Status s =
-            io::write_png(dir + "/landscape.png", paint_landscape(kPaintingW, kPaintingH, Landscape::Day));
+    if (Status s = io::write_png(dir + "/landscape.png",
+                                 gallery::paint_landscape(kPaintingW, kPaintingH, gallery::Landscape::Day));
         !s)
         return s.error();
     const std::string common = "--size " + std::to_string(kSize) + "x" + std::to_string(kSize) +

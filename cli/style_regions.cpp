@@ -2,8 +2,6 @@
 // the five shading layer functions (npr/regions). Every RegionOptions field
 // is reachable from here: a flag, a [regions] key of --regions-file
 // (io/style_regions_toml), or a --regions-layer edit.
-#include "cli/style_regions.hpp"
-
 #include <algorithm>
 #include <atomic>
 #include <cstdio>

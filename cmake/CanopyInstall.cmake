@@ -5,13 +5,13 @@
 # CANOPY_CLI is on. docs/embedding.md.
 include(CMakePackageConfigHelpers)
 
-set(CANOPY_MODULES core raster plant npr io scene)
+set(CANOPY_MODULES core raster plant npr io scene gallery)
 set(CANOPY_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Canopy)
 
 # Headers no public header includes and no library user needs: the stages of
 # one implementation, SIMD row layouts and helpers private to a module. The
 # SIMD kernels' -inl.h files (Highway foreach_target includes) are never
-# installed; cli/ is a program, not a library. Every other header of the six
+# installed; cli/ is a program, not a library. Every other header of the seven
 # modules is public, and `make test-install` compiles all installed headers
 # together, so one that includes a header left out here fails there.
 set(CANOPY_PRIVATE_HEADERS
@@ -23,6 +23,7 @@ set(CANOPY_PRIVATE_HEADERS
     plant/presets/preset_sources.hpp # the preset texts (plant/presets.hpp is the API)
     npr/regions/lookup.hpp        # the region style's per-pixel SIMD kernel
     io/toml_values.hpp            # toml++ helpers shared by io's style readers
+    gallery/no_throw.hpp          # the figure makers' exception guard
 )
 
 foreach(module ${CANOPY_MODULES})
@@ -48,7 +49,7 @@ install(
   file(GLOB_RECURSE canopy_headers \"\${canopy_inc}/*.hpp\")
   foreach(h \${canopy_headers})
     file(READ \"\${h}\" text)
-    string(REGEX REPLACE \"#include \\\"(core|raster|plant|npr|io|scene)/\" \"#include \\\"canopy/\\\\1/\" fixed \"\${text}\")
+    string(REGEX REPLACE \"#include \\\"(core|raster|plant|npr|io|scene|gallery)/\" \"#include \\\"canopy/\\\\1/\" fixed \"\${text}\")
     if(NOT fixed STREQUAL text)
       file(WRITE \"\${h}\" \"\${fixed}\")
     endif()
@@ -73,13 +74,13 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/CanopyConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/CanopyConfig.cmake ${PROJECT_BINARY_DIR}/CanopyConfigVersion.cmake
         DESTINATION ${CANOPY_CMAKE_DIR} COMPONENT devel)
 
-# canopy.pc: the libraries in link order (scene needs io needs npr needs plant needs
-# raster needs core), then the dependencies' own .pc files. A static Canopy
+# canopy.pc: the libraries in link order (gallery needs scene needs io needs npr
+# needs plant needs raster needs core), then the dependencies' own .pc files. A static Canopy
 # needs their libraries at link time, so they are Requires; a shared one
 # carries its links itself, so only glm (the headers include it) is.
 string(REPLACE ";" " " CANOPY_PC_CFLAGS "${CANOPY_DETERMINISM_FLAGS}")
 set(CANOPY_PC_LIBS "")
-foreach(module scene io npr plant raster core)
+foreach(module gallery scene io npr plant raster core)
   string(APPEND CANOPY_PC_LIBS " -lcanopy_${module}")
 endforeach()
 if(CANOPY_SHARED)

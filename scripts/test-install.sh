@@ -37,7 +37,7 @@ bad=$(cd "$inc" && find . -name '*-inl.h' -o -path '*/cli/*' -o -name pipeline.h
 if [ -e "$inc/cli" ] || [ -e "$inc/canopy/cli" ]; then fail "cli/ installed"; fi
 headers=$(cd "$inc" && find canopy -name '*.hpp' | LC_ALL=C sort)
 # shellcheck disable=SC2086
-if (cd "$inc" && grep -H '#include "\(core\|raster\|plant\|npr\|io\|scene\)/' $headers); then
+if (cd "$inc" && grep -H '#include "\(core\|raster\|plant\|npr\|io\|scene\|gallery\)/' $headers); then
   fail "installed headers include by source-tree path"
 fi
 cflags=$(pkg-config --cflags canopy)

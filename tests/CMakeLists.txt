@@ -19,7 +19,7 @@ foreach(dir ${test_dirs})
   endif()
   add_executable(test_${name} ${srcs})
   target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_${name} PRIVATE canopy_catch_main canopy_scene canopy_io canopy_npr canopy_plant canopy_raster canopy_core)
+  target_link_libraries(test_${name} PRIVATE canopy_catch_main canopy_gallery canopy_scene canopy_io canopy_npr canopy_plant canopy_raster canopy_core)
   target_compile_definitions(test_${name} PRIVATE
     CANOPY_TEST_DATA="${CANOPY_TEST_DATA}" CANOPY_GOLDEN="${CANOPY_GOLDEN}"
     CANOPY_BINARY="$<TARGET_FILE:canopy>")

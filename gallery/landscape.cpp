@@ -1,11 +1,11 @@
-#include "cli/landscape.hpp"
+#include "gallery/landscape.hpp"
 
 #include <algorithm>
 
 #include "core/rng.hpp"
 #include "raster/dmath.hpp"
 
-namespace canopy::cli {
+namespace canopy::gallery {
 namespace {
 
 struct Rgb {
@@ -79,4 +79,4 @@ raster::ImageRGBA8 paint_landscape(int width, int height, Landscape light) {
     return img;
 }
 
-} // namespace canopy::cli
+} // namespace canopy::gallery

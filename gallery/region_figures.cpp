@@ -1,18 +1,17 @@
-// cli/gallery_regions: the colour-region figures of `canopy gallery`
-// (write_region_gallery, cli/style_regions.hpp): Akagi et al.'s Fig. 1 and
-// 3-11 re-rendered, so a reader can hold our output against the paper's.
-// The style itself (flags, stills, animation) is cli/style_regions.cpp.
+// The colour-region figures of `canopy gallery` (gallery/region_figures.hpp),
+// moved from cli/gallery_regions.cpp with the same pixels: each image once
+// written to DIR/NAME.png is now handed to the sink as NAME.
+#include "gallery/region_figures.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "cli/landscape.hpp"
-#include "cli/style_regions.hpp"
-#include "io/image_io.hpp"
+#include "gallery/landscape.hpp"
+#include "gallery/no_throw.hpp"
 #include "npr/regions/clusters.hpp"
 #include "npr/regions/facing.hpp"
 #include "npr/regions/palette.hpp"
@@ -26,7 +25,7 @@
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
 
-namespace canopy::cli {
+namespace canopy::gallery {
 namespace {
 
 using npr::regions::RegionLayer;
@@ -114,14 +113,7 @@ raster::ImageRGBA8 swatches(const RegionOptions& o) {
     return img;
 }
 
-} // namespace
-
-Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(const std::string& dir,
-                                                                              raster::ThreadPool& pool) {
-    using Entries = std::vector<std::pair<std::string, std::string>>;
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) return make_error(ErrorKind::Io, "cannot create the folder: " + ec.message(), dir);
+Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
     const plant::Preset* p = plant::find_preset(plant::kDefaultPreset);
     const plant::Preset* bush_preset = plant::find_preset("bush");
     if (!p || !bush_preset) return make_error(ErrorKind::Internal, "no default or bush preset");
@@ -159,19 +151,24 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
     };
     auto view = [&](double turn) { return view_of(tree, p->camera_direction, turn); };
     const raster::Camera front = view(0.0);
-    Entries entries;
-    auto write = [&](const raster::ImageRGBA8& img, const std::string& file,
-                     const std::string& caption) -> Status {
-        if (Status s = io::write_png(dir + "/" + file, img); !s) return s;
-        entries.emplace_back(file, caption);
-        return {};
+    // Hands one still to the sink: `name` is its file stem, `number` the paper's figure.
+    auto write = [&](raster::ImageRGBA8 img, std::string name, std::string number,
+                     std::string caption) -> Status {
+        Figure fig;
+        fig.name = std::move(name);
+        fig.paper = Paper::Akagi;
+        fig.number = std::move(number);
+        fig.caption = std::move(caption);
+        fig.images.push_back(std::move(img));
+        return sink(std::move(fig));
     };
-    auto shot = [&](const RegionOptions& o, const raster::Camera& cam, const std::string& file,
-                    const std::string& caption, npr::regions::RegionPasses* passes = nullptr) -> Status {
+    auto shot = [&](const RegionOptions& o, const raster::Camera& cam, const std::string& name,
+                    const std::string& number, const std::string& caption,
+                    npr::regions::RegionPasses* passes = nullptr) -> Status {
         auto f = npr::regions::render_regions(tree, o, cam, pool, passes);
         if (!f) return f.error();
         on_canvas(f->image);
-        return write(f->image, file, caption);
+        return write(std::move(f->image), name, number, caption);
     };
     auto pass = [](const npr::regions::RegionPasses& ps,
                    const std::string& name) -> const raster::ImageRGBA8* {
@@ -201,18 +198,17 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
         const RegionOptions* style;
         double rate;
         Landscape light;
-        const char *file, *caption;
+        const char *name, *caption;
     };
     const Fig1 fig1[] = {
-        {&tree, p->camera_direction, &*paper, 0.36, Landscape::Day, "regions_fig1_left.png",
+        {&tree, p->camera_direction, &*paper, 0.36, Landscape::Day, "regions_fig1_left",
          "Fig. 1 (left): the default tree, the nine-colour style (Table 2), facing rate 0.36, over a painted "
          "landscape"},
-        {&narrow_grown->model, p->camera_direction, &*oil, 0.87, Landscape::Evening,
-         "regions_fig1_centre.png",
+        {&narrow_grown->model, p->camera_direction, &*oil, 0.87, Landscape::Evening, "regions_fig1_centre",
          "Fig. 1 (centre): a narrower tree of the same grammar (BA 34, LR 0.88), the oil style, facing rate "
          "0.87, over an evening landscape"},
         {&bush_grown->model, bush_preset->camera_direction, &*watercolor, 1.0, Landscape::Mist,
-         "regions_fig1_right.png",
+         "regions_fig1_right",
          "Fig. 1 (right): the bush, the watercolour style, facing rate 1.0, over a misty landscape"},
     };
     for (const Fig1& f1 : fig1) {
@@ -227,15 +223,15 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
         auto f = npr::regions::render_regions(*f1.model, o, view_of(*f1.model, f1.direction, 0.0), pool,
                                               left ? &ps : nullptr);
         if (!f) return f.error();
-        CANOPY_TRY(write(f->image, f1.file, f1.caption));
+        CANOPY_TRY(write(std::move(f->image), f1.name, "1", f1.caption));
         if (!left) continue;
         // The lower row: layers A (the ground colour, everywhere on the leaves) and B, and the paints.
         for (const auto& n : ps.images)
             if (n.name.rfind("mask_1_", 0) == 0)
-                CANOPY_TRY(write(n.image, "regions_fig1_layer_b.png",
+                CANOPY_TRY(write(n.image, "regions_fig1_layer_b", "1",
                                  "Fig. 1 (lower row): the left result's layer B (" + paper->layers[0].name +
                                      "), its mask in grey over A (" + "the ground colour under every leaf)"));
-        CANOPY_TRY(write(swatches(o), "regions_fig1_colours.png",
+        CANOPY_TRY(write(swatches(o), "regions_fig1_colours", "1",
                          "Fig. 1 (lower row): the colours mapped in the left result, A (ground) then B-I in "
                          "compositing order"));
     }
@@ -254,10 +250,10 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
         auto f = npr::regions::render_regions(tree, o, front, pool, &ps);
         if (!f) return f.error();
         if (const auto* img = pass(ps, "slf_diffuse"))
-            CANOPY_TRY(write(*img, "regions_fig3_diffuse.png",
+            CANOPY_TRY(write(*img, "regions_fig3_diffuse", "3",
                              "Fig. 3: the diffuse SLF (leaf normal . light), grey"));
         on_canvas(f->image);
-        CANOPY_TRY(write(f->image, "regions_fig4_diffuse_colour.png",
+        CANOPY_TRY(write(std::move(f->image), "regions_fig4_diffuse_colour", "4",
                          "Fig. 4: a leaf green mapped to the diffuse SLF (ramp 0.3-0.9) over a dark ground"));
     }
 
@@ -284,19 +280,19 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
             if (!img) return img.error();
             lay_over(under->image, *img, 0.45f);
             const std::string gs = std::to_string(g);
-            CANOPY_TRY(write(under->image, "regions_fig5_spheres_g" + gs + ".png",
+            CANOPY_TRY(write(std::move(under->image), "regions_fig5_spheres_g" + gs, "5",
                              "Fig. 5: cluster spheres of generation " + gs +
                                  " (centre C, radius R), shaded, over the tree"));
             if (const auto* s = pass(ps, "slf_spherical_g" + gs))
-                CANOPY_TRY(write(*s, "regions_fig5_spherical_g" + gs + ".png",
+                CANOPY_TRY(write(*s, "regions_fig5_spherical_g" + gs, "5",
                                  "Fig. 5: the spherical SLF of generation " + gs + ", grey"));
         }
         // Fig. 6: each SLF as grey (generation 2, where clusters show).
         if (const auto* s = pass(ps, "slf_diffuse"))
-            CANOPY_TRY(write(*s, "regions_fig6_diffuse.png", "Fig. 6: diffuse SLF"));
+            CANOPY_TRY(write(*s, "regions_fig6_diffuse", "6", "Fig. 6: diffuse SLF"));
         for (const char* n : {"spherical", "centre", "view"})
             if (const auto* s = pass(ps, std::string("slf_") + n + "_g2"))
-                CANOPY_TRY(write(*s, std::string("regions_fig6_") + n + ".png",
+                CANOPY_TRY(write(*s, std::string("regions_fig6_") + n, "6",
                                  std::string("Fig. 6: ") + n + " SLF, generation 2"));
         {
             // Age on a tree whose leaves have graded path lengths (every leaf of
@@ -308,7 +304,7 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
             if (!bf) return bf.error();
             if (const auto* s = pass(bp, "slf_age_g1"))
                 CANOPY_TRY(
-                    write(*s, "regions_fig6_age.png",
+                    write(*s, "regions_fig6_age", "6",
                           "Fig. 6: age SLF, generation 1, on the bush, whose leaves have graded path lengths "
                           "(eq. 7 as printed: light near the root, dark far along the branches)"));
         }
@@ -325,7 +321,7 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
                         std::snprintf(share, sizeof share, ", %.1f %% of the foliage",
                                       100.0 * ps.shares.dominant[k + 1]);
                     CANOPY_TRY(write(
-                        n.image, "regions_fig9_mask_" + std::string(1, char(id - 'A' + 'a')) + ".png",
+                        n.image, "regions_fig9_mask_" + std::string(1, char(id - 'A' + 'a')), "9",
                         std::string("Fig. 9: mask ") + id + " (" + paper->layers[k].name + share + ")"));
                 }
         }
@@ -338,7 +334,7 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
                           100.0 * ps.shares.dominant[k]);
             shares += one;
         }
-        CANOPY_TRY(write(f->image, "regions_fig9_synthesis.png",
+        CANOPY_TRY(write(std::move(f->image), "regions_fig9_synthesis", "9",
                          "Fig. 9: the synthesis, layers B-I over A Ground Color (each colour's share of the "
                          "foliage: " +
                              shares + ")"));
@@ -354,7 +350,7 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
         l.weight(Slf::Spherical, 0.7f, 0.4f, 0.15f, 0).weight(Slf::Age, 0.25f, 0, 0, 0);
         l.contrast = soft ? npr::regions::Contrast{0.38f, 0.72f} : npr::regions::Contrast{0.55f, 0.56f};
         o.layers = {l};
-        CANOPY_TRY(shot(o, front, soft ? "regions_fig7_soft.png" : "regions_fig7_hard.png",
+        CANOPY_TRY(shot(o, front, soft ? "regions_fig7_soft" : "regions_fig7_hard", "7",
                         soft ? "Fig. 7: soft contrast (points 0.38, 0.72)"
                              : "Fig. 7: hard contrast (points 0.55, 0.56)"));
     }
@@ -375,13 +371,21 @@ Result<std::vector<std::pair<std::string, std::string>>> write_region_gallery(co
             auto f = npr::regions::render_regions(*f1.model, o, view_of(*f1.model, f1.direction, turn), pool);
             if (!f) return f.error();
             on_canvas(f->image);
-            CANOPY_TRY(write(f->image, "regions_fig" + std::to_string(fig) + "_" + side + ".png",
+            CANOPY_TRY(write(std::move(f->image), "regions_fig" + std::to_string(fig) + "_" + side,
+                             std::to_string(fig),
                              "Fig. " + std::to_string(fig) + ": Fig. 1's " + (fig == 10 ? "left" : "right") +
                                  " tree from the " + side + ", the light fixed in the world"));
         }
     }
 #undef CANOPY_TRY
-    return entries;
+    return {};
 }
 
-} // namespace canopy::cli
+} // namespace
+
+Status region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
+    return detail::no_throw("the gallery's colour-region figures",
+                            [&] { return draw_region_figures(pool, sink); });
+}
+
+} // namespace canopy::gallery
