@@ -8,11 +8,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/gallery_movies.hpp"
 #include "cli/gallery_wind.hpp"
-#include "gallery/blob_figures.hpp"
 #include "gallery/figure.hpp"
-#include "gallery/region_figures.hpp"
+#include "gallery/gallery.hpp"
 #include "io/apng.hpp"
 #include "io/files.hpp"
 #include "io/image_io.hpp"
@@ -45,20 +43,27 @@ std::string html_escape(const std::string& s) {
     return out;
 }
 
-using Entries = std::vector<std::pair<std::string, std::string>>;
-
 std::string number(const char* f, double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, f, v);
     return buf;
 }
 
+using gallery::Figure;
+using gallery::FigureKind;
+
+std::string file_of(const Figure& f) {
+    return f.name + ".png";
+}
+
 // One movie with its flicker figures (npr/animate/flicker.hpp, as
-// `canopy animate --report` writes them).
-std::string movie_html(const GalleryMovie& m, const char* mode) {
-    const npr::animate::FlickerSummary& f = m.flicker;
-    return "<figure><a href=\"" + html_escape(m.file) + "\"><img src=\"" + html_escape(m.file) + "\" alt=\"" +
-           html_escape(mode) + "\"></a><figcaption><b>" + html_escape(mode) + "</b><br><code>" +
+// `canopy animate --report` writes them); its caption is what tells it from
+// its pair.
+std::string movie_html(const Figure& m) {
+    const npr::animate::FlickerSummary f = m.flicker.value_or(npr::animate::FlickerSummary{});
+    const std::string file = file_of(m);
+    return "<figure><a href=\"" + html_escape(file) + "\"><img src=\"" + html_escape(file) + "\" alt=\"" +
+           html_escape(m.caption) + "\"></a><figcaption><b>" + html_escape(m.caption) + "</b><br><code>" +
            html_escape(m.command) + "</code><table>" + "<tr><td>outline jitter</td><td>" +
            number("%.4f", f.jitter) + " px/frame&sup2;</td></tr><tr><td>popping</td><td>" +
            number("%.2f", f.popping) + " px/frame</td></tr><tr><td>owner change</td><td>" +
@@ -66,7 +71,9 @@ std::string movie_html(const GalleryMovie& m, const char* mode) {
            number("%.5f", f.luminance) + "</td></tr></table></figcaption></figure>\n";
 }
 
-std::string movies_html(const GalleryMovies& mv) {
+// Dudley & Grimm's motion: the strips (Fig. 6), then the movies, a row per
+// group in the order they came.
+std::string movies_html(const std::vector<Figure>& figures) {
     std::string h =
         "<h2>Animation</h2>\n<p>Dudley &amp; Grimm &sect;5 and the paper's attached movie: a blob "
         "frame every 8 frames, control points, centres and depth on a cubic B-spline over the "
@@ -76,18 +83,24 @@ std::string movies_html(const GalleryMovies& mv) {
         "motion (docs/animation.md): outline jitter is the mean second difference of the control "
         "points, popping the pixels whose blob changes against the reprojected previous frame "
         "where two blobs swapped order or one appeared, per frame pair.</p>\n";
-    if (!mv.fig6_file.empty())
-        h += "<figure style=\"width:auto\"><a href=\"" + html_escape(mv.fig6_file) +
-             "\"><img style=\"width:auto;max-width:100%\" "
-             "src=\"" +
-             html_escape(mv.fig6_file) + "\" alt=\"Fig. 6\"></a><figcaption>" + html_escape(mv.fig6_caption) +
-             "</figcaption></figure>\n";
-    for (const GalleryMovieRow& r : mv.rows) {
-        h += "<h3>" + html_escape(r.title) + "</h3>\n<section>\n";
-        h += movie_html(r.keyed, "keyframed (paper A coherence)");
-        h += movie_html(r.none, "--coherence none");
-        h += "</section>\n";
+    for (const Figure& f : figures)
+        if (f.paper == gallery::Paper::DudleyGrimm && f.kind == FigureKind::Strip)
+            h += "<figure style=\"width:auto\"><a href=\"" + html_escape(file_of(f)) +
+                 "\"><img style=\"width:auto;max-width:100%\" "
+                 "src=\"" +
+                 html_escape(file_of(f)) + "\" alt=\"Fig. " + html_escape(f.number) + "\"></a><figcaption>" +
+                 html_escape(f.caption) + "</figcaption></figure>\n";
+    const std::string* group = nullptr;
+    for (const Figure& f : figures) {
+        if (f.paper != gallery::Paper::DudleyGrimm || f.kind != FigureKind::Movie) continue;
+        if (!group || *group != f.group) {
+            if (group) h += "</section>\n";
+            group = &f.group;
+            h += "<h3>" + html_escape(f.group) + "</h3>\n<section>\n";
+        }
+        h += movie_html(f);
     }
+    if (group) h += "</section>\n";
     return h;
 }
 
@@ -110,8 +123,7 @@ std::string wind_html(const std::vector<GalleryWindMovie>& wind) {
     return h + "</section>\n";
 }
 
-std::string index_html(const Entries& blobs, const Entries& regions, const GalleryMovies& movies,
-                       const std::vector<GalleryWindMovie>& wind) {
+std::string index_html(const std::vector<Figure>& figures, const std::vector<GalleryWindMovie>& wind) {
     std::string h = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
                     "<title>Canopy gallery</title>\n<style>\n"
                     "body{font-family:sans-serif;margin:2em;background:#f4f4f0;color:#222}\n"
@@ -120,22 +132,26 @@ std::string index_html(const Entries& blobs, const Entries& regions, const Galle
                     "figcaption{font-size:0.9em;margin-top:0.4em}\n</style></head><body>\n"
                     "<h1>Canopy gallery</h1>\n<p>The papers' figures as Canopy renders them. Every image is "
                     "deterministic: the same bytes on every machine.</p>\n";
-    auto section = [&](const char* title, const char* paper, const Entries& e) {
-        h += std::string("<h2>") + title + "</h2>\n<p>" + paper + "</p>\n<section>\n";
-        for (const auto& [file, caption] : e)
+    // One paper's stills, in the order they came.
+    auto section = [&](const char* title, const char* citation, gallery::Paper paper) {
+        h += std::string("<h2>") + title + "</h2>\n<p>" + citation + "</p>\n<section>\n";
+        for (const Figure& f : figures) {
+            if (f.paper != paper || f.kind != FigureKind::Still) continue;
+            const std::string file = file_of(f);
             h += "<figure><a href=\"" + html_escape(file) + "\"><img src=\"" + html_escape(file) +
-                 "\" alt=\"" + html_escape(caption) + "\"></a><figcaption>" + html_escape(caption) +
+                 "\" alt=\"" + html_escape(f.caption) + "\"></a><figcaption>" + html_escape(f.caption) +
                  "</figcaption></figure>\n";
+        }
         h += "</section>\n";
     };
     section("Blobs",
             "Dudley &amp; Grimm, <i>Non-photorealistic rendering of algorithmically generated trees</i>.",
-            blobs);
-    h += movies_html(movies);
+            gallery::Paper::DudleyGrimm);
+    h += movies_html(figures);
     section("Colour regions",
             "Akagi et al., <i>Controlling Color Regions of Leaves with Painting Techniques for Landscape "
             "Arts</i>.",
-            regions);
+            gallery::Paper::Akagi);
     h += wind_html(wind);
     h += "</body></html>\n";
     return h;
@@ -145,36 +161,34 @@ std::string index_html(const Entries& blobs, const Entries& regions, const Galle
 // animated PNG for a movie) and keeps it, without its pixels, for the page.
 struct FigureWriter {
     std::string dir;
-    std::vector<gallery::Figure> kept;
+    std::vector<Figure> kept;
+    int stills = 0, movie_frames = 0; // stills counts strips too
+    size_t movies = 0;
+    double movie_seconds = 0.0;
 
-    Status operator()(gallery::Figure&& f) {
+    Status operator()(Figure&& f) {
         if (f.images.empty())
             return make_error(ErrorKind::Internal, "gallery: figure " + f.name + " has no image");
         const std::string path = dir + "/" + f.name + ".png";
-        if (f.kind == gallery::FigureKind::Movie) {
+        if (f.kind == FigureKind::Movie) {
             io::ApngEncoder enc({1, f.fps, 0});
             for (const raster::ImageRGBA8& frame : f.images)
                 if (Status s = enc.add(frame); !s) return s;
             auto bytes = enc.finish();
             if (!bytes) return bytes.error();
             if (Status s = io::write_file_atomic(path, *bytes); !s) return s;
-        } else if (Status s = io::write_png(path, f.images.front()); !s) {
-            return s;
+            ++movies;
+            movie_frames += int(f.images.size());
+            movie_seconds += f.render_seconds;
+        } else {
+            if (Status s = io::write_png(path, f.images.front()); !s) return s;
+            ++stills;
         }
-        f.images = {};
+        f.images = {}; // the page needs the rest
         kept.push_back(std::move(f));
         return {};
     }
 };
-
-// The (file, caption) pairs of one paper's stills, in the order they came.
-Entries stills_of(const std::vector<gallery::Figure>& figures, gallery::Paper paper) {
-    Entries e;
-    for (const gallery::Figure& f : figures)
-        if (f.paper == paper && f.kind == gallery::FigureKind::Still)
-            e.emplace_back(f.name + ".png", f.caption);
-    return e;
-}
 
 struct GalleryArgs {
     std::string dir = "gallery";
@@ -187,30 +201,17 @@ int run_gallery(const GalleryArgs& a) {
     if (ec) return report(make_error(ErrorKind::Io, "cannot create the folder: " + ec.message(), a.dir));
     raster::ThreadPool pool(a.threads);
     FigureWriter writer{a.dir, {}};
-    const gallery::FigureSink sink = [&writer](gallery::Figure&& f) { return writer(std::move(f)); };
-    if (Status s = gallery::blob_figures(pool, sink); !s) return report(s.error());
-    const Entries blobs = stills_of(writer.kept, gallery::Paper::DudleyGrimm);
-    auto movies = write_gallery_movies(a.dir, pool);
-    if (!movies) return report(movies.error());
-    if (Status s = gallery::region_figures(pool, sink); !s) return report(s.error());
-    const Entries regions = stills_of(writer.kept, gallery::Paper::Akagi);
+    const gallery::FigureSink sink = [&writer](Figure&& f) { return writer(std::move(f)); };
+    if (Status s = gallery::all_figures(pool, sink); !s) return report(s.error());
     auto wind = write_gallery_wind(a.dir, a.threads);
     if (!wind) return report(wind.error());
-    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(blobs, regions, *movies, *wind));
-        !s)
+    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(writer.kept, *wind)); !s)
         return report(s.error());
-    std::printf("wrote %zu images, %zu movies and %s/index.html\n",
-                blobs.size() + regions.size() + (movies->fig6_file.empty() ? 0 : 1),
-                2 * movies->rows.size() + wind->size(), a.dir.c_str());
-    int frames = 0;
-    double seconds = 0.0;
-    for (const GalleryMovieRow& r : movies->rows)
-        for (const GalleryMovie* m : {&r.keyed, &r.none}) {
-            frames += m->frames;
-            seconds += m->seconds;
-        }
-    std::printf("movies: %d frames rendered in %.1f s (%.1f frames/s, encoding apart)\n", frames, seconds,
-                seconds > 0 ? frames / seconds : 0.0);
+    std::printf("wrote %d images, %zu movies and %s/index.html\n", writer.stills,
+                writer.movies + wind->size(), a.dir.c_str());
+    std::printf("movies: %d frames rendered in %.1f s (%.1f frames/s, encoding apart)\n", writer.movie_frames,
+                writer.movie_seconds,
+                writer.movie_seconds > 0 ? writer.movie_frames / writer.movie_seconds : 0.0);
     for (const GalleryWindMovie& m : *wind)
         std::printf("wind: %s, %d frames in %.1f s\n", m.file.c_str(), m.frames, m.seconds);
     return kExitOk;

@@ -1,15 +1,18 @@
-#include "cli/gallery_movies.hpp"
+// The gallery's movies and Fig. 6 (gallery/movies.hpp), moved from
+// cli/gallery_movies.cpp with the same pixels: the frames once encoded and
+// written by this file are handed to the sink, which writes them.
+#include "gallery/movies.hpp"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "cli/render_setup.hpp"
-#include "io/apng.hpp"
-#include "io/image_io.hpp"
+#include "gallery/no_throw.hpp"
 #include "npr/animate/blob_animation.hpp"
 #include "npr/animate/keyframes.hpp"
 #include "npr/blobs/render_blobs.hpp"
@@ -17,7 +20,7 @@
 #include "scene/load_scene.hpp"
 #include "scene/tree_source.hpp"
 
-namespace canopy::cli {
+namespace canopy::gallery {
 namespace {
 
 namespace anim = npr::animate;
@@ -54,7 +57,7 @@ Result<std::unique_ptr<Subject>> load_subject(const char* preset) {
     if (!scene) return scene.error();
     s->scene = std::move(*scene);
     s->pad = scene::framing_points(model, s->points);
-    angles_of(s->src.camera_direction, s->start.azimuth, s->start.elevation);
+    scene::angles_of(s->src.camera_direction, s->start.azimuth, s->start.elevation);
     return s;
 }
 
@@ -81,25 +84,21 @@ anim::Shot shot_of(const Subject& s, const Path& p) {
     return shot;
 }
 
-struct Run {
-    GalleryMovie movie;
-    std::vector<raster::ImageRGBA8> frames;                 // kept when asked
-    std::map<int, std::vector<npr::blobs::BlobShape>> keys; // every keyframe met (keyframed runs)
-    std::vector<std::vector<npr::blobs::BlobInfo>> blobs;   // per frame, when frames are kept
-};
-
-// Renders the shot as `canopy animate` does, measures its flicker as
-// `--report` does and writes it as an animated PNG.
-Result<Run> render_movie(const Subject& s, const anim::Shot& shot, anim::Coherence coherence,
-                         const std::string& dir, const std::string& file, raster::ThreadPool& pool) {
-    Run run;
+// Renders the shot as `canopy animate` does and measures its flicker as
+// `--report` does: a movie figure, its frames at 24 fps.
+Result<Figure> render_movie(const Subject& s, const anim::Shot& shot, anim::Coherence coherence,
+                            raster::ThreadPool& pool) {
+    Figure movie;
+    movie.paper = Paper::DudleyGrimm;
+    movie.kind = FigureKind::Movie;
+    movie.fps = 24;
+    movie.images.reserve(size_t(shot.frame_count));
     const anim::Framing framing = anim::frame_shot(shot, s.points, s.pad);
     anim::BlobAnimation a;
     a.coherence = coherence;
     a.keyframe_every = kEvery;
     anim::KeyframeCache cache;
     anim::FlickerMeter meter;
-    io::ApngEncoder enc({1, 24, 0});
     double seconds = 0.0;
     for (int f = 0; f < shot.frame_count; ++f) {
         npr::blobs::CompositeTrace trace;
@@ -118,16 +117,11 @@ Result<Run> render_movie(const Subject& s, const anim::Shot& shot, anim::Coheren
             obs.points[b.id] = b.control_points;
         }
         anim::observe(meter, obs);
-        if (Status st = enc.add(fr->image); !st) return st.error();
+        movie.images.push_back(std::move(fr->image));
     }
-    auto bytes = enc.finish();
-    if (!bytes) return bytes.error();
-    if (Status st = io::write_file_atomic(dir + "/" + file, *bytes); !st) return st.error();
-    run.movie.file = file;
-    run.movie.flicker = anim::summarize(meter);
-    run.movie.seconds = seconds;
-    run.movie.frames = shot.frame_count;
-    return run;
+    movie.flicker = anim::summarize(meter);
+    movie.render_seconds = seconds;
+    return movie;
 }
 
 struct Box {
@@ -220,12 +214,17 @@ void blit_scaled(const raster::ImageRGBA8& src, int sx, int sy, int side, int sc
 
 // Fig. 6: the 9 frames of the crossing, the two blobs alone (the others
 // hidden) and magnified, keyframed above and without coherence below.
-Result<Crossing> write_fig6(const Subject& s, const std::string& path, raster::ThreadPool& pool) {
+struct Fig6 {
+    Crossing crossing; // segment < 0: the shot has no cross-fade, and no strip
+    raster::ImageRGBA8 strip;
+};
+
+Result<Fig6> draw_fig6(const Subject& s, raster::ThreadPool& pool) {
     anim::Shot shot = shot_of(s, {"", "", "", kStripShotFrames, false});
     const anim::Framing framing = anim::frame_shot(shot, s.points, s.pad);
     auto c = pick_crossing(s, shot, framing, pool);
     if (!c) return c.error();
-    if (c->segment < 0) return *c;
+    if (c->segment < 0) return Fig6{std::move(*c), {}};
     const Box& o = c->both;
     const int side = std::clamp(int(std::max(o.x1 - o.x0, o.y1 - o.y0)) + 24, 48, kSize);
     const int cx = int((o.x0 + o.x1) / 2), cy = int((o.y0 + o.y1) / 2);
@@ -269,14 +268,10 @@ Result<Crossing> write_fig6(const Subject& s, const std::string& path, raster::T
                         gap + row * (cell + gap));
         }
     }
-    if (Status st = io::write_png(path, strip); !st) return st.error();
-    return *c;
+    return Fig6{std::move(*c), std::move(strip)};
 }
 
-} // namespace
-
-Result<GalleryMovies> write_gallery_movies(const std::string& dir, raster::ThreadPool& pool) {
-    GalleryMovies out;
+Status draw_blob_movies(raster::ThreadPool& pool, const FigureSink& sink) {
     const Path paths[] = {
         {"turntable", "turntable", "--frame-count 96", kTurntableFrames, false},
         {"zoom", "zoom", "--frame-count 48 --distance-to 0.5", kZoomFrames, true},
@@ -289,11 +284,6 @@ Result<GalleryMovies> write_gallery_movies(const std::string& dir, raster::Threa
         for (const Path& p : paths) {
             const anim::Shot shot = shot_of(s, p);
             const std::string base = std::string("blobs_movie_") + preset + "_" + p.name;
-            auto keyed =
-                render_movie(s, shot, anim::Coherence::Keyframes, dir, base + "_keyframes.png", pool);
-            if (!keyed) return keyed.error();
-            auto none = render_movie(s, shot, anim::Coherence::None, dir, base + "_none.png", pool);
-            if (!none) return none.error();
             std::string cmd = std::string("canopy animate --preset ") + preset + " --style blobs --size " +
                               std::to_string(kSize) + "x" + std::to_string(kSize) + " " + p.flags;
             if (p.zoom) {
@@ -302,23 +292,32 @@ Result<GalleryMovies> write_gallery_movies(const std::string& dir, raster::Threa
                 std::snprintf(az, sizeof az, "%.17g", s.start.azimuth);
                 cmd += std::string(" --azimuth-to ") + az;
             }
-            keyed->movie.command = cmd;
-            none->movie.command = cmd + " --coherence none";
-            GalleryMovieRow row;
-            row.title =
+            const std::string row =
                 std::string(title) + ", " + p.title + " (" + std::to_string(p.frames) + " frames at 24 fps)";
-            row.keyed = keyed->movie;
-            row.none = none->movie;
-            out.rows.push_back(row);
+            // Keyframed, then the same shot without coherence: the row's pair.
+            for (const bool keyframed : {true, false}) {
+                auto m = render_movie(s, shot, keyframed ? anim::Coherence::Keyframes : anim::Coherence::None,
+                                      pool);
+                if (!m) return m.error();
+                m->name = base + (keyframed ? "_keyframes" : "_none");
+                m->caption = keyframed ? "keyframed (paper A coherence)" : "--coherence none";
+                m->group = row;
+                m->command = keyframed ? cmd : cmd + " --coherence none";
+                if (Status st = sink(std::move(*m)); !st) return st;
+            }
         }
         if (std::string(preset) == "broadleaf") {
-            const std::string file = "blobs_fig6_depth_blend.png";
-            auto c = write_fig6(s, dir + "/" + file, pool);
-            if (!c) return c.error();
+            auto fig6 = draw_fig6(s, pool);
+            if (!fig6) return fig6.error();
+            const Crossing* c = &fig6->crossing;
             if (c->segment >= 0) {
                 const int first = c->segment * kEvery;
-                out.fig6_file = file;
-                out.fig6_caption =
+                Figure f;
+                f.name = "blobs_fig6_depth_blend";
+                f.paper = Paper::DudleyGrimm;
+                f.kind = FigureKind::Strip;
+                f.number = "6";
+                f.caption =
                     "Fig. 6: depth blending over 9 frames. In a slow turntable of the tree (a turn in " +
                     std::to_string(kStripShotFrames) + " frames), blobs " + std::to_string(c->front) +
                     " and " + std::to_string(c->under) + " swap depth order between keyframes " +
@@ -327,10 +326,18 @@ Result<GalleryMovies> write_gallery_movies(const std::string& dir, raster::Threa
                     ", the pair alone, magnified). Top, keyframed: blob " + std::to_string(c->front) +
                     " comes to the front over 8 frames. Bottom, --coherence none: the same frames, each "
                     "shrink-wrapped and sorted on its own.";
+                f.images.push_back(std::move(fig6->strip));
+                if (Status st = sink(std::move(f)); !st) return st;
             }
         }
     }
-    return out;
+    return {};
 }
 
-} // namespace canopy::cli
+} // namespace
+
+Status blob_movies(raster::ThreadPool& pool, const FigureSink& sink) {
+    return detail::no_throw("the gallery's movies", [&] { return draw_blob_movies(pool, sink); });
+}
+
+} // namespace canopy::gallery
