@@ -1,0 +1,135 @@
+// gallery: the figure makers hand finished figures to a sink, in page order,
+// with the pixels `canopy gallery` writes (the hashes are `canopy hash` of
+// main's gallery files, before the figures moved out of cli/, and of the
+// `canopy animate` line a movie names), and an error from the sink stops the
+// run and comes back as its result.
+#include <catch2/catch.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/hash.hpp"
+#include "gallery/blob_figures.hpp"
+#include "gallery/figure.hpp"
+#include "gallery/landscape.hpp"
+#include "gallery/movies.hpp"
+#include "gallery/region_figures.hpp"
+#include "io/manifest.hpp"
+#include "raster/thread_pool.hpp"
+
+using namespace canopy;
+
+namespace {
+
+struct Seen {
+    std::string name;
+    gallery::FigureKind kind;
+    std::string number;
+    std::vector<std::string> hashes; // pixel hash per image
+};
+
+// A sink that keeps what it saw and refuses the figure after the first `keep`.
+struct Collector {
+    size_t keep;
+    std::vector<Seen> seen;
+    size_t calls = 0;
+
+    Status operator()(gallery::Figure&& f) {
+        ++calls;
+        if (seen.size() == keep) return make_error(ErrorKind::Io, "disk full", "test sink");
+        Seen s{f.name, f.kind, f.number, {}};
+        for (const raster::ImageRGBA8& img : f.images) s.hashes.push_back(hex64(io::pixel_hash(img)));
+        seen.push_back(std::move(s));
+        return {};
+    }
+};
+
+gallery::FigureSink sink_of(Collector& c) {
+    return [&c](gallery::Figure&& f) { return c(std::move(f)); };
+}
+
+} // namespace
+
+TEST_CASE("the blob stills come in page order with main's pixels, and the sink's error stops the run") {
+    raster::ThreadPool pool(2);
+    Collector c{2, {}};
+    const Status s = gallery::blob_figures(pool, sink_of(c));
+    REQUIRE_FALSE(s);
+    CHECK(s.error().kind == ErrorKind::Io);
+    CHECK(s.error().to_string().find("disk full") != std::string::npos);
+    CHECK(c.calls == 3); // the third figure was refused and nothing came after it
+    REQUIRE(c.seen.size() == 2);
+    CHECK(c.seen[0].name == "blobs_fig3_edges_off");
+    CHECK(c.seen[1].name == "blobs_fig3_edges_on");
+    for (const Seen& f : c.seen) {
+        CHECK(f.kind == gallery::FigureKind::Still);
+        CHECK(f.number == "3");
+        REQUIRE(f.hashes.size() == 1);
+    }
+    CHECK(c.seen[0].hashes[0] == "9ca0c7fc6b29b365");
+    CHECK(c.seen[1].hashes[0] == "8e5638e4570a7502");
+}
+
+TEST_CASE("the first colour-region still is Fig. 1's left tree over its painted landscape") {
+    raster::ThreadPool pool(2);
+    Collector c{1, {}};
+    const Status s = gallery::region_figures(pool, sink_of(c));
+    REQUIRE_FALSE(s);
+    CHECK(s.error().to_string().find("disk full") != std::string::npos);
+    CHECK(c.calls == 2);
+    REQUIRE(c.seen.size() == 1);
+    CHECK(c.seen[0].name == "regions_fig1_left");
+    CHECK(c.seen[0].number == "1");
+    REQUIRE(c.seen[0].hashes.size() == 1);
+    CHECK(c.seen[0].hashes[0] == "d487d015b4ede3df");
+}
+
+TEST_CASE("a movie figure is the frames of the canopy animate line it names") {
+    raster::ThreadPool pool(2);
+    Collector c{1, {}};
+    std::string command, caption;
+    int fps = 0;
+    bool has_flicker = false;
+    const Status s = gallery::blob_movies(pool, [&](gallery::Figure&& f) {
+        if (c.seen.empty()) {
+            command = f.command;
+            caption = f.caption;
+            fps = f.fps;
+            has_flicker = f.flicker.has_value();
+        }
+        return c(std::move(f));
+    });
+    REQUIRE_FALSE(s);
+    CHECK(c.calls == 2);
+    REQUIRE(c.seen.size() == 1);
+    const Seen& m = c.seen[0];
+    CHECK(m.name == "blobs_movie_broadleaf_turntable_keyframes");
+    CHECK(m.kind == gallery::FigureKind::Movie);
+    CHECK(command == "canopy animate --preset broadleaf --style blobs --size 256x256 --frame-count 96");
+    CHECK(caption == "keyframed (paper A coherence)");
+    CHECK(fps == 24);
+    CHECK(has_flicker);
+    REQUIRE(m.hashes.size() == 96);
+    // `canopy hash` of that command's f_000.png and f_095.png.
+    CHECK(m.hashes.front() == "37b9ca85b98968ef");
+    CHECK(m.hashes.back() == "4bca35f237a7e3fe");
+}
+
+TEST_CASE("the painted landscape is the gallery's landscape.png") {
+    CHECK(hex64(io::pixel_hash(gallery::paint_landscape(336, 256, gallery::Landscape::Day))) ==
+          "d5d77e363e45c5c9");
+}
+
+TEST_CASE("nothing thrown leaves the module: a throwing sink comes back as an error") {
+    raster::ThreadPool pool(2);
+    int calls = 0;
+    const Status s = gallery::blob_figures(pool, [&](gallery::Figure&&) -> Status {
+        ++calls;
+        throw std::runtime_error("sink broke");
+    });
+    REQUIRE_FALSE(s);
+    CHECK(calls == 1);
+    CHECK(s.error().kind == ErrorKind::Internal);
+    CHECK(s.error().message.find("sink broke") != std::string::npos);
+}
