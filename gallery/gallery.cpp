@@ -1,3 +1,4 @@
+// gallery::all_figures (gallery/gallery.hpp): the three figure makers in page order.
 #include "gallery/gallery.hpp"
 
 #include "gallery/blob_figures.hpp"
