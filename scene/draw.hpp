@@ -1,6 +1,6 @@
 // scene/draw: one style's picture of a loaded tree from one camera, the
-// step scene/render.hpp takes for a still and `canopy animate` takes for
-// every frame (with the frame's camera and, under wind, the posed tree).
+// step scene/render.hpp takes for a still and scene/animate.hpp for every
+// frame of a shot (with the frame's camera and, under wind, the posed tree).
 //
 // A DrawContext points at what was loaded (scene/load_scene.hpp) and says
 // where to draw; the style's own options come from the Scene. Warnings (a
