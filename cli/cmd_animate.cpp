@@ -1,9 +1,10 @@
 // canopy animate: a shot of frames (a turntable, a zoom, keyed cameras) in
 // any style, through the very render path of `canopy render`
 // (cli/render_setup), sharded for render farms, with per-shard manifests,
-// an optional movie through ffmpeg and a flicker report. The timeline, the
-// cameras and the blob coherence live in the library (npr/animate); this
-// file parses, loops over frames and writes files.
+// an optional movie through ffmpeg and a flicker report. The frames are the
+// library's (scene/animate.hpp: each style's setup; npr/animate: the
+// timeline, the cameras, the blob coherence, the wind); this file parses
+// flags into a scene::AnimSpec, loops over frames and writes files.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +32,7 @@
 #include "npr/animate/limits.hpp"
 #include "npr/animate/region_stability.hpp"
 #include "npr/animate/shard.hpp"
+#include "scene/animate.hpp"
 
 namespace canopy::cli {
 namespace {
@@ -51,10 +53,6 @@ struct AnimArgs {
     std::string coherence = "keyframes";
     WindArgs wind;
 };
-
-Error usage(const std::string& m) {
-    return make_error(ErrorKind::InvalidInput, m);
-}
 
 double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -188,20 +186,14 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
                                  "canopy animate writes PNG frames (their manifests and --skip-existing "
                                  "compare pixels, which JPEG does not keep); use --video for a movie",
                                  a.r.output));
-    if (!p.style->animate) return report(usage("--style " + p.style->name + ": this style cannot animate"));
 
-    // The shot.
-    anim::Shot shot;
-    shot.frame_count = a.frame_count;
-    shot.fps = a.fps;
-    shot.width = p.size.width;
-    shot.height = p.size.height;
-    shot.fov = float(a.r.fov);
-    shot.margin = float(a.r.margin);
-    anim::View start;
-    angles_of(p.loaded->direction, start.azimuth, start.elevation);
-    start.distance = a.distance_from;
-    shot.path.from = start;
+    // The shot: the library's turntable (the scene's size, fov and margin,
+    // from the tree's own direction), as the flags change it.
+    scene::AnimSpec spec;
+    anim::Shot& shot = spec.shot;
+    shot = scene::turntable(p.scene, *p.loaded, a.frame_count, a.fps);
+    shot.path.from.distance = a.distance_from;
+    const anim::View start = shot.path.from;
     shot.path.to = start;
     shot.path.to.azimuth = a.azimuth_to.value_or(start.azimuth + 360.0);
     shot.path.to.elevation = a.elevation_to.value_or(start.elevation);
@@ -213,7 +205,7 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     }
     if (Status s = anim::sort_keys(shot.path.keys); !s) return report(s.error());
     if (Status s = anim::validate_shot(shot); !s) return report(s.error());
-    const anim::Framing framing = anim::frame_shot(shot, p.loaded->frame_points, p.loaded->frame_pad);
+    const anim::Framing framing = scene::shot_framing(shot, *p.loaded);
 
     // Which frames.
     auto all = a.frames.empty() ? Result<std::vector<int>>(anim::all_frames(shot.frame_count))
@@ -228,20 +220,21 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     }
     const std::vector<int> mine = anim::shard_frames(*all, shard.index, shard.count);
 
-    AnimSetup setup;
-    setup.shot = &shot;
-    setup.framing = &framing;
-    setup.blobs.keyframe_every = a.keyframe_every;
-    setup.blobs.coherence = a.coherence == "none" ? anim::Coherence::None : anim::Coherence::Keyframes;
-    setup.trace = !a.report.empty();
-    auto wind = wind_params(a.wind, p.ctx.mesh != nullptr);
+    spec.blobs.keyframe_every = a.keyframe_every;
+    spec.blobs.coherence = a.coherence == "none" ? anim::Coherence::None : anim::Coherence::Keyframes;
+    spec.trace = !a.report.empty();
+    auto wind = wind_params(a.wind, p.loaded->mesh.has_value());
     if (!wind) return report(wind.error());
-    setup.wind = *wind;
-    setup.slf_rest_pose = a.wind.slf_pose != "current";
-    setup.tree_file = a.r.mesh.file.empty() ? a.r.input : a.r.mesh.file;
-    // p.ctx.budget (--max-work) is each frame's: the styles charge every
-    // frame, and each blob keyframe, against a fresh copy of it.
-    auto renderer = p.style->animate(p.ctx, setup);
+    spec.wind = *wind;
+    spec.slf_rest_pose = a.wind.slf_pose != "current";
+    // The library sets the shot up in the scene's style (scene/animate.hpp):
+    // a program that links it gets these very frames. --max-work bounds each
+    // frame, and each blob keyframe, on its own.
+    if (Status st = p.style->configure(p.scene); !st) return report(st.error());
+    scene::AnimateOptions ao;
+    ao.pool = p.pool.get();
+    ao.warn = p.ctx.warn;
+    auto renderer = scene::animate(p.scene, *p.loaded, spec, ao);
     if (!renderer) return report(renderer.error());
 
     // Where things go.
@@ -302,10 +295,10 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
             const auto tw = Clock::now();
             if (Status s = io::write_png(file, fr->image); !s) return report(s.error());
             rec.write_seconds = seconds_since(tw);
-            if (setup.trace) {
+            if (spec.trace) {
                 anim::FrameObservation obs;
                 obs.frame = f;
-                obs.camera = anim::camera_at(shot, framing, double(f));
+                obs.camera = fr->camera;
                 obs.target = framing.target;
                 obs.image = &fr->image;
                 obs.trace = fr->has_trace ? &fr->trace : nullptr;
@@ -342,7 +335,7 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
     if (!a.quiet && tty) std::fprintf(stderr, "\n");
     if (Status s = video.finish(); !s) return report(s.error());
     if (!a.report.empty())
-        if (Status s = write_report(a.report, a, shot, p.style->name, records, meter, stability, setup.wind,
+        if (Status s = write_report(a.report, a, shot, p.style->name, records, meter, stability, spec.wind,
                                     seconds_since(t0), keyframes);
             !s)
             return report(s.error());

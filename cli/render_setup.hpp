@@ -65,8 +65,9 @@ void add_render_options(CLI::App* sub, RenderArgs& args, const std::vector<Style
 // Every scene-file key of `sub` with its flag, one per line.
 int list_keys(CLI::App& sub);
 
-// The scene of the flags, its loaded tree, its style and the context a
-// style animates from. Not movable: the context points into it.
+// The scene of the flags, its loaded tree, its style and the context
+// (where the output goes, the warning sink). Not movable: the context points
+// into it.
 struct PreparedRender {
     scene::Scene scene; // the style's part is filled by Style::configure (run_render)
     std::unique_ptr<scene::LoadedScene> loaded;

@@ -289,56 +289,6 @@ Style blobs_style() {
     };
     s.write_passes = [](const std::string& dir, const scene::Scene&, const StillPasses& p,
                         const raster::ImageRGBA8& frame) { return write_passes(dir, p.blobs, frame); };
-    s.animate = [a](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
-        auto spec = spec_from(*a);
-        if (!spec) return spec.error();
-        auto opts = scene::blob_options(*spec, ctx);
-        if (!opts) return opts.error();
-        BlobOptions o = *opts;
-        if (Status st = npr::animate::validate_blob_animation(setup.blobs); !st) return st.error();
-        auto scene = npr::blobs::build_blob_scene(
-            *ctx.tree, o, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
-        if (!scene) return scene.error();
-        auto shared = std::make_shared<npr::blobs::BlobScene>(std::move(*scene));
-        auto cache = std::make_shared<npr::animate::KeyframeCache>();
-        raster::ThreadPool* pool = ctx.pool;
-        const raster::WorkBudget* budget = ctx.budget;
-        // Under wind the groups ride on their branches: the scene at frame f
-        // is the rest scene's mesh moved by f's pose, centres following.
-        auto scene_at = std::make_shared<npr::animate::BlobSceneAt>();
-        {
-            npr::SourceMesh src{ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment};
-            auto mo = npr::animate::tree_motion(*ctx.tree, setup.wind, setup.shot->fps, src, setup.tree_file);
-            if (!mo) return mo.error();
-            if (mo->moving) {
-                auto skin = plant::skin_of(shared->mesh.mesh, shared->mesh.triangle_element, *ctx.tree);
-                if (!skin) return skin.error();
-                auto motion = std::make_shared<npr::animate::TreeMotion>(std::move(*mo));
-                auto sk = std::make_shared<plant::MeshSkin>(std::move(*skin));
-                const plant::TreeModel* rest = ctx.tree;
-                *scene_at = [shared, motion, sk, rest, pool](int frame) -> Result<npr::blobs::BlobScene> {
-                    const plant::TreePose pose = npr::animate::pose_at_frame(*motion, frame);
-                    const plant::TreeModel posed = plant::posed_tree(*rest, pose);
-                    return npr::animate::posed_blob_scene(*shared, *sk, pose, posed, pool);
-                };
-            }
-        }
-        return FrameRenderer([shared, cache, o, setup, pool, budget, scene_at](int f) -> Result<AnimFrame> {
-            AnimFrame out;
-            auto fr = npr::animate::render_blob_frame(*shared, o, *setup.shot, *setup.framing, setup.blobs, f,
-                                                      *cache, *pool, setup.trace ? &out.trace : nullptr,
-                                                      budget, scene_at.get());
-            if (!fr) return fr.error();
-            out.image = std::move(fr->image);
-            for (const npr::blobs::BlobInfo& b : fr->blobs) {
-                out.rank[b.id] = int(out.rank.size());
-                out.points[b.id] = b.control_points;
-            }
-            out.has_trace = setup.trace;
-            out.keyframes_computed = cache->computed;
-            return out;
-        });
-    };
     return s;
 }
 

@@ -5,10 +5,6 @@
 
 #include "cli/options.hpp"
 #include "cli/styles.hpp"
-#include "npr/animate/tree_motion.hpp"
-#include "plant/mesher.hpp"
-#include "plant/skin.hpp"
-#include "scene/draw.hpp"
 
 namespace canopy::cli {
 namespace {
@@ -58,45 +54,6 @@ Style photo_style() {
     s.configure = [args](scene::Scene& sc) -> Status {
         sc.photo = options_from(*args);
         return {};
-    };
-    s.animate = [args](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
-        auto tm = std::make_shared<plant::TreeMesh>();
-        if (!ctx.mesh) {
-            auto m = scene::photo_mesh(options_from(*args), *ctx.tree);
-            if (!m) return m.error();
-            *tm = std::move(*m);
-        }
-        auto motion = std::make_shared<npr::animate::TreeMotion>();
-        {
-            npr::SourceMesh src{ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment};
-            auto mo = npr::animate::tree_motion(*ctx.tree, setup.wind, setup.shot->fps, src, setup.tree_file);
-            if (!mo) return mo.error();
-            *motion = std::move(*mo);
-        }
-        // Under wind the mesh drawn is the rest mesh moved with its branches and leaves.
-        if (motion->moving && !ctx.mesh) {
-            auto skin = plant::skin_of(tm->mesh, tm->triangle_element, *ctx.tree);
-            if (!skin) return skin.error();
-            motion->source_skin = std::move(*skin);
-        }
-        return FrameRenderer([args, ctx, setup, tm, motion](int f) -> Result<AnimFrame> {
-            StyleContext c = ctx;
-            c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
-            // Each frame its own budget: passing never depends on the frames before.
-            const auto budget = raster::fresh_budget(ctx.budget);
-            c.budget = budget.get();
-            raster::Mesh posed;
-            if (motion->moving) {
-                plant::pose_mesh(ctx.mesh ? *ctx.mesh : tm->mesh, motion->source_skin,
-                                 npr::animate::pose_at_frame(*motion, f), posed, ctx.pool);
-                c.mesh = &posed;
-            }
-            auto img = scene::draw_photo(options_from(*args), c, c.mesh ? nullptr : tm.get());
-            if (!img) return img.error();
-            AnimFrame out;
-            out.image = std::move(*img);
-            return out;
-        });
     };
     return s;
 }

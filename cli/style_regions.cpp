@@ -5,7 +5,6 @@
 #include "cli/style_regions.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,13 +20,10 @@
 #include "core/text.hpp"
 #include "io/image_io.hpp"
 #include "io/style_regions_toml.hpp"
-#include "npr/animate/tree_motion.hpp"
 #include "npr/regions/palette.hpp"
 #include "npr/regions/render_regions.hpp"
 #include "npr/regions/synthesis.hpp"
 #include "plant/presets.hpp"
-#include "plant/skin.hpp"
-#include "raster/gbuffer.hpp"
 
 namespace canopy::cli {
 namespace {
@@ -304,67 +300,6 @@ Style regions_style() {
     };
     s.write_passes = [](const std::string& dir, const scene::Scene& sc, const StillPasses& p,
                         const raster::ImageRGBA8&) { return write_passes(dir, sc, p); };
-    s.animate = [args](const StyleContext& ctx, const AnimSetup& setup) -> Result<FrameRenderer> {
-        auto spec = spec_from(*args);
-        if (!spec) return spec.error();
-        auto motion = std::make_shared<npr::animate::TreeMotion>();
-        {
-            npr::SourceMesh src{ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment};
-            auto mo = npr::animate::tree_motion(*ctx.tree, setup.wind, setup.shot->fps, src, setup.tree_file);
-            if (!mo) return mo.error();
-            *motion = std::move(*mo);
-        }
-        auto warned = std::make_shared<std::atomic<bool>>(false);
-        // One G-buffer for the shot: frames are drawn one after another, and a
-        // fresh 20 MB buffer a frame (at 1024x1024) costs its page faults.
-        auto gbuffer = std::make_shared<raster::GBuffer>();
-        // The SLFs' clusters and spherical sums, once for the shot when the
-        // tree they are evaluated on does not move: a still tree, or wind
-        // with the SLFs on the rest pose (most of a frame's preparation).
-        std::shared_ptr<const npr::regions::RegionShading> shading;
-        if (!motion->moving || setup.slf_rest_pose) {
-            auto sh = npr::regions::prepare_region_shading(*ctx.tree);
-            if (!sh) return sh.error();
-            shading = std::make_shared<const npr::regions::RegionShading>(std::move(*sh));
-        }
-        return FrameRenderer([spec = std::move(*spec), ctx, setup, motion, warned, gbuffer,
-                              shading](int f) -> Result<AnimFrame> {
-            StyleContext c = ctx;
-            c.camera = npr::animate::camera_at(*setup.shot, *setup.framing, double(f));
-            // Each frame its own budget: passing never depends on the frames before.
-            const auto budget = raster::fresh_budget(ctx.budget);
-            c.budget = budget.get();
-            AnimFrame out;
-            scene::RegionExtras ex;
-            ex.trace_leaves = setup.trace;
-            // Under wind: the tree (and a source mesh) in this frame's pose;
-            // the SLFs on the rest pose unless asked otherwise.
-            plant::TreeModel posed;
-            raster::Mesh posed_mesh;
-            if (motion->moving) {
-                const plant::TreePose pose = npr::animate::pose_at_frame(*motion, f);
-                posed = plant::posed_tree(*ctx.tree, pose);
-                c.tree = &posed;
-                if (ctx.mesh) {
-                    plant::pose_mesh(*ctx.mesh, motion->source_skin, pose, posed_mesh, ctx.pool);
-                    c.mesh = &posed_mesh;
-                }
-                if (setup.slf_rest_pose) ex.shading_tree = ctx.tree;
-            }
-            ex.warned = warned.get();
-            ex.gbuffer = gbuffer.get();
-            ex.shading = shading.get();
-            auto fr = scene::draw_regions(spec, c, nullptr, ex);
-            if (!fr) return fr.error();
-            out.image = std::move(fr->image);
-            if (setup.trace) {
-                out.leaf_layer = std::move(fr->leaf_layer);
-                out.leaf_colour = std::move(fr->leaf_colour);
-                out.leaf_pixels = std::move(fr->leaf_pixels);
-            }
-            return out;
-        });
-    };
     return s;
 }
 
