@@ -17,10 +17,8 @@
 #include "cli/styles.hpp"
 #include "core/text.hpp"
 #include "io/image_io.hpp"
-#include "npr/animate/tree_motion.hpp"
 #include "npr/blobs/render_blobs.hpp"
 #include "plant/presets.hpp"
-#include "plant/skin.hpp"
 #include "raster/rasterizer.hpp"
 #include "scene/draw.hpp"
 
