@@ -26,7 +26,60 @@ struct PhongSink final : detail::TileSink {
     }
 };
 
+// Shades each covered tile into a tile of colours and hands both on.
+struct ShadedSink final : detail::TileSink {
+    const detail::PhongPass* pass;
+    const ShadedTileConsumer* consumer;
+
+    void covered(const detail::TileBuffer& t, int x, int y, int w, int h, int worker) const override {
+        alignas(64) uint8_t rgba[limits::kTileSize * limits::kTileSize * 4];
+        const size_t stride = size_t(limits::kTileSize) * 4;
+        detail::shade_rows(*pass, t.prim, t.b1, t.b2, detail::kTileStride, w, h, rgba, stride);
+        ShadedTile v;
+        v.g.x = x;
+        v.g.y = y;
+        v.g.width = w;
+        v.g.height = h;
+        v.g.stride = detail::kTileStride;
+        v.g.depth = t.depth;
+        v.g.id = t.id;
+        v.g.prim = t.prim;
+        v.g.b1 = t.b1;
+        v.g.b2 = t.b2;
+        v.g.worker = worker;
+        v.rgba = rgba;
+        v.rgba_stride = stride;
+        consumer->consume(v);
+    }
+    void empty(int x, int y, int w, int h, int worker) const override {
+        ShadedTile v;
+        v.g.x = x;
+        v.g.y = y;
+        v.g.width = w;
+        v.g.height = h;
+        v.g.worker = worker;
+        consumer->consume(v);
+    }
+};
+
 } // namespace
+
+Status render_phong_tiles(const ClipMesh& cm, const DrawOptions& draw, const LightSet& lights,
+                          const ShadeOptions& opt, const ShadedTileConsumer& consumer, ThreadPool& pool) {
+    const uint64_t total =
+        draw.triangles.empty() && cm.mesh ? cm.mesh->triangle_count() : draw.triangles.size();
+    if (total > limits::kBatchTriangles)
+        return make_error(ErrorKind::LimitExceeded, "render_phong_tiles: more triangles than one batch");
+    if (!cm.status.ok()) return cm.status;
+    if (cm.mesh == nullptr) return make_error(ErrorKind::Internal, "render_phong_tiles: no mesh");
+    DrawOptions d = draw;
+    d.barycentrics = true; // shading interpolates with them
+    const detail::PhongPass pass = detail::prepare_phong(cm, lights, opt);
+    ShadedSink sink;
+    sink.pass = &pass;
+    sink.consumer = &consumer;
+    return detail::draw_tiles(cm, d, sink, pool);
+}
 
 Status render_phong(const ClipMesh& cm, const DrawOptions& draw, const LightSet& lights,
                     const ShadeOptions& opt, ImageRGBA8& out, ThreadPool& pool) {

@@ -51,6 +51,27 @@ void shade_phong(const ClipMesh& mesh, const GBuffer& g, const LightSet& lights,
 Status render_phong(const ClipMesh& mesh, const DrawOptions& draw, const LightSet& lights,
                     const ShadeOptions& opt, ImageRGBA8& out, ThreadPool& pool);
 
+// render_phong without an image: each tile's G-buffer values (as
+// rasterize_tiles gives them) and its Phong colours go to `consumer` while
+// they are in cache, so a caller that merges a draw into a frame of its own
+// (the blob style's structure and branches, by depth) needs neither a
+// G-buffer nor an image of the region. `rgba` holds render_phong's bytes
+// (rows `rgba_stride` bytes apart; the background where prim == 0); all
+// pointers are null for a tile no triangle touched. The triangles must fit
+// one batch (limits::kBatchTriangles), else LimitExceeded.
+struct ShadedTile {
+    TileView g;
+    const uint8_t* rgba = nullptr;
+    size_t rgba_stride = 0;
+};
+struct ShadedTileConsumer {
+    virtual ~ShadedTileConsumer() = default;
+    // Called once per tile of the region, concurrently for different tiles.
+    virtual void consume(const ShadedTile& tile) const = 0;
+};
+Status render_phong_tiles(const ClipMesh& mesh, const DrawOptions& draw, const LightSet& lights,
+                          const ShadeOptions& opt, const ShadedTileConsumer& consumer, ThreadPool& pool);
+
 // Every covered pixel in one colour (for masks and silhouettes).
 void shade_flat(const GBuffer& g, glm::vec4 color, const ShadeOptions& opt, ImageRGBA8& out);
 

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "plant/mesher.hpp"
+#include "raster/limits.hpp"
 #include "raster/shade.hpp"
 
 namespace canopy::npr::blobs {
@@ -206,17 +207,13 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
     std::iota(tris.begin(), tris.end(), 0u);
     const raster::Rect region = screen_rect(cm, tris, 1);
     if (region.width <= 0) return {};
-    raster::GBuffer ag;
     raster::DrawOptions d;
     d.region = region;
     d.budget = budget;
     d.scalar_reference = options.scalar_reference;
-    if (Status s = raster::rasterize(cm, d, ag, pool); !s) return s;
     raster::ShadeOptions so;
     so.background = options.background;
     so.scalar_reference = options.scalar_reference;
-    raster::ImageRGBA8 part;
-    raster::shade_phong(cm, ag, options.scene_lights, so, part, pool);
 
     // One depth buffer over the structure and the pieces.
     int x0 = region.x, y0 = region.y, x1 = region.x + region.width, y1 = region.y + region.height;
@@ -239,19 +236,57 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
         for (int y = 0; y < structure.height; ++y)
             std::copy_n(&structure.depth[structure.index(0, y)], size_t(structure.width),
                         &both.depth[both.index(structure.origin_x - x0, structure.origin_y - y0 + y)]);
-    for (int y = 0; y < region.height; ++y)
-        for (int x = 0; x < region.width; ++x) {
-            const size_t i = ag.index(x, y);
-            if (ag.prim[i] == 0) continue;
-            const float da = ag.depth[i];
-            float& dd = both.depth[both.index(region.x - x0 + x, region.y - y0 + y)];
-            if (!(da < dd)) continue; // the structure is in front
-            std::copy_n(part.at(x, y), 4, frame.at(region.x + x, region.y + y));
-            const uint32_t id = ag.id[i];
-            const float push = id < push_depth.size() ? push_depth[id] : 0.0f;
-            const float behind = da > push ? da : std::nextafter(push, kInf);
-            dd = std::min(behind, dd); // never behind the structure it covers
+    // The pieces drawn and shaded tile by tile, each pixel merged by depth
+    // while the tile is in cache: no G-buffer or image of their region.
+    struct Merge final : raster::ShadedTileConsumer {
+        raster::GBuffer* both;
+        raster::ImageRGBA8* frame;
+        const std::vector<float>* push_depth;
+        raster::Rect region;
+        int x0, y0;
+        void consume(const raster::ShadedTile& t) const override {
+            if (!t.g.prim) return;
+            for (int y = 0; y < t.g.height; ++y)
+                for (int x = 0; x < t.g.width; ++x) {
+                    const size_t i = size_t(y) * t.g.stride + size_t(x);
+                    if (t.g.prim[i] == 0) continue;
+                    const float da = t.g.depth[i];
+                    const int fx = region.x + t.g.x + x, fy = region.y + t.g.y + y;
+                    float& dd = both->depth[both->index(fx - x0, fy - y0)];
+                    if (!(da < dd)) continue; // the structure is in front
+                    std::copy_n(t.rgba + size_t(y) * t.rgba_stride + size_t(x) * 4, 4, frame->at(fx, fy));
+                    const uint32_t id = t.g.id[i];
+                    const float push = id < push_depth->size() ? (*push_depth)[id] : 0.0f;
+                    const float behind = da > push ? da : std::nextafter(push, kInf);
+                    dd = std::min(behind, dd); // never behind the structure it covers
+                }
         }
+    } merge;
+    merge.both = &both;
+    merge.frame = &frame;
+    merge.push_depth = &push_depth;
+    merge.region = region;
+    merge.x0 = x0;
+    merge.y0 = y0;
+    if (mesh.triangle_count() <= raster::limits::kBatchTriangles) {
+        if (Status s = raster::render_phong_tiles(cm, d, options.scene_lights, so, merge, pool); !s) return s;
+    } else {
+        // Too many for one pass of tiles: a G-buffer of the region, merged the same way.
+        raster::GBuffer ag;
+        if (Status s = raster::rasterize(cm, d, ag, pool); !s) return s;
+        raster::ImageRGBA8 part;
+        raster::shade_phong(cm, ag, options.scene_lights, so, part, pool);
+        raster::ShadedTile whole;
+        whole.g.width = region.width;
+        whole.g.height = region.height;
+        whole.g.stride = size_t(region.width);
+        whole.g.depth = ag.depth.data();
+        whole.g.id = ag.id.data();
+        whole.g.prim = ag.prim.data();
+        whole.rgba = part.pixels.data();
+        whole.rgba_stride = size_t(region.width) * 4;
+        merge.consume(whole);
+    }
     structure = std::move(both);
     return {};
 }

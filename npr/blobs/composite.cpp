@@ -4,6 +4,8 @@
 #include <limits>
 #include <numeric>
 
+#include "raster/limits.hpp"
+
 namespace canopy::npr::blobs {
 
 namespace {
@@ -64,15 +66,53 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
     d.scalar_reference = scalar_reference;
     d.region = region;
     d.budget = budget;
-    if (Status s = raster::rasterize(tree, d, g, pool); !s) return s;
     raster::ShadeOptions so;
     so.background = background;
     so.scalar_reference = scalar_reference;
-    raster::ImageRGBA8 part;
-    raster::shade_phong(tree, g, lights, so, part, pool);
-    for (int y = 0; y < part.height; ++y)
-        std::copy_n(part.at(0, y), size_t(part.width) * 4, frame.at(region.x, region.y + y));
-    return {};
+    g.width = region.width;
+    g.height = region.height;
+    g.origin_x = region.x;
+    g.origin_y = region.y;
+    g.depth.resize(size_t(region.width) * size_t(region.height)); // every tile writes its own
+    g.id.clear();
+    g.prim.clear();
+    g.b1.clear();
+    g.b2.clear();
+    if (triangles.size() > raster::limits::kBatchTriangles) {
+        // Too many for one pass of tiles: a G-buffer of the region after all.
+        raster::GBuffer full;
+        if (Status s = raster::rasterize(tree, d, full, pool); !s) return s;
+        raster::ImageRGBA8 part;
+        raster::shade_phong(tree, full, lights, so, part, pool);
+        for (int y = 0; y < part.height; ++y)
+            std::copy_n(part.at(0, y), size_t(part.width) * 4, frame.at(region.x, region.y + y));
+        g.depth = std::move(full.depth);
+        return {};
+    }
+    // Each tile's colours straight into the frame (the background where
+    // nothing is drawn, as the frame already holds) and its depth into `g`.
+    struct Merge final : raster::ShadedTileConsumer {
+        raster::GBuffer* g;
+        raster::ImageRGBA8* frame;
+        raster::Rect region;
+        void consume(const raster::ShadedTile& t) const override {
+            for (int y = 0; y < t.g.height; ++y) {
+                float* depth = &g->depth[g->index(t.g.x, t.g.y + y)];
+                if (!t.g.prim) {
+                    std::fill_n(depth, t.g.width, std::numeric_limits<float>::infinity());
+                    continue;
+                }
+                const size_t row = size_t(y) * t.g.stride;
+                std::copy_n(t.g.depth + row, t.g.width, depth);
+                std::copy_n(t.rgba + size_t(y) * t.rgba_stride, size_t(t.g.width) * 4,
+                            frame->at(region.x + t.g.x, region.y + t.g.y + y));
+            }
+        }
+    } merge;
+    merge.g = &g;
+    merge.frame = &frame;
+    merge.region = region;
+    return raster::render_phong_tiles(tree, d, lights, so, merge, pool);
 }
 
 void composite(std::span<const Billboard> billboards, std::span<const size_t> order,

@@ -26,8 +26,10 @@ namespace canopy::npr::blobs {
 std::vector<size_t> painter_order(std::span<const Billboard> billboards);
 
 // The frame before the billboards: `background` everywhere, the structure
-// triangles z-buffered (into `g`, only their screen box `region`; width 0 =
-// none) and Phong-shaded under `lights` over it.
+// triangles z-buffered (only their screen box `region`; width 0 = none) and
+// Phong-shaded under `lights` over it. `g` keeps the structure's depth over
+// the region and nothing else (id, prim and barycentrics left empty): all
+// the billboards' depth test needs, at a fifth of a G-buffer's memory.
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
                       raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,

@@ -3,6 +3,9 @@
 // scissor, triangle subset, thread count and path, and on an empty draw.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <atomic>
+#include <limits>
 #include <vector>
 
 #include "raster/limits.hpp"
@@ -143,4 +146,72 @@ TEST_CASE("draws of more than one batch keep what earlier batches drew", "[raste
     raster::ImageRGBA8 fused;
     REQUIRE(raster::render_phong(cm, {}, s.lights, {}, fused, pool));
     CHECK(differing(two_calls(cm, {}, s, {}, pool), fused) == 0);
+}
+
+namespace {
+
+// render_phong_tiles' tiles written back into an image and a depth buffer
+// of the region; counts the tiles and checks each is inside the region.
+struct Collect final : raster::ShadedTileConsumer {
+    raster::ImageRGBA8* img;
+    std::vector<float>* depth;
+    std::vector<uint32_t>* prim;
+    mutable std::atomic<int> tiles{0};
+    void consume(const raster::ShadedTile& t) const override {
+        ++tiles;
+        for (int y = 0; y < t.g.height; ++y)
+            for (int x = 0; x < t.g.width; ++x) {
+                const size_t i = size_t(t.g.y + y) * size_t(img->width) + size_t(t.g.x + x);
+                if (!t.g.prim) { // untouched: the background, empty
+                    (*prim)[i] = 0;
+                    continue;
+                }
+                const size_t k = size_t(y) * t.g.stride + size_t(x);
+                (*depth)[i] = t.g.depth[k];
+                (*prim)[i] = t.g.prim[k];
+                std::copy_n(t.rgba + size_t(y) * t.rgba_stride + size_t(x) * 4, 4, &img->pixels[i * 4]);
+            }
+    }
+};
+
+} // namespace
+
+TEST_CASE("render_phong_tiles hands on render_phong's colours and rasterize's depth",
+          "[raster][render_phong]") {
+    const std::vector<Scene> scenes = {lit_sphere(150), cutout_quad(150), interpenetrating(150)};
+    raster::ShadeOptions so;
+    so.background = {0.1f, 0.2f, 0.3f, 0.5f};
+    for (size_t k = 0; k < scenes.size(); ++k) {
+        const Scene& s = scenes[k];
+        for (int threads : {1, 3}) {
+            raster::ThreadPool pool(threads);
+            const raster::ClipMesh cm = raster::transform(s.mesh, s.camera, pool);
+            for (int variant = 0; variant < 2; ++variant) {
+                INFO("scene " << k << ", threads " << threads << ", variant " << variant);
+                raster::DrawOptions d;
+                if (variant == 1) d.region = {37, 20, 90, 100};
+                const raster::ImageRGBA8 ref = two_calls(cm, d, s, so, pool);
+                raster::GBuffer g;
+                REQUIRE(raster::rasterize(cm, d, g, pool));
+                raster::ImageRGBA8 img(ref.width, ref.height);
+                // Untouched tiles are left to the caller: start from the reference there.
+                const uint8_t bg[4] = {raster::to_u8(0.1f), raster::to_u8(0.2f), raster::to_u8(0.3f),
+                                       raster::to_u8(0.5f)};
+                for (size_t i = 0; i < img.pixels.size(); i += 4) std::copy_n(bg, 4, &img.pixels[i]);
+                std::vector<float> depth(g.depth.size(), std::numeric_limits<float>::infinity());
+                std::vector<uint32_t> prim(g.prim.size(), 7);
+                Collect c;
+                c.img = &img;
+                c.depth = &depth;
+                c.prim = &prim;
+                REQUIRE(raster::render_phong_tiles(cm, d, s.lights, so, c, pool));
+                const int tiles_x = (ref.width + 63) / 64, tiles_y = (ref.height + 63) / 64;
+                CHECK(c.tiles.load() == tiles_x * tiles_y);
+                CHECK(differing(ref, img) == 0);
+                CHECK(prim == g.prim);
+                for (size_t i = 0; i < depth.size(); ++i)
+                    if (g.prim[i] != 0) REQUIRE(depth[i] == g.depth[i]);
+            }
+        }
+    }
 }
