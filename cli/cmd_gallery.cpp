@@ -8,9 +8,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/gallery_wind.hpp"
 #include "gallery/figure.hpp"
 #include "gallery/gallery.hpp"
+#include "gallery/landscape.hpp"
+#include "gallery/wind_movies.hpp"
 #include "io/apng.hpp"
 #include "io/files.hpp"
 #include "io/image_io.hpp"
@@ -104,26 +105,48 @@ std::string movies_html(const std::vector<Figure>& figures) {
     return h;
 }
 
-// The wind movies with the figures their reports give.
-std::string wind_html(const std::vector<GalleryWindMovie>& wind) {
+// What `canopy animate --report` measures of a wind movie, as the page shows it.
+std::vector<std::pair<std::string, std::string>> wind_figures(const Figure& m) {
+    if (m.stability) {
+        const auto& r = *m.stability;
+        return {
+            {"leaves changing layer per frame", number("%.3f %%", 100.0 * r.leaves_changing) +
+                                                    " (worst pair " +
+                                                    number("%.3f %%", 100.0 * r.leaves_changing_max) + ")"},
+            {"foliage pixels changing colour per frame",
+             number("%.3f %%", 100.0 * r.pixels_changing) + " (worst pair " +
+                 number("%.3f %%", 100.0 * r.pixels_changing_max) + ")"},
+        };
+    }
+    const npr::animate::FlickerSummary f = m.flicker.value_or(npr::animate::FlickerSummary{});
+    return {
+        {"outline jitter", number("%.4f px/frame&sup2;", f.jitter)},
+        {"popping", number("%.2f px/frame", f.popping)},
+        {"owner change", number("%.1f px/frame", f.owner_change)},
+    };
+}
+
+// The wind movies (gallery/wind_movies.hpp) with the figures their reports give.
+std::string wind_html(const std::vector<Figure>& wind) {
     std::string h =
         "<h2>Wind</h2>\n<p>Akagi et al.'s landscape art for animation: the tree sways in a hierarchical "
         "wind (each branch bends about its joint, thin twigs most, leaves flutter; plant/wind.hpp). "
         "With the shading layer functions evaluated on the rest pose, every leaf keeps its colour "
         "region while it moves; on the current pose, the light follows the sway. Beside each, what "
         "<code>canopy animate --report</code> measures over the shot (docs/animation.md).</p>\n<section>\n";
-    for (const GalleryWindMovie& m : wind) {
-        h += "<figure><a href=\"" + html_escape(m.file) + "\"><img src=\"" + html_escape(m.file) +
-             "\" alt=\"" + html_escape(m.title) + "\"></a><figcaption><b>" + html_escape(m.title) +
-             "</b><br><code>" + html_escape(m.command) + "</code><table>";
-        for (const auto& [name, value] : m.figures)
+    for (const Figure& m : wind) {
+        const std::string file = file_of(m);
+        h += "<figure><a href=\"" + html_escape(file) + "\"><img src=\"" + html_escape(file) + "\" alt=\"" +
+             html_escape(m.caption) + "\"></a><figcaption><b>" + html_escape(m.caption) + "</b><br><code>" +
+             html_escape(m.command) + "</code><table>";
+        for (const auto& [name, value] : wind_figures(m))
             h += "<tr><td>" + html_escape(name) + "</td><td>" + value + "</td></tr>";
         h += "</table></figcaption></figure>\n";
     }
     return h + "</section>\n";
 }
 
-std::string index_html(const std::vector<Figure>& figures, const std::vector<GalleryWindMovie>& wind) {
+std::string index_html(const std::vector<Figure>& figures, const std::vector<Figure>& wind) {
     std::string h = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
                     "<title>Canopy gallery</title>\n<style>\n"
                     "body{font-family:sans-serif;margin:2em;background:#f4f4f0;color:#222}\n"
@@ -165,6 +188,7 @@ struct FigureWriter {
     int stills = 0, movie_frames = 0; // stills counts strips too
     size_t movies = 0;
     double movie_seconds = 0.0;
+    std::vector<size_t> frames; // per kept figure, its images
 
     Status operator()(Figure&& f) {
         if (f.images.empty())
@@ -184,6 +208,7 @@ struct FigureWriter {
             if (Status s = io::write_png(path, f.images.front()); !s) return s;
             ++stills;
         }
+        frames.push_back(f.images.size());
         f.images = {}; // the page needs the rest
         kept.push_back(std::move(f));
         return {};
@@ -200,20 +225,32 @@ int run_gallery(const GalleryArgs& a) {
     std::filesystem::create_directories(a.dir, ec);
     if (ec) return report(make_error(ErrorKind::Io, "cannot create the folder: " + ec.message(), a.dir));
     raster::ThreadPool pool(a.threads);
-    FigureWriter writer{a.dir, {}};
+    FigureWriter writer;
+    writer.dir = a.dir;
     const gallery::FigureSink sink = [&writer](Figure&& f) { return writer(std::move(f)); };
     if (Status s = gallery::all_figures(pool, sink); !s) return report(s.error());
-    auto wind = write_gallery_wind(a.dir, a.threads);
-    if (!wind) return report(wind.error());
-    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(writer.kept, *wind)); !s)
+    // The wind movies lie over the painted landscape, written beside them
+    // (their commands name it).
+    if (Status s =
+            io::write_png(a.dir + "/landscape.png",
+                          gallery::paint_landscape(gallery::kWindPaintingWidth, gallery::kWindPaintingHeight,
+                                                   gallery::Landscape::Day));
+        !s)
         return report(s.error());
-    std::printf("wrote %d images, %zu movies and %s/index.html\n", writer.stills,
-                writer.movies + wind->size(), a.dir.c_str());
+    FigureWriter wind;
+    wind.dir = a.dir;
+    const gallery::FigureSink wind_sink = [&wind](Figure&& f) { return wind(std::move(f)); };
+    if (Status s = gallery::wind_movies(pool, wind_sink); !s) return report(s.error());
+    if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(writer.kept, wind.kept)); !s)
+        return report(s.error());
+    std::printf("wrote %d images, %zu movies and %s/index.html\n", writer.stills, writer.movies + wind.movies,
+                a.dir.c_str());
     std::printf("movies: %d frames rendered in %.1f s (%.1f frames/s, encoding apart)\n", writer.movie_frames,
                 writer.movie_seconds,
                 writer.movie_seconds > 0 ? writer.movie_frames / writer.movie_seconds : 0.0);
-    for (const GalleryWindMovie& m : *wind)
-        std::printf("wind: %s, %d frames in %.1f s\n", m.file.c_str(), m.frames, m.seconds);
+    for (size_t k = 0; k < wind.kept.size(); ++k)
+        std::printf("wind: %s, %zu frames in %.1f s\n", file_of(wind.kept[k]).c_str(), wind.frames[k],
+                    wind.kept[k].render_seconds);
     return kExitOk;
 }
 

@@ -21,6 +21,7 @@
 
 #include "core/status.hpp"
 #include "npr/animate/flicker.hpp"
+#include "npr/animate/region_stability.hpp"
 #include "raster/image.hpp"
 
 namespace canopy::gallery {
@@ -51,6 +52,9 @@ struct Figure {
     int fps = 0;                            // movies: frames per second
     // Movies: the flicker figures `canopy animate --report` gives for the same frames.
     std::optional<npr::animate::FlickerSummary> flicker;
+    // Wind movies of the region style: how still the colour regions stay
+    // (npr/animate/region_stability.hpp), as the same report gives it.
+    std::optional<npr::animate::RegionStabilitySummary> stability;
     double render_seconds = 0.0; // movies: time spent drawing the frames (for a progress line, not a page)
 };
 

@@ -2,8 +2,8 @@
 // Grimm's stills (gallery/blob_figures.hpp), their movies and Fig. 6
 // (gallery/movies.hpp), then Akagi et al.'s stills
 // (gallery/region_figures.hpp), each handed to the sink as it is finished
-// (gallery/figure.hpp). The wind movies are not here: `canopy gallery` runs
-// `canopy animate` for them (cli/gallery_wind.cpp).
+// (gallery/figure.hpp). The wind movies, which lie over a painting the
+// gallery writes beside them, are gallery/wind_movies.hpp.
 //
 //     canopy::raster::ThreadPool pool(0);
 //     Status s = canopy::gallery::all_figures(pool, [](canopy::gallery::Figure&& f) -> Status {

@@ -58,10 +58,15 @@ Result<npr::regions::RegionFrame> draw_regions(const RegionsSpec& spec, const Dr
     if (!options) {
         npr::regions::RegionOptions o = spec.options;
         if (ctx.mesh && !spec.facing_rate_set) o.facing_rate = 0.0;
-        if (!spec.painting.empty()) {
-            auto img = io::read_image(spec.painting);
-            if (!img) return img.error();
-            raster::ImageRGBA8 p = std::move(*img);
+        if (spec.painting_image || !spec.painting.empty()) {
+            raster::ImageRGBA8 p;
+            if (spec.painting_image) {
+                p = *spec.painting_image;
+            } else {
+                auto img = io::read_image(spec.painting);
+                if (!img) return img.error();
+                p = std::move(*img);
+            }
             if (spec.painting_scale != 1.0) {
                 if (p.width * spec.painting_scale > kMaxPaintingSide ||
                     p.height * spec.painting_scale > kMaxPaintingSide)

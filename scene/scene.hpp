@@ -13,6 +13,7 @@
 // are `canopy render`'s defaults, field for field.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,6 +22,7 @@
 
 #include "npr/blobs/blob_options.hpp"
 #include "npr/regions/region_options.hpp"
+#include "raster/image.hpp"
 #include "raster/shade.hpp"
 #include "scene/mesh_source.hpp"
 #include "scene/tree_source.hpp"
@@ -65,6 +67,9 @@ struct RegionsSpec {
     // A painting to lay the tree over (Fig. 1 of Akagi et al.): PNG or JPEG,
     // resized by painting_scale, the tree's centre at (tree_x, tree_y) of it.
     std::string painting;
+    // Or the painting itself, already in memory (a program's own, the
+    // gallery's painted landscape): used instead of the file when set.
+    std::shared_ptr<const raster::ImageRGBA8> painting_image;
     double painting_scale = 1.0, tree_x = 0.5, tree_y = 0.5;
 
     static npr::regions::RegionOptions default_region_options();

@@ -15,6 +15,7 @@
 #include "gallery/landscape.hpp"
 #include "gallery/movies.hpp"
 #include "gallery/region_figures.hpp"
+#include "gallery/wind_movies.hpp"
 #include "io/manifest.hpp"
 #include "raster/thread_pool.hpp"
 
@@ -114,6 +115,39 @@ TEST_CASE("a movie figure is the frames of the canopy animate line it names") {
     // `canopy hash` of that command's f_000.png and f_095.png.
     CHECK(m.hashes.front() == "37b9ca85b98968ef");
     CHECK(m.hashes.back() == "4bca35f237a7e3fe");
+}
+
+TEST_CASE("a wind movie is the frames of the canopy animate line it names, with its stability") {
+    raster::ThreadPool pool(2);
+    Collector c{1, {}};
+    std::string command, group;
+    bool has_stability = false, has_flicker = true;
+    const Status s = gallery::wind_movies(pool, [&](gallery::Figure&& f) {
+        if (c.seen.empty()) {
+            command = f.command;
+            group = f.group;
+            has_stability = f.stability.has_value();
+            has_flicker = f.flicker.has_value();
+        }
+        return c(std::move(f));
+    });
+    REQUIRE_FALSE(s); // the sink refused the second
+    CHECK(c.calls == 2);
+    REQUIRE(c.seen.size() == 1);
+    const Seen& m = c.seen[0];
+    CHECK(m.name == "regions_wind_rest");
+    CHECK(m.kind == gallery::FigureKind::Movie);
+    CHECK(group == "Wind");
+    CHECK(command == "canopy animate --size 256x256 --frame-count 72 --azimuth 20 --azimuth-to 20 --style "
+                     "regions --regions-preset paper --painting landscape.png --tree-y 0.5 --wind-strength 1 "
+                     "--wind-slf-pose rest");
+    CHECK(has_stability);
+    CHECK_FALSE(has_flicker);
+    REQUIRE(m.hashes.size() == 72);
+    // `canopy hash` of f_000.png and f_071.png of that command (with
+    // --frames 0,71), run by the binary before the gallery drew it itself.
+    CHECK(m.hashes.front() == "f5d99212a719950d");
+    CHECK(m.hashes.back() == "05c0d67d96ac5891");
 }
 
 TEST_CASE("the painted landscape is the gallery's landscape.png") {
