@@ -93,6 +93,10 @@ Status validate_scene(const Scene& s) {
         return make_error(ErrorKind::InvalidInput,
                           "give one tree: a preset, an L-system file or a mesh, not " +
                               std::to_string(sources));
+    if (const auto& p = s.regions.painting_image;
+        p && (p->width < 1 || p->height < 1 || p->pixels.size() != size_t(p->width) * size_t(p->height) * 4))
+        return bad("regions.painting_image: " + std::to_string(p->width) + "x" + std::to_string(p->height) +
+                   " with " + std::to_string(p->pixels.size()) + " bytes is not an RGBA image");
     // A view file belongs to an L-system file: a preset has its own view and
     // a mesh has none, so one given with them would be ignored in silence.
     if (!s.tree.view_file.empty() && s.tree.file.empty())

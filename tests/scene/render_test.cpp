@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,31 @@ TEST_CASE("bad scenes are refused by field, before anything is read", "[scene]")
     s.style = scene::Style::Blobs;
     s.blobs.options.control_points = 2;
     CHECK(refused(s) == "control points: expected 3 to 512, got 2");
+    s = {};
+    s.style = scene::Style::Regions;
+    auto broken = std::make_shared<raster::ImageRGBA8>(4, 4);
+    broken->pixels.resize(10);
+    s.regions.painting_image = broken;
+    CHECK(refused(s) == "scene: regions.painting_image: 4x4 with 10 bytes is not an RGBA image");
+}
+
+TEST_CASE("a painting in memory gives the pixels of the same painting read from its file", "[scene]") {
+    raster::ImageRGBA8 p(120, 90);
+    for (size_t i = 0; i < p.pixels.size(); ++i) p.pixels[i] = uint8_t(i % 4 == 3 ? 255 : (i * 7) % 251);
+    const std::string file = test::tmp("painting_in_memory.png");
+    REQUIRE(io::write_png(file, p));
+    scene::Scene s;
+    s.style = scene::Style::Regions;
+    s.width = s.height = 80;
+    s.regions.painting = file;
+    auto from_file = scene::render(s);
+    REQUIRE(from_file);
+    s.regions.painting.clear();
+    s.regions.painting_image = std::make_shared<const raster::ImageRGBA8>(p);
+    auto in_memory = scene::render(s);
+    REQUIRE(in_memory);
+    CHECK(in_memory->width == 120);
+    CHECK(in_memory->pixels == from_file->pixels);
 }
 
 TEST_CASE("warnings go to the caller's sink, not to a stream", "[scene]") {
