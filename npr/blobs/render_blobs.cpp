@@ -66,7 +66,7 @@ struct Scratch {
     std::vector<float> ink;
     std::vector<int> span_begin, span_end;
     std::vector<uint32_t> blob_tris;
-    raster::ImageRGBA8 abstract, mask, detail, combined;
+    raster::ImageRGBA8 abstract, mask, detail;
 };
 
 // The smallest of n depths, as a one-by-one std::min fold gives it. The
@@ -431,8 +431,9 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     }
     times.shading += since(t);
 
-    raster::ImageRGBA8& combined = sc.combined;
-    reshape(combined, W, H);
+    // In place over the detail: the mix reads each byte before it writes it,
+    // and nothing reads the detail after (a fifth less memory per worker).
+    raster::ImageRGBA8& combined = detail_filled;
     for (int y = 0; y < H; ++y) {
         const size_t at = (size_t(y) * size_t(W) + size_t(x0s[size_t(y)])) * 4;
         const size_t bytes = size_t(x1s[size_t(y)] - x0s[size_t(y)]) * 4;
@@ -609,8 +610,10 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     // nothing of the blobs, so it is one more job beside them (the first),
     // drawn on one thread like a blob.
     raster::GBuffer sg;
-    const VertexScreen vs = vertex_screen(tree, pool);
-    const raster::Rect structure_region = screen_rect(tree, vs, scene.structure_triangles, 1);
+    // Screen boxes from the clip-space positions as they are read: a table
+    // of every vertex's screen position would hold 16 bytes a vertex for
+    // the whole frame and save no work (a leaf's vertices are one group's).
+    const raster::Rect structure_region = screen_rect(tree, scene.structure_triangles, 1);
     Status structure_status;
     double structure_seconds = since(t);
     auto render_structure = [&] {
@@ -633,7 +636,7 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     std::vector<raster::Rect> regions(n);
     std::vector<uint32_t> order_of_work(n);
     pool.run(uint32_t(n), [&](uint32_t k, int) {
-        regions[k] = screen_rect(tree, vs, scene.triangles[k], pad);
+        regions[k] = screen_rect(tree, scene.triangles[k], pad);
         if (plan && plan->shapes[k].visible)
             regions[k] = planned_region(regions[k], plan->shapes[k], pad, camera.width, camera.height);
     });
@@ -731,14 +734,13 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
     if (Status s = validate_blob_options(options); !s) return s.error();
     const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
     if (!tree.status) return tree.status.error();
-    const VertexScreen vs = vertex_screen(tree, pool);
     const size_t n = scene.leafy.size();
     const int pad = int(std::ceil(frame_outline_widths(options, camera).second)) + 3; // render_blobs' regions
     std::vector<BlobShape> out(n);
     std::vector<Status> status(n);
     std::vector<Scratch> scratch(size_t(pool.size()));
     pool.run(uint32_t(n), [&](uint32_t k, int worker) {
-        raster::Rect region = screen_rect(tree, vs, scene.triangles[k], pad);
+        raster::Rect region = screen_rect(tree, scene.triangles[k], pad);
         BlobShape& b = out[k];
         b.id = scene.grouping.groups[scene.leafy[k]].id;
         if (region.width <= 0) return;
