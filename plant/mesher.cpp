@@ -26,12 +26,19 @@ bool unit_ish(const glm::dvec3& v) {
     return l > 0.5 && l < 2.0;
 }
 
+// The lists live in a MeshScratch (cleared here), so a kept scratch keeps them.
 struct Plan {
     int sides = 8;
-    std::vector<uint32_t> chain_segments; // all chains, concatenated
-    std::vector<uint32_t> chain_begin;    // chain c = chain_segments[chain_begin[c] .. chain_begin[c+1])
-    std::vector<uint32_t> leaves;         // leaves to mesh
+    std::vector<uint32_t>& chain_segments; // all chains, concatenated
+    std::vector<uint32_t>& chain_begin;    // chain c = chain_segments[chain_begin[c] .. chain_begin[c+1])
+    std::vector<uint32_t>& leaves;         // leaves to mesh
     size_t vertices = 0, triangles = 0;
+    explicit Plan(MeshScratch& s)
+        : chain_segments(s.chain_segments), chain_begin(s.chain_begin), leaves(s.leaves) {
+        chain_segments.clear();
+        chain_begin.clear();
+        leaves.clear();
+    }
 };
 
 uint32_t segment_object(const MeshOptions& o, size_t i) {
@@ -46,8 +53,7 @@ size_t outline_size(const Leaf& l) {
     return leaf_outline(l.shape).size();
 }
 
-Result<Plan> plan(const TreeModel& m, const MeshOptions& o) {
-    Plan p;
+Status plan(const TreeModel& m, const MeshOptions& o, Plan& p, MeshScratch& sc) {
     p.sides = o.sides > 0 ? o.sides : m.contour_sides;
     if (p.sides < limits::kMinContourSides || p.sides > limits::kMaxContourSides)
         return make_error(ErrorKind::InvalidInput, "mesher: " + std::to_string(p.sides) +
@@ -66,7 +72,8 @@ Result<Plan> plan(const TreeModel& m, const MeshOptions& o) {
         return make_error(ErrorKind::InvalidInput,
                           "mesher: leaf thickness must be in 0..1 (a fraction of each leaf's size)");
     const auto& segs = m.segments;
-    std::vector<uint8_t> use(segs.size(), 0);
+    std::vector<uint8_t>& use = sc.use;
+    use.assign(segs.size(), 0);
     for (size_t i = 0; i < segs.size(); ++i) {
         const Segment& s = segs[i];
         use[i] = segment_object(o, i) != 0 && within(s.start) && within(s.end) &&
@@ -74,8 +81,10 @@ Result<Plan> plan(const TreeModel& m, const MeshOptions& o) {
                  s.radius_end >= 0.0 && s.radius_start <= limits::kMaxCoordinate &&
                  s.radius_end <= limits::kMaxCoordinate && s.length() > 0.0;
     }
-    std::vector<int32_t> cont = axis_continuations(m);
-    std::vector<uint8_t> has_prev(segs.size(), 0);
+    std::vector<int32_t>& cont = sc.cont;
+    axis_continuations(m, cont);
+    std::vector<uint8_t>& has_prev = sc.has_prev;
+    has_prev.assign(segs.size(), 0);
     for (size_t i = 0; i < segs.size(); ++i) {
         int32_t c = cont[i];
         if (c < 0 || !use[i] || !use[c] || segment_object(o, i) != segment_object(o, c))
@@ -120,7 +129,7 @@ Result<Plan> plan(const TreeModel& m, const MeshOptions& o) {
         return make_error(ErrorKind::LimitExceeded,
                           "mesher: the tree would need " + std::to_string(p.triangles) +
                               " triangles; the limit is " + std::to_string(limits::kMaxMeshTriangles));
-    return p;
+    return {};
 }
 
 glm::dvec3 perpendicular(const glm::dvec3& t, const glm::dvec3& hint) {
@@ -153,11 +162,12 @@ struct Emitter {
 };
 
 void mesh_chain(const TreeModel& m, const MeshOptions& o, const uint32_t* chain, size_t k, int sides,
-                const std::vector<double>& cs, const std::vector<double>& sn, Emitter& em) {
+                const std::vector<double>& cs, const std::vector<double>& sn, Emitter& em,
+                std::vector<glm::dvec3>& dirs) {
     const auto& segs = m.segments;
     const size_t n = static_cast<size_t>(sides);
     const uint32_t object = segment_object(o, chain[0]);
-    std::vector<glm::dvec3> dirs(k);
+    dirs.resize(k);
     for (size_t i = 0; i < k; ++i) dirs[i] = glm::normalize(segs[chain[i]].end - segs[chain[i]].start);
     glm::dvec3 ref = perpendicular(dirs[0], segs[chain[0]].left);
     const double r0 = segs[chain[0]].radius_start;
@@ -238,8 +248,8 @@ void mesh_chain(const TreeModel& m, const MeshOptions& o, const uint32_t* chain,
 // Returns whether the blade's fan turns the way its normal points (every
 // triangle from the base has a non-negative area seen from the front): then
 // a solid leaf is closed with its faces outward (TreeMesh::closed_leaves).
-bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& em,
-               std::vector<glm::dvec3>& pts) {
+bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& em, MeshScratch& sc) {
+    std::vector<glm::dvec3>& pts = sc.points;
     const Leaf& l = m.leaves[li];
     pts.clear();
     if (l.shape == LeafShape::Polygon) {
@@ -255,7 +265,8 @@ bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
     nrm = nl > 0.0 && std::isfinite(nl) ? nrm / nl : glm::dvec3(0, 0, 1);
     // Per-leaf uvs from the leaf frame: u across (left to right seen from the front), v base to tip.
     double xmin = 0, xmax = 0, ymax = 0;
-    std::vector<glm::dvec2> local(mcount);
+    std::vector<glm::dvec2>& local = sc.local;
+    local.resize(mcount);
     for (size_t i = 0; i < mcount; ++i) {
         glm::dvec3 d = pts[i] - l.position;
         local[i] = {glm::dot(d, l.heading), glm::dot(d, l.left)};
@@ -278,7 +289,8 @@ bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
     // outline's outward direction), so the narrow wall shades as a rounded
     // edge; sharing the sheets' vertices, its normals would run from +n to
     // -n across it, through zero: a dotted dark line round every leaf.
-    std::vector<glm::dvec3> rim_out(mcount, glm::dvec3(0.0));
+    std::vector<glm::dvec3>& rim_out = sc.rim_out;
+    rim_out.assign(mcount, glm::dvec3(0.0));
     for (size_t i = 0; i < mcount; ++i) {
         const glm::dvec3 e1 = pts[i] - pts[(i + mcount - 1) % mcount], e2 = pts[(i + 1) % mcount] - pts[i];
         const glm::dvec3 out = glm::cross(e1, nrm) + glm::cross(e2, nrm);
@@ -298,7 +310,8 @@ bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
         const double rl = glm::length(r);
         return rl > 0.0 ? r / rl : sheet;
     };
-    std::vector<uint32_t> tris;
+    std::vector<uint32_t>& tris = sc.tris;
+    tris.clear();
     bool outward = true;
     for (size_t i = 1; i + 1 < mcount; ++i) {
         tris.insert(tris.end(), {0u, static_cast<uint32_t>(i), static_cast<uint32_t>(i + 1)});
@@ -343,17 +356,33 @@ bool mesh_leaf(const TreeModel& m, const MeshOptions& o, uint32_t li, Emitter& e
 } // namespace
 
 Result<MeshSize> mesh_size(const TreeModel& model, const MeshOptions& options) {
-    auto p = plan(model, options);
-    if (!p) return p.error();
-    return MeshSize{p->vertices, p->triangles};
+    MeshScratch scratch;
+    Plan p(scratch);
+    if (Status s = plan(model, options, p, scratch); !s) return s.error();
+    return MeshSize{p.vertices, p.triangles};
 }
 
 Result<TreeMesh> mesh_tree(const TreeModel& model, const MeshOptions& options) {
-    auto planned = plan(model, options);
-    if (!planned) return planned.error();
-    const Plan& p = planned.value();
     TreeMesh out;
+    MeshScratch scratch;
+    if (Status s = mesh_tree_into(model, options, out, scratch); !s) return s.error();
+    return out;
+}
+
+Status mesh_tree_into(const TreeModel& model, const MeshOptions& options, TreeMesh& out,
+                      MeshScratch& scratch) {
+    Plan p(scratch);
+    if (Status s = plan(model, options, p, scratch); !s) return s;
     raster::Mesh& mesh = out.mesh;
+    mesh.positions.clear();
+    mesh.normals.clear();
+    mesh.uvs.clear();
+    mesh.indices.clear();
+    mesh.object_ids.clear();
+    mesh.material_ids.clear();
+    mesh.materials.clear();
+    mesh.textures.clear();
+    out.triangle_element.clear();
     mesh.positions.reserve(p.vertices);
     mesh.normals.reserve(p.vertices);
     mesh.uvs.reserve(p.vertices);
@@ -362,14 +391,15 @@ Result<TreeMesh> mesh_tree(const TreeModel& model, const MeshOptions& options) {
     mesh.material_ids.reserve(p.triangles);
     out.triangle_element.reserve(p.triangles);
 
-    std::vector<double> cs(p.sides), sn(p.sides);
+    std::vector<double>&cs = scratch.cs, &sn = scratch.sn;
+    cs.resize(size_t(p.sides));
+    sn.resize(size_t(p.sides));
     for (int j = 0; j < p.sides; ++j) dmath::sincos(2.0 * dmath::kPi * j / p.sides, &sn[j], &cs[j]);
     Emitter em{mesh, out.triangle_element};
     for (size_t c = 0; c + 1 < p.chain_begin.size(); ++c)
         mesh_chain(model, options, p.chain_segments.data() + p.chain_begin[c],
-                   p.chain_begin[c + 1] - p.chain_begin[c], p.sides, cs, sn, em);
+                   p.chain_begin[c + 1] - p.chain_begin[c], p.sides, cs, sn, em, scratch.dirs);
     out.branch_triangles = mesh.triangle_count();
-    std::vector<glm::dvec3> scratch;
     bool outward = true;
     for (uint32_t li : p.leaves) outward = mesh_leaf(model, options, li, em, scratch) && outward;
     out.closed_leaves = options.leaf_thickness > 0.0 && outward;
@@ -393,8 +423,9 @@ Result<TreeMesh> mesh_tree(const TreeModel& model, const MeshOptions& options) {
         bark.texture = 0;
         leaf.texture = 1;
     }
-    mesh.materials = {bark, leaf};
-    return out;
+    mesh.materials.push_back(bark);
+    mesh.materials.push_back(leaf);
+    return {};
 }
 
 void use_grouping(MeshOptions& options, const Grouping& grouping, bool omit_thin_branches) {

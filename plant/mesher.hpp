@@ -80,6 +80,22 @@ inline constexpr uint16_t kLeafMaterial = 1;
 
 Result<TreeMesh> mesh_tree(const TreeModel& model, const MeshOptions& options = {});
 
+// What mesh_tree works in, kept by a caller meshing again and again (the
+// blob style's attached branches, every frame).
+struct MeshScratch {
+    std::vector<uint32_t> chain_segments, chain_begin, leaves; // the plan
+    std::vector<uint8_t> use, has_prev;
+    std::vector<int32_t> cont;
+    std::vector<double> cs, sn;
+    std::vector<glm::dvec3> dirs, points, rim_out;
+    std::vector<glm::dvec2> local;
+    std::vector<uint32_t> tris;
+};
+// The same mesh into `out` (every array replaced, storage reused): with
+// texture_size 0 it allocates nothing once `out` and `scratch` have grown.
+[[nodiscard]] Status mesh_tree_into(const TreeModel& model, const MeshOptions& options, TreeMesh& out,
+                                    MeshScratch& scratch);
+
 // Object ids from a grouping: every leaf its group's id, every structure
 // segment its own id, thin segments (inside groups) their group's id, or 0
 // (left out, as the blob paper draws them) when omit_thin_branches.

@@ -16,8 +16,14 @@ Bounds bounds_of(const TreeModel& model) {
 }
 
 std::vector<int32_t> axis_continuations(const TreeModel& model) {
+    std::vector<int32_t> next;
+    axis_continuations(model, next);
+    return next;
+}
+
+void axis_continuations(const TreeModel& model, std::vector<int32_t>& next) {
     const auto& segs = model.segments;
-    std::vector<int32_t> next(segs.size(), -1);
+    next.assign(segs.size(), -1);
     for (size_t i = 0; i < segs.size(); ++i) {
         int32_t p = segs[i].parent;
         if (p < 0 || static_cast<size_t>(p) >= i || next[p] >= 0) continue;
@@ -28,7 +34,6 @@ std::vector<int32_t> axis_continuations(const TreeModel& model) {
         if (std::abs(d.x) > tol || std::abs(d.y) > tol || std::abs(d.z) > tol) continue;
         next[p] = static_cast<int32_t>(i);
     }
-    return next;
 }
 
 void taper_axes(TreeModel& model) {

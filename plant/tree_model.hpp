@@ -91,5 +91,7 @@ void taper_axes(TreeModel& model);
 // Index of the segment continuing `s`'s axis (as taper_axes defines it), or -1.
 // Computed for all segments at once: result[s].
 std::vector<int32_t> axis_continuations(const TreeModel& model);
+// The same into `next`, its storage reused.
+void axis_continuations(const TreeModel& model, std::vector<int32_t>& next);
 
 } // namespace canopy::plant

@@ -198,6 +198,28 @@ DrawScratch::~DrawScratch() = default;
 DrawScratch::DrawScratch(DrawScratch&&) noexcept = default;
 DrawScratch& DrawScratch::operator=(DrawScratch&&) noexcept = default;
 
+void DrawScratch::reserve_like(const DrawScratch& other) {
+    if (!impl) impl = std::make_unique<Impl>();
+    if (!other.impl || other.impl.get() == impl.get()) return;
+    const Impl& o = *other.impl;
+    Impl& me = *impl;
+    if (me.buffers.size() < o.buffers.size()) me.buffers.resize(o.buffers.size());
+    for (size_t i = 0; i < o.buffers.size(); ++i)
+        if (o.buffers[i] && !me.buffers[i]) me.buffers[i] = std::make_unique<detail::TileBuffer>();
+    if (me.chunks.size() < o.chunks.size()) me.chunks.resize(o.chunks.size());
+    for (size_t c = 0; c < o.chunks.size(); ++c) {
+        const Chunk& from = o.chunks[c];
+        Chunk& to = me.chunks[c];
+        to.clipped.reserve(from.clipped.capacity());
+        to.entry.reserve(from.entry.capacity());
+        to.range.reserve(from.range.capacity());
+        to.offset.reserve(from.offset.capacity());
+        to.items.reserve(from.items.capacity());
+        to.fill.reserve(from.fill.capacity());
+    }
+    me.part.reserve(o.part.capacity());
+}
+
 namespace {
 
 uint32_t tile_box(int x0, int y0, int x1, int y1) {

@@ -71,6 +71,11 @@ class DrawScratch {
     ~DrawScratch();
     DrawScratch(DrawScratch&&) noexcept;
     DrawScratch& operator=(DrawScratch&&) noexcept;
+    // Grows this scratch to hold at least what `other` holds (its bins and
+    // tile buffers), so that a draw `other` made without allocating, this one
+    // makes without allocating too: for workers that each keep a scratch and
+    // take draws in an order that varies from frame to frame.
+    void reserve_like(const DrawScratch& other);
     struct Impl;
     std::unique_ptr<Impl> impl;
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "plant/mesher.hpp"
 #include "raster/shade.hpp"
@@ -81,7 +82,7 @@ float cut_of(const Sampler& sa, const plant::Segment& s) {
 
 void attached_pieces(const BlobScene& scene, size_t k, int structure_level, const raster::Camera& camera,
                      raster::Rect region, const std::vector<uint8_t>& inside,
-                     std::vector<plant::Segment>& out, std::vector<uint32_t>& source) {
+                     std::vector<plant::Segment>& out, std::vector<uint32_t>& source, PieceScratch* scratch) {
     const plant::Grouping& gr = scene.grouping;
     const std::vector<plant::Segment>& segs = scene.segments;
     if (k >= scene.leafy.size() || segs.size() != gr.segment_group.size()) return;
@@ -112,9 +113,15 @@ void attached_pieces(const BlobScene& scene, size_t k, int structure_level, cons
         auto it = std::lower_bound(gs.begin(), gs.end(), uint32_t(s));
         return it != gs.end() && *it == uint32_t(s) ? int32_t(it - gs.begin()) : -1;
     };
-    std::vector<float> cut(n);
-    std::vector<int32_t> up(n);
-    std::vector<uint8_t> reach(n, 0), full(n, 0);
+    PieceScratch own;
+    PieceScratch& sc = scratch ? *scratch : own;
+    std::vector<float>& cut = sc.cut;
+    std::vector<int32_t>& up = sc.up;
+    std::vector<uint8_t>&reach = sc.reach, &full = sc.full;
+    cut.assign(n, 0.0f);
+    up.assign(n, 0);
+    reach.assign(n, 0);
+    full.assign(n, 0);
     // Outward ends first: a segment reaches the outline when it enters it or
     // a segment after it does.
     for (size_t i = n; i-- > 0;) {
@@ -145,13 +152,15 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
                      const std::vector<uint32_t>& source, const std::vector<uint32_t>& object,
                      const std::vector<float>& push_depth, const raster::Camera& camera,
                      const BlobOptions& options, raster::GBuffer& structure, raster::ImageRGBA8& frame,
-                     raster::ThreadPool& pool, raster::WorkBudget* budget) {
+                     raster::ThreadPool& pool, raster::WorkBudget* budget, AttachScratch* scratch) {
     if (pieces.empty()) return {};
     if (source.size() != pieces.size() || object.size() != pieces.size())
         return make_error(ErrorKind::Internal, "attached branches: lists of different lengths");
+    std::optional<AttachScratch> own;
+    AttachScratch& sc = scratch ? *scratch : own.emplace();
     // The pieces as a tree of their own, parents renumbered (a piece's
     // parent, when drawn, is an earlier piece of the same group).
-    plant::TreeModel m;
+    plant::TreeModel& m = sc.model;
     m.contour_sides = scene.contour_sides;
     m.segments = pieces;
     // At least kMinRadiusPixels thick on screen: a twig thinner than a pixel
@@ -174,48 +183,56 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
             widen(s.end, s.radius_end);
         }
     }
-    std::vector<int32_t> at(scene.segments.size(), -1);
+    std::vector<int32_t>& at = sc.at;
+    at.assign(scene.segments.size(), -1);
     for (size_t i = 0; i < source.size(); ++i)
         if (source[i] < at.size()) at[source[i]] = int32_t(i);
     for (plant::Segment& s : m.segments)
         s.parent = s.parent >= 0 && size_t(s.parent) < at.size() ? at[size_t(s.parent)] : -1;
-    plant::MeshOptions mo;
+    plant::MeshOptions& mo = sc.mesh_options;
     mo.texture_size = 0;
     mo.segment_object = object;
-    auto tm = plant::mesh_tree(m, mo);
-    if (!tm) return tm.error();
-    raster::Mesh& mesh = tm->mesh;
+    // Meshing clears the kept mesh's textures: the bark texture is taken out
+    // first (into `sc.bark`, copied over below), so its pixels' storage is kept.
+    if (!sc.mesh.mesh.textures.empty()) sc.bark = std::move(sc.mesh.mesh.textures.front());
+    if (Status s = plant::mesh_tree_into(m, mo, sc.mesh, sc.meshing); !s) return s;
+    raster::Mesh& mesh = sc.mesh.mesh;
     if (mesh.triangle_count() == 0) return {};
     // The structure's bark.
     const raster::Mesh& sm = scene.mesh.mesh;
     if (scene.bark_material < sm.materials.size()) {
         raster::Material mat = sm.materials[scene.bark_material];
         if (mat.texture >= 0 && size_t(mat.texture) < sm.textures.size()) {
-            mesh.textures = {sm.textures[size_t(mat.texture)]};
+            sc.bark = sm.textures[size_t(mat.texture)];
+            mesh.textures.clear();
+            mesh.textures.push_back(std::move(sc.bark));
             mat.texture = 0;
         } else {
             mat.texture = -1;
         }
-        mesh.materials = {mat};
+        mesh.materials.assign(1, mat);
         mesh.material_ids.assign(mesh.triangle_count(), 0);
     }
 
-    const raster::ClipMesh cm = raster::transform(mesh, camera, pool);
+    raster::ClipMesh& cm = sc.clip;
+    raster::transform(mesh, camera, pool, cm);
     if (!cm.status) return cm.status.error();
-    std::vector<uint32_t> tris(mesh.triangle_count());
+    std::vector<uint32_t>& tris = sc.triangles;
+    tris.resize(mesh.triangle_count());
     std::iota(tris.begin(), tris.end(), 0u);
     const raster::Rect region = screen_rect(cm, tris, 1);
     if (region.width <= 0) return {};
-    raster::GBuffer ag;
+    raster::GBuffer& ag = sc.g;
     raster::DrawOptions d;
     d.region = region;
     d.budget = budget;
     d.scalar_reference = options.scalar_reference;
+    d.scratch = &sc.draw;
     if (Status s = raster::rasterize(cm, d, ag, pool); !s) return s;
     raster::ShadeOptions so;
     so.background = options.background;
     so.scalar_reference = options.scalar_reference;
-    raster::ImageRGBA8 part;
+    raster::ImageRGBA8& part = sc.part;
     raster::shade_phong(cm, ag, options.scene_lights, so, part, pool);
 
     // One depth buffer over the structure and the pieces.
@@ -228,7 +245,7 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
         x1 = std::max(x1, structure.origin_x + structure.width);
         y1 = std::max(y1, structure.origin_y + structure.height);
     }
-    raster::GBuffer both;
+    raster::GBuffer& both = sc.both;
     both.width = x1 - x0;
     both.height = y1 - y0;
     both.origin_x = x0;
@@ -252,7 +269,19 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
             const float behind = da > push ? da : std::nextafter(push, kInf);
             dd = std::min(behind, dd); // never behind the structure it covers
         }
-    structure = std::move(both);
+    // `structure` becomes the depth alone (its other arrays emptied, their
+    // storage kept for the next frame's structure); `both` takes the old
+    // depth's storage, grown to this size for the next frame.
+    std::swap(structure.depth, both.depth);
+    both.depth.reserve(structure.depth.size());
+    structure.width = both.width;
+    structure.height = both.height;
+    structure.origin_x = both.origin_x;
+    structure.origin_y = both.origin_y;
+    structure.id.clear();
+    structure.prim.clear();
+    structure.b1.clear();
+    structure.b2.clear();
     return {};
 }
 

@@ -33,6 +33,7 @@
 #include "core/status.hpp"
 #include "npr/blobs/blob_options.hpp"
 #include "npr/blobs/group_render.hpp"
+#include "plant/mesher.hpp"
 #include "plant/tree_model.hpp"
 #include "raster/camera.hpp"
 #include "raster/gbuffer.hpp"
@@ -47,9 +48,16 @@ namespace canopy::npr::blobs {
 // whose outline mask is `inside` (1 = inside the outline polygon), the size
 // of `region`, in frame pixels. Each piece is a copy of the scene's segment,
 // the last of a chain cut short; `source` gets each piece's segment index.
+// `scratch`, when given, holds what the walk works in (kept from blob to blob).
+struct PieceScratch {
+    std::vector<float> cut;
+    std::vector<int32_t> up;
+    std::vector<uint8_t> reach, full;
+};
 void attached_pieces(const BlobScene& scene, size_t k, int structure_level, const raster::Camera& camera,
                      raster::Rect region, const std::vector<uint8_t>& inside,
-                     std::vector<plant::Segment>& out, std::vector<uint32_t>& source);
+                     std::vector<plant::Segment>& out, std::vector<uint32_t>& source,
+                     PieceScratch* scratch = nullptr);
 
 // Draws the pieces (their parents as scene segment indices, `source` their
 // own, `object` their group's id) under `lights` into `frame` (the structure
@@ -57,10 +65,26 @@ void attached_pieces(const BlobScene& scene, size_t k, int structure_level, cons
 // becomes one holding only depth, over the structure and the pieces).
 // `push_depth[id]` is the depth of group id's billboard: a piece nearer than
 // it takes a depth just behind it.
+// `scratch`, when given, holds what the draw works in, kept from frame to
+// frame so that a frame's pieces are drawn without allocating.
+struct AttachScratch {
+    plant::TreeModel model; // the pieces as a tree
+    plant::MeshOptions mesh_options;
+    plant::TreeMesh mesh;
+    plant::MeshScratch meshing;
+    raster::Texture bark; // the structure's bark texture, while the mesh does not hold it
+    std::vector<int32_t> at;
+    std::vector<uint32_t> triangles;
+    raster::ClipMesh clip;
+    raster::GBuffer g, both;
+    raster::ImageRGBA8 part;
+    raster::DrawScratch draw;
+};
 Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& pieces,
                      const std::vector<uint32_t>& source, const std::vector<uint32_t>& object,
                      const std::vector<float>& push_depth, const raster::Camera& camera,
                      const BlobOptions& options, raster::GBuffer& structure, raster::ImageRGBA8& frame,
-                     raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr);
+                     raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr,
+                     AttachScratch* scratch = nullptr);
 
 } // namespace canopy::npr::blobs

@@ -8,7 +8,11 @@ void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8
                      const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out,
                      std::vector<int32_t>* span_begin, std::vector<int32_t>* span_end) {
     const int W = combined.width, H = combined.height;
-    out = raster::ImageRGBA8(W, H);
+    // Cleared in place (the pixels not drawn below stay 0): a kept image's
+    // storage is reused.
+    out.width = W;
+    out.height = H;
+    out.pixels.assign(size_t(std::max(W, 0)) * size_t(std::max(H, 0)) * 4, 0);
     if (span_begin) span_begin->assign(size_t(std::max(H, 0)), 0);
     if (span_end) span_end->assign(size_t(std::max(H, 0)), 0);
     const float oc[3] = {ink_colour.r, ink_colour.g, ink_colour.b};

@@ -11,6 +11,12 @@ namespace canopy::npr::blobs {
 
 raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& camera) {
     raster::LightSet ls;
+    blend_lights(light, camera, ls);
+    return ls;
+}
+
+void blend_lights(const BlendLight& light, const raster::Camera& camera, raster::LightSet& ls) {
+    ls.lights.clear();
     ls.ambient = glm::vec3(light.ambient * light.strength);
     raster::Light l;
     l.kind = raster::Light::Kind::Directional;
@@ -21,7 +27,6 @@ raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& cam
     l.diffuse = light.diffuse;
     l.specular = 0.0f;
     ls.lights.push_back(l);
-    return ls;
 }
 
 namespace detail {
@@ -34,6 +39,12 @@ float length3(float x, float y, float z) {
 
 WashLights prepare_wash_lights(const raster::LightSet& set) {
     WashLights p;
+    prepare_wash_lights(set, p);
+    return p;
+}
+
+void prepare_wash_lights(const raster::LightSet& set, WashLights& p) {
+    p.lights.clear();
     for (int c = 0; c < 3; ++c) p.ambient[c] = set.ambient[c];
     for (const raster::Light& l : set.lights) {
         WashLight q;
@@ -45,7 +56,6 @@ WashLights prepare_wash_lights(const raster::LightSet& set) {
         for (int c = 0; c < 3; ++c) q.dc[c] = l.diffuse * l.color[c];
         p.lights.push_back(q);
     }
-    return p;
 }
 
 namespace {
@@ -115,7 +125,11 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
     reshape(wash, W, H);
     reshape(mask, W, H);
     const uint8_t* only = options.only;
-    const detail::WashLights sl = detail::prepare_wash_lights(scene), bl = detail::prepare_wash_lights(blend);
+    WashScratch own;
+    WashScratch& sc = options.scratch ? *options.scratch : own;
+    detail::prepare_wash_lights(scene, sc.scene);
+    detail::prepare_wash_lights(blend, sc.blend);
+    const detail::WashLights &sl = sc.scene, &bl = sc.blend;
     bool points = false;
     for (const auto* ls : {&sl, &bl})
         for (const detail::WashLight& l : ls->lights) points = points || l.point;
@@ -135,9 +149,12 @@ void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm
     const int gy0 = std::clamp(dy, 0, H), gy1 = std::clamp(dy + g.height, 0, H);
     // Row buffers: 7 float and 4 byte arrays of the row's length rounded up to 16.
     const size_t cap = (size_t(std::max(W, 0)) + 15) & ~size_t(15);
-    std::vector<float> fbuf(cap * 7);
-    std::vector<uint8_t> bbuf(cap * 4);
-    std::vector<int> where(cap);
+    std::vector<float>& fbuf = sc.floats;
+    std::vector<uint8_t>& bbuf = sc.bytes;
+    std::vector<int>& where = sc.where;
+    fbuf.assign(cap * 7, 0.0f);
+    bbuf.assign(cap * 4, 0);
+    where.assign(cap, 0);
     detail::WashRow row{fbuf.data(),           fbuf.data() + cap,     fbuf.data() + cap * 2,
                         fbuf.data() + cap * 3, fbuf.data() + cap * 4, fbuf.data() + cap * 5,
                         fbuf.data() + cap * 6, bbuf.data(),           bbuf.data() + cap,

@@ -25,6 +25,8 @@ namespace canopy::npr::blobs {
 
 // The blend light as a world-space light set.
 raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& camera);
+// The same into `out`, its list's storage reused.
+void blend_lights(const BlendLight& light, const raster::Camera& camera, raster::LightSet& out);
 
 // The colour wash and the mask in one pass over the blob mesh's G-buffer
 // (both are diffuse only, so one normal fetch serves both):
@@ -38,10 +40,12 @@ raster::LightSet blend_lights(const BlendLight& light, const raster::Camera& cam
 // their pixels outside g are empty too. Their buffers are reused when big
 // enough. The lighting runs a row of pixels at a time in SIMD lanes, or in
 // the scalar reference (the same float operations in the same order).
+struct WashScratch;
 struct WashOptions {
     const uint8_t* only = nullptr;
     raster::Rect out;
     bool scalar_reference = false;
+    WashScratch* scratch = nullptr; // kept row buffers and lights (below); nullptr = the call's own
 };
 void shade_wash_and_mask(const raster::Mesh& blob, const raster::GBuffer& g, glm::vec3 colour,
                          const raster::LightSet& scene, const raster::LightSet& blend,
@@ -61,6 +65,7 @@ struct WashLights {
     std::vector<WashLight> lights;
 };
 WashLights prepare_wash_lights(const raster::LightSet& set);
+void prepare_wash_lights(const raster::LightSet& set, WashLights& out);
 
 // One row of shaded pixels, structure of arrays, n used and room for n
 // rounded up to 16 (the SIMD kernel reads whole vectors; padding lanes hold
@@ -81,6 +86,15 @@ void wash_row_simd(const WashLights& scene, const WashLights& blend, glm::vec3 c
                    int n);
 
 } // namespace detail
+
+// What shade_wash_and_mask works in, kept by a caller shading blob after
+// blob so that it allocates nothing once the buffers have grown.
+struct WashScratch {
+    detail::WashLights scene, blend;
+    std::vector<float> floats;
+    std::vector<uint8_t> bytes;
+    std::vector<int> where;
+};
 
 // out[i] = to_u8(A*a + D*(1 - a)) per byte i, with A = abstract[i]/255,
 // D = detail[i]/255, a = 1 - amount * (1 - mask[i]/255); all channels alike

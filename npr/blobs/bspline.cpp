@@ -40,29 +40,44 @@ void bspline_scalar(const float* xs, const float* ys, int n, const float* weight
 
 std::vector<glm::vec2> bspline_closed(std::span<const glm::vec2> control, int samples_per_span,
                                       bool scalar_reference, OutlineCurve curve) {
+    std::vector<glm::vec2> out;
+    BsplineScratch scratch;
+    bspline_closed(control, samples_per_span, scalar_reference, curve, out, scratch);
+    return out;
+}
+
+void bspline_closed(std::span<const glm::vec2> control, int samples_per_span, bool scalar_reference,
+                    OutlineCurve curve, std::vector<glm::vec2>& out, BsplineScratch& scratch) {
     const int n = int(control.size());
     const int s = std::clamp(samples_per_span, 1, limits::kMaxSplineSamples);
-    if (n < 3) return {control.begin(), control.end()};
-    std::vector<float> w(size_t(4 * s));
+    if (n < 3) {
+        out.assign(control.begin(), control.end());
+        return;
+    }
+    std::vector<float>& w = scratch.weights;
+    w.resize(size_t(4 * s));
     for (int j = 0; j < s; ++j) {
         if (curve == OutlineCurve::ThroughPoints)
             catmull_rom_weights(float(j) / float(s), &w[size_t(4 * j)]);
         else
             bspline_weights(float(j) / float(s), &w[size_t(4 * j)]);
     }
-    std::vector<float> xs(static_cast<size_t>(n)), ys(static_cast<size_t>(n));
+    std::vector<float>&xs = scratch.xs, &ys = scratch.ys;
+    xs.resize(size_t(n));
+    ys.resize(size_t(n));
     for (int i = 0; i < n; ++i) {
         xs[size_t(i)] = control[size_t(i)].x;
         ys[size_t(i)] = control[size_t(i)].y;
     }
-    std::vector<float> ox(size_t(n * s)), oy(size_t(n * s));
+    std::vector<float>&ox = scratch.ox, &oy = scratch.oy;
+    ox.resize(size_t(n * s));
+    oy.resize(size_t(n * s));
     if (scalar_reference)
         detail::bspline_scalar(xs.data(), ys.data(), n, w.data(), s, ox.data(), oy.data());
     else
         detail::bspline_simd(xs.data(), ys.data(), n, w.data(), s, ox.data(), oy.data());
-    std::vector<glm::vec2> out(size_t(n * s));
+    out.resize(size_t(n * s));
     for (size_t i = 0; i < out.size(); ++i) out[i] = {ox[i], oy[i]};
-    return out;
 }
 
 } // namespace canopy::npr::blobs

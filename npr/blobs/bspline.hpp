@@ -37,6 +37,15 @@ std::vector<glm::vec2> bspline_closed(std::span<const glm::vec2> control, int sa
                                       bool scalar_reference = false,
                                       OutlineCurve curve = OutlineCurve::BSpline);
 
+// The same into `out` (which must not be `control`), with the weights and
+// coordinates in `scratch`: a caller drawing outline after outline keeps
+// both and allocates nothing once they have grown.
+struct BsplineScratch {
+    std::vector<float> weights, xs, ys, ox, oy;
+};
+void bspline_closed(std::span<const glm::vec2> control, int samples_per_span, bool scalar_reference,
+                    OutlineCurve curve, std::vector<glm::vec2>& out, BsplineScratch& scratch);
+
 namespace detail {
 // out: n*samples points. xs/ys: control points. weights: 4 per sample.
 void bspline_scalar(const float* xs, const float* ys, int n, const float* weights, int samples, float* ox,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "npr/blobs/bspline.hpp"
+#include "npr/blobs/limits.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace canopy::npr::blobs::detail {
@@ -18,13 +19,25 @@ void BsplineSimd(const float* xs, const float* ys, int n, const float* weights, 
                  float* oy) {
     const hn::ScalableTag<float> df;
     const int lanes = int(hn::Lanes(df));
-    // ex[k] = P[(k - 1) mod n], long enough for whole vectors at every span.
+    // ex[k] = P[(k - 1) mod n], long enough for whole vectors at every span:
+    // on the stack for an outline's points (at most kMaxControlPoints), on
+    // the heap only beyond.
     const int len = n + 3 + lanes;
-    std::vector<float> ex(static_cast<size_t>(len)), ey(static_cast<size_t>(len));
+    constexpr int kOnStack = limits::kMaxControlPoints + 3 + 64;
+    float sx[kOnStack], sy[kOnStack];
+    std::vector<float> hx, hy;
+    float* ex = sx;
+    float* ey = sy;
+    if (len > kOnStack) {
+        hx.resize(size_t(len));
+        hy.resize(size_t(len));
+        ex = hx.data();
+        ey = hy.data();
+    }
     for (int k = 0; k < len; ++k) {
         const int i = ((k - 1) % n + n) % n;
-        ex[size_t(k)] = xs[i];
-        ey[size_t(k)] = ys[i];
+        ex[k] = xs[i];
+        ey[k] = ys[i];
     }
     HWY_ALIGN float tx[64], ty[64];
     for (int i = 0; i < n; i += lanes) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 namespace canopy::npr::blobs {
 
@@ -34,24 +35,34 @@ float fade_factor(std::span<const Billboard> all, const Billboard& b, int x, int
 } // namespace
 
 std::vector<size_t> painter_order(std::span<const Billboard> billboards) {
-    std::vector<size_t> order(billboards.size());
-    std::iota(order.begin(), order.end(), size_t(0));
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-        if (billboards[a].depth != billboards[b].depth) return billboards[a].depth > billboards[b].depth;
-        return billboards[a].id < billboards[b].id;
-    });
+    std::vector<size_t> order;
+    painter_order(billboards, order);
     return order;
+}
+
+void painter_order(std::span<const Billboard> billboards, std::vector<size_t>& order) {
+    order.resize(billboards.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    // A stable sort's order, without its buffer: equal keys by index.
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        if (billboards[a].depth != billboards[b].depth) return billboards[a].depth > billboards[b].depth;
+        if (billboards[a].id != billboards[b].id) return billboards[a].id < billboards[b].id;
+        return a < b;
+    });
 }
 
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
                       raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
-                      raster::WorkBudget* budget) {
+                      raster::WorkBudget* budget, StructureScratch* scratch) {
+    std::optional<StructureScratch> own;
+    StructureScratch& sc = scratch ? *scratch : own.emplace();
     const int W = tree.camera.width, H = tree.camera.height;
     const uint8_t bg[4] = {raster::to_u8(background.r), raster::to_u8(background.g),
                            raster::to_u8(background.b), raster::to_u8(background.a)};
     // One background row, then whole-row copies (no zero fill first).
-    std::vector<uint8_t> row(size_t(std::max(W, 0)) * 4);
+    std::vector<uint8_t>& row = sc.row;
+    row.resize(size_t(std::max(W, 0)) * 4);
     for (size_t i = 0; i < row.size(); i += 4) std::copy(bg, bg + 4, &row[i]);
     frame.width = W;
     frame.height = H;
@@ -64,11 +75,12 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
     d.scalar_reference = scalar_reference;
     d.region = region;
     d.budget = budget;
+    d.scratch = &sc.draw;
     if (Status s = raster::rasterize(tree, d, g, pool); !s) return s;
     raster::ShadeOptions so;
     so.background = background;
     so.scalar_reference = scalar_reference;
-    raster::ImageRGBA8 part;
+    raster::ImageRGBA8& part = sc.part;
     raster::shade_phong(tree, g, lights, so, part, pool);
     for (int y = 0; y < part.height; ++y)
         std::copy_n(part.at(0, y), size_t(part.width) * 4, frame.at(region.x, region.y + y));

@@ -24,14 +24,25 @@
 namespace canopy::npr::blobs {
 
 std::vector<size_t> painter_order(std::span<const Billboard> billboards);
+// The same into `order`, its storage reused.
+void painter_order(std::span<const Billboard> billboards, std::vector<size_t>& order);
+
+// What draw_structure works in besides `g` and the frame, kept by a caller
+// drawing frame after frame so that it allocates nothing.
+struct StructureScratch {
+    std::vector<uint8_t> row; // one background row
+    raster::ImageRGBA8 part;  // the structure's box, shaded
+    raster::DrawScratch draw;
+};
 
 // The frame before the billboards: `background` everywhere, the structure
 // triangles z-buffered (into `g`, only their screen box `region`; width 0 =
-// none) and Phong-shaded under `lights` over it.
+// none) and Phong-shaded under `lights` over it. The frame's storage is
+// reused.
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
                       raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
-                      raster::WorkBudget* budget = nullptr);
+                      raster::WorkBudget* budget = nullptr, StructureScratch* scratch = nullptr);
 
 // frame: the structure already shaded over the background; structure: its
 // G-buffer, anywhere in the frame (origin_x/y); pixels outside it have no

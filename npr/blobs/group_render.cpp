@@ -144,6 +144,11 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const std::vector<uint32_t>
 
 VertexScreen vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool) {
     VertexScreen vs;
+    vertex_screen(cm, pool, vs);
+    return vs;
+}
+
+void vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool, VertexScreen& vs) {
     const size_t n = cm.clip.size();
     vs.x.resize(n);
     vs.y.resize(n);
@@ -157,7 +162,6 @@ VertexScreen vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool)
             vs.y[i] = sy;
         }
     });
-    return vs;
 }
 
 raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
@@ -176,8 +180,9 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
 
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget, bool closed,
-                    bool barycentrics) {
+                    bool barycentrics, raster::DrawScratch* scratch) {
     raster::DrawOptions d;
+    d.scratch = scratch;
     d.barycentrics = barycentrics;
     d.cull = closed ? raster::Cull::Back : raster::Cull::None;
     d.budget = budget;

@@ -56,6 +56,8 @@ struct VertexScreen {
     std::vector<uint8_t> front; // 0 = at or behind the eye (w <= 0)
 };
 VertexScreen vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool);
+// The same into `out`, its storage reused.
+void vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool, VertexScreen& out);
 // The same rectangle as screen_rect(cm, triangles, pad), from vs = vertex_screen(cm).
 raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
                          const std::vector<uint32_t>& triangles, int pad);
@@ -65,8 +67,9 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
 // triangles are leaves of a mesh with TreeMesh::closed_leaves) back faces
 // are culled: the same pixels, half the triangles. Without `barycentrics`
 // (a render only shrink-wrapped, never shaded) b1 and b2 are not written.
+// With a `scratch`, the rasterizer works in it (raster::DrawScratch).
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr,
-                    bool closed = false, bool barycentrics = true);
+                    bool closed = false, bool barycentrics = true, raster::DrawScratch* scratch = nullptr);
 
 } // namespace canopy::npr::blobs

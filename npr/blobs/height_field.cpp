@@ -28,6 +28,12 @@ std::array<glm::vec2, 3> peak_centres(std::span<const glm::vec2> control, glm::v
 HeightField height_field(glm::vec2 lo, glm::vec2 hi, const std::array<glm::vec2, 3>& peaks, float sigma,
                          int cells) {
     HeightField hf;
+    height_field(lo, hi, peaks, sigma, cells, hf);
+    return hf;
+}
+
+void height_field(glm::vec2 lo, glm::vec2 hi, const std::array<glm::vec2, 3>& peaks, float sigma, int cells,
+                  HeightField& hf) {
     hf.cells = std::max(cells, 1);
     hf.lo = lo;
     hf.hi = hi;
@@ -51,7 +57,6 @@ HeightField height_field(glm::vec2 lo, glm::vec2 hi, const std::array<glm::vec2,
         }
     if (top > 0.0f)
         for (float& v : hf.h) v = v / top;
-    return hf;
 }
 
 float view_depth(const raster::Camera& camera, glm::vec3 world) {
@@ -61,6 +66,19 @@ float view_depth(const raster::Camera& camera, glm::vec3 world) {
 raster::Mesh blob_mesh(const HeightField& hf, const raster::Camera& camera, float view_z, float blob_height,
                        glm::vec3 colour) {
     raster::Mesh m;
+    std::vector<glm::dvec3> scratch;
+    blob_mesh(hf, camera, view_z, blob_height, colour, m, scratch);
+    return m;
+}
+
+void blob_mesh(const HeightField& hf, const raster::Camera& camera, float view_z, float blob_height,
+               glm::vec3 colour, raster::Mesh& m, std::vector<glm::dvec3>& pv) {
+    m.uvs.clear();
+    m.indices.clear();
+    m.object_ids.clear();
+    m.material_ids.clear();
+    m.materials.clear();
+    m.textures.clear();
     const int n = hf.cells + 1;
     const glm::dmat4 inv_view = glm::inverse(glm::dmat4(camera.view));
     const glm::dmat4 proj(camera.proj);
@@ -75,7 +93,7 @@ raster::Mesh blob_mesh(const HeightField& hf, const raster::Camera& camera, floa
     };
     const glm::dvec2 a = unproject(hf.lo.x, hf.lo.y), b = unproject(hf.hi.x, hf.lo.y);
     const double unit = std::abs(b.x - a.x) / double(hf.cells); // one grid unit in world size
-    std::vector<glm::dvec3> pv(size_t(n * n));
+    pv.resize(size_t(n * n));
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
             const double sx = hf.lo.x + (double(hf.hi.x) - hf.lo.x) * double(i) / double(hf.cells);
@@ -111,7 +129,6 @@ raster::Mesh blob_mesh(const HeightField& hf, const raster::Camera& camera, floa
     mat.specular = glm::vec3(0.0f);
     mat.two_sided = true;
     m.materials.push_back(mat);
-    return m;
 }
 
 } // namespace canopy::npr::blobs

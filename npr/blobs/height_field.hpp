@@ -35,12 +35,19 @@ struct HeightField {
 
 HeightField height_field(glm::vec2 lo, glm::vec2 hi, const std::array<glm::vec2, 3>& peaks, float sigma,
                          int cells);
+// The same into `out`, its heights' storage reused.
+void height_field(glm::vec2 lo, glm::vec2 hi, const std::array<glm::vec2, 3>& peaks, float sigma, int cells,
+                  HeightField& out);
 
 // The grid as a mesh in world space: at view-space depth `view_z` (negative,
 // in front of the eye), height blob_height grid units toward the eye, smooth
 // vertex normals. One material (diffuse `colour`, no specular).
 raster::Mesh blob_mesh(const HeightField& hf, const raster::Camera& camera, float view_z, float blob_height,
                        glm::vec3 colour);
+// The same into `out` (every array replaced, storage reused), with the
+// view-space vertices in `scratch`: no allocation once both have grown.
+void blob_mesh(const HeightField& hf, const raster::Camera& camera, float view_z, float blob_height,
+               glm::vec3 colour, raster::Mesh& out, std::vector<glm::dvec3>& scratch);
 
 // View-space depth of a world point (negative in front of the eye).
 float view_depth(const raster::Camera& camera, glm::vec3 world);

@@ -8,9 +8,17 @@
 namespace canopy::npr::blobs {
 
 std::vector<float> outline_widths(std::span<const glm::vec2> polygon, const OutlineStyle& style) {
+    std::vector<float> out, edge;
+    outline_widths(polygon, style, out, edge);
+    return out;
+}
+
+void outline_widths(std::span<const glm::vec2> polygon, const OutlineStyle& style, std::vector<float>& out,
+                    std::vector<float>& edge) {
     const size_t n = polygon.size();
-    std::vector<float> edge(n), out(n);
-    if (n < 2) return out;
+    edge.assign(n, 0.0f);
+    out.assign(n, 0.0f);
+    if (n < 2) return;
     // Outward normal: with positive signed_area2 (counter-clockwise as seen
     // on the y-down screen) it is (-dy, dx) / |d|.
     const float sign = signed_area2(polygon) >= 0.0 ? 1.0f : -1.0f;
@@ -25,7 +33,6 @@ std::vector<float> outline_widths(std::span<const glm::vec2> polygon, const Outl
         edge[i] = style.thin + (style.wide - style.thin) * f;
     }
     for (size_t i = 0; i < n; ++i) out[i] = (edge[(i + n - 1) % n] + edge[i]) * 0.5f;
-    return out;
 }
 
 namespace detail {
@@ -49,16 +56,21 @@ void outline_row_scalar(const OutlineEdge& e, const uint8_t* inside, float* ink,
 } // namespace detail
 
 void outline_ink(std::span<const glm::vec2> polygon, const std::vector<uint8_t>& inside, int width,
-                 int height, const OutlineStyle& style, std::vector<float>& ink, bool scalar_reference) {
+                 int height, const OutlineStyle& style, std::vector<float>& ink, bool scalar_reference,
+                 OutlineScratch* scratch) {
     ink.assign(size_t(width) * size_t(height) + 16, 0.0f);
     const size_t n = polygon.size();
     if (n < 2 || width <= 0 || height <= 0) {
         ink.resize(size_t(std::max(width, 0)) * size_t(std::max(height, 0)));
         return;
     }
-    std::vector<uint8_t> in_padded(inside.size() + 16, 0);
+    OutlineScratch own;
+    OutlineScratch& sc = scratch ? *scratch : own;
+    std::vector<uint8_t>& in_padded = sc.inside;
+    in_padded.assign(inside.size() + 16, 0);
     std::copy(inside.begin(), inside.end(), in_padded.begin());
-    const std::vector<float> w = outline_widths(polygon, style);
+    std::vector<float>& w = sc.widths;
+    outline_widths(polygon, style, w, sc.edge);
     for (size_t i = 0; i < n; ++i) {
         const size_t j = (i + 1) % n;
         detail::OutlineEdge e{polygon[i].x, polygon[i].y, polygon[j].x, polygon[j].y, w[i], w[j]};

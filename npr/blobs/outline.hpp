@@ -30,11 +30,21 @@ struct OutlineStyle {
 
 // Edge widths at each polygon point (see above).
 std::vector<float> outline_widths(std::span<const glm::vec2> polygon, const OutlineStyle& style);
+// The same into `out`, with the edges' widths in `edge`.
+void outline_widths(std::span<const glm::vec2> polygon, const OutlineStyle& style, std::vector<float>& out,
+                    std::vector<float>& edge);
+
+// What outline_ink works in, kept by a caller inking blob after blob so that
+// it allocates nothing once the buffers have grown.
+struct OutlineScratch {
+    std::vector<uint8_t> inside; // padded for whole SIMD vectors
+    std::vector<float> widths, edge;
+};
 
 // ink: width*height, set to the outline's coverage; `inside` from fill_polygon.
 void outline_ink(std::span<const glm::vec2> polygon, const std::vector<uint8_t>& inside, int width,
                  int height, const OutlineStyle& style, std::vector<float>& ink,
-                 bool scalar_reference = false);
+                 bool scalar_reference = false, OutlineScratch* scratch = nullptr);
 
 namespace detail {
 struct OutlineEdge {

@@ -35,14 +35,16 @@ double diamond_angle(glm::dvec2 v) {
 // a search over all segments finds, first in the same order.
 struct SegmentBins {
     int count = 0;
-    std::vector<int> start, segs; // bin b: segs[start[b] .. start[b + 1])
+    std::vector<int>&start, &segs;  // bin b: segs[start[b] .. start[b + 1])
+    std::vector<int>&lo, &len, &at; // scratch of build
 
     int bin(glm::dvec2 v) const { return std::min(count - 1, int(diamond_angle(v) * double(count) / 4.0)); }
 
     void build(const std::vector<glm::dvec2>& rel) {
         const int np = int(rel.size());
         count = 4 * np;
-        std::vector<int> lo(static_cast<size_t>(np)), len(static_cast<size_t>(np));
+        lo.resize(size_t(np));
+        len.resize(size_t(np));
         for (int q = 0; q < np; ++q) {
             const glm::dvec2 a = rel[size_t(q)], b = rel[size_t((q + 1) % np)];
             const double ab = cross(a, b);
@@ -63,7 +65,7 @@ struct SegmentBins {
             for (int j = 0; j < len[size_t(q)]; ++j) ++start[size_t((lo[size_t(q)] + j) % count) + 1];
         for (int b = 0; b < count; ++b) start[size_t(b) + 1] += start[size_t(b)];
         segs.assign(size_t(start[size_t(count)]), 0);
-        std::vector<int> at(start.begin(), start.end() - 1);
+        at.assign(start.begin(), start.end() - 1);
         for (int q = 0; q < np; ++q)
             for (int j = 0; j < len[size_t(q)]; ++j)
                 segs[size_t(at[size_t((lo[size_t(q)] + j) % count)]++)] = q;
@@ -97,21 +99,25 @@ void outermost_points(const CoverageMask& mask, ShrinkWrap& sw) {
 namespace {
 
 size_t fit(const CoverageMask& mask, ShrinkWrap& sw, int samples, OutlineCurve curve, bool scalar_reference,
-           std::vector<uint8_t>& inside, bool binned) {
+           std::vector<uint8_t>& inside, bool binned, FitScratch& scratch) {
     const int n = int(sw.points.size());
     const int W = mask.width, H = mask.height;
     if (n < 3 || W <= 0 || H <= 0) return 0;
     const glm::dvec2 c(sw.centre);
     const double max_r = 2.0 * double(sw.radius) + 2.0 * kFitMargin;
-    std::vector<glm::dvec2> dir(static_cast<size_t>(n));
+    std::vector<glm::dvec2>& dir = scratch.dir;
+    dir.resize(size_t(n));
     for (int k = 0; k < n; ++k) dir[size_t(k)] = ray_direction(k, n);
-    std::vector<double> push(static_cast<size_t>(n));
-    SegmentBins bins;
+    std::vector<double>& push = scratch.push;
+    push.resize(size_t(n));
+    SegmentBins bins{0, scratch.start, scratch.segs, scratch.lo, scratch.len, scratch.at};
+    std::vector<glm::vec2>& poly = scratch.poly;
+    std::vector<glm::dvec2>& rel = scratch.rel;
     for (int pass = 0;; ++pass) {
-        const std::vector<glm::vec2> poly = bspline_closed(sw.points, samples, scalar_reference, curve);
+        bspline_closed(sw.points, samples, scalar_reference, curve, poly, scratch.spline);
         const int np = int(poly.size()), s = np / n;
-        fill_polygon(poly, W, H, inside);
-        std::vector<glm::dvec2> rel(static_cast<size_t>(np));
+        fill_polygon(poly, W, H, inside, scratch.fill);
+        rel.resize(size_t(np));
         for (int q = 0; q < np; ++q) rel[size_t(q)] = glm::dvec2(poly[size_t(q)]) - c;
         if (binned) bins.build(rel);
         std::fill(push.begin(), push.end(), 0.0);
@@ -201,13 +207,20 @@ size_t fit(const CoverageMask& mask, ShrinkWrap& sw, int samples, OutlineCurve c
 
 size_t fit_to_leaves(const CoverageMask& mask, ShrinkWrap& sw, int samples, OutlineCurve curve,
                      bool scalar_reference, std::vector<uint8_t>& inside) {
-    return fit(mask, sw, samples, curve, scalar_reference, inside, true);
+    FitScratch scratch;
+    return fit(mask, sw, samples, curve, scalar_reference, inside, true, scratch);
+}
+
+size_t fit_to_leaves(const CoverageMask& mask, ShrinkWrap& sw, int samples, OutlineCurve curve,
+                     bool scalar_reference, std::vector<uint8_t>& inside, FitScratch& scratch) {
+    return fit(mask, sw, samples, curve, scalar_reference, inside, true, scratch);
 }
 
 namespace detail {
 size_t fit_to_leaves_every_segment(const CoverageMask& mask, ShrinkWrap& sw, int samples, OutlineCurve curve,
                                    std::vector<uint8_t>& inside) {
-    return fit(mask, sw, samples, curve, true, inside, false);
+    FitScratch scratch;
+    return fit(mask, sw, samples, curve, true, inside, false, scratch);
 }
 } // namespace detail
 

@@ -37,6 +37,7 @@
 
 #include "npr/blobs/bspline.hpp"
 #include "npr/blobs/shrink_wrap.hpp"
+#include "npr/common/polygon.hpp"
 
 namespace canopy::npr::blobs {
 
@@ -56,6 +57,19 @@ void outermost_points(const CoverageMask& mask, ShrinkWrap& sw);
 // unless the passes ran out).
 size_t fit_to_leaves(const CoverageMask& mask, ShrinkWrap& sw, int samples, OutlineCurve curve,
                      bool scalar_reference, std::vector<uint8_t>& inside);
+
+// What a fit works in, kept by a caller fitting blob after blob so that a
+// fit allocates nothing once it has grown (the same points either way).
+struct FitScratch {
+    std::vector<glm::dvec2> dir, rel;
+    std::vector<double> push;
+    std::vector<glm::vec2> poly;
+    std::vector<int> start, segs, lo, len, at; // the segments binned by direction
+    BsplineScratch spline;
+    PolygonScratch fill;
+};
+size_t fit_to_leaves(const CoverageMask& mask, ShrinkWrap& sw, int samples, OutlineCurve curve,
+                     bool scalar_reference, std::vector<uint8_t>& inside, FitScratch& scratch);
 
 namespace detail {
 // fit_to_leaves as defined: every pixel's ray tested against every segment

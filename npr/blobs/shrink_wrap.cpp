@@ -91,27 +91,37 @@ void shrink_points_scalar(const CoverageMask& mask, float cx, float cy, float st
 ShrinkWrap shrink_wrap(const CoverageMask& mask, glm::vec2 centre, float radius, int points, float step,
                        bool scalar_reference) {
     ShrinkWrap sw;
+    std::vector<float> scratch;
+    shrink_wrap(mask, centre, radius, points, step, scalar_reference, sw, scratch);
+    return sw;
+}
+
+void shrink_wrap(const CoverageMask& mask, glm::vec2 centre, float radius, int points, float step,
+                 bool scalar_reference, ShrinkWrap& sw, std::vector<float>& scratch) {
     sw.centre = centre;
     sw.radius = radius;
     points = std::clamp(points, 0, limits::kMaxControlPoints);
-    std::vector<float> xs(size_t(points) + 16), ys(size_t(points) + 16);
-    sw.steps.assign(size_t(points) + 16, 0);
-    sw.landed.assign(size_t(points) + 16, 0);
+    const size_t room = size_t(points) + 16;
+    scratch.assign(2 * room, 0.0f);
+    float* xs = scratch.data();
+    float* ys = xs + room;
+    sw.steps.assign(room, 0);
+    sw.landed.assign(room, 0);
     for (int k = 0; k < points; ++k) {
         glm::vec2 p = start_point(centre, radius, k, points);
         xs[size_t(k)] = p.x;
         ys[size_t(k)] = p.y;
     }
     if (scalar_reference)
-        detail::shrink_points_scalar(mask, centre.x, centre.y, step, xs.data(), ys.data(), sw.steps.data(),
+        detail::shrink_points_scalar(mask, centre.x, centre.y, step, xs, ys, sw.steps.data(),
                                      sw.landed.data(), points);
     else
-        detail::shrink_points_simd(mask, centre.x, centre.y, step, xs.data(), ys.data(), sw.steps.data(),
-                                   sw.landed.data(), points);
+        detail::shrink_points_simd(mask, centre.x, centre.y, step, xs, ys, sw.steps.data(), sw.landed.data(),
+                                   points);
     sw.steps.resize(size_t(points));
     sw.landed.resize(size_t(points));
-    for (int k = 0; k < points; ++k) sw.points.push_back({xs[size_t(k)], ys[size_t(k)]});
-    return sw;
+    sw.points.resize(size_t(points));
+    for (int k = 0; k < points; ++k) sw.points[size_t(k)] = {xs[size_t(k)], ys[size_t(k)]};
 }
 
 } // namespace canopy::npr::blobs

@@ -50,6 +50,10 @@ glm::vec2 start_point(glm::vec2 centre, float radius, int k, int n);
 
 ShrinkWrap shrink_wrap(const CoverageMask& mask, glm::vec2 centre, float radius, int points, float step,
                        bool scalar_reference = false);
+// The same into `out`, its vectors reused, with the points' coordinates in
+// `scratch`: no allocation once both have grown.
+void shrink_wrap(const CoverageMask& mask, glm::vec2 centre, float radius, int points, float step,
+                 bool scalar_reference, ShrinkWrap& out, std::vector<float>& scratch);
 
 namespace detail {
 // Moves points [0, n) of xs/ys (in place) until they land; writes steps and

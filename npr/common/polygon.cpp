@@ -7,6 +7,12 @@
 namespace canopy::npr {
 
 void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std::vector<uint8_t>& mask) {
+    PolygonScratch scratch;
+    fill_polygon(polygon, width, height, mask, scratch);
+}
+
+void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std::vector<uint8_t>& mask,
+                  PolygonScratch& scratch) {
     mask.assign(size_t(std::max(width, 0)) * size_t(std::max(height, 0)), 0);
     const size_t n = polygon.size();
     if (n < 3 || width <= 0 || height <= 0) return;
@@ -14,10 +20,11 @@ void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std
     // own crossings, not every edge), gathered per row in two passes (count,
     // then place); each row's crossings are then sorted, so the order the
     // edges come in does not matter.
-    std::vector<uint32_t> start(size_t(height) + 1, 0);
-    std::vector<double> xs;
+    std::vector<uint32_t>& start = scratch.start;
+    std::vector<double>& xs = scratch.xs;
+    std::vector<uint32_t>& fill = scratch.fill;
+    start.assign(size_t(height) + 1, 0);
     for (int pass = 0; pass < 2; ++pass) {
-        std::vector<uint32_t> fill;
         if (pass == 1) {
             for (int y = 0; y < height; ++y) start[size_t(y) + 1] += start[size_t(y)];
             xs.resize(start[size_t(height)]);

@@ -18,6 +18,15 @@ namespace canopy::npr {
 // mask[y * width + x] = 1 inside, 0 outside. Points are in pixels (y down).
 void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std::vector<uint8_t>& mask);
 
+// The crossings fill_polygon gathers, kept by a caller filling many
+// polygons so that a fill allocates nothing once they have grown.
+struct PolygonScratch {
+    std::vector<uint32_t> start, fill;
+    std::vector<double> xs;
+};
+void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std::vector<uint8_t>& mask,
+                  PolygonScratch& scratch);
+
 // Twice the signed area, positive when the points turn counter-clockwise as
 // seen on the (y-down) screen.
 double signed_area2(std::span<const glm::vec2> polygon);
