@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -49,24 +51,11 @@ struct Shared {
     const BlobOptions& opt;
     const raster::Camera& camera;
     const raster::ClipMesh& tree;
-    raster::LightSet blend;
+    const raster::LightSet& blend;
     OutlineStyle outline;
     glm::vec3 ink_colour;
     raster::WorkBudget* budget = nullptr;
     int pad = 0; // room around a group's box for its outline (the regions' pad)
-};
-
-// One worker's buffers, reused from blob to blob (they grow to the largest
-// region the worker meets), so a blob allocates only its billboard.
-struct Scratch {
-    raster::GBuffer group, blob, spare;
-    CoverageMask cov;
-    std::vector<uint8_t> inside, need;
-    std::vector<uint32_t> prim;
-    std::vector<float> ink;
-    std::vector<int> span_begin, span_end;
-    std::vector<uint32_t> blob_tris;
-    raster::ImageRGBA8 abstract, mask, detail, combined;
 };
 
 // The smallest of n depths, as a one-by-one std::min fold gives it. The
@@ -105,6 +94,8 @@ const std::vector<uint32_t>& blob_triangles(const raster::Mesh& m, std::vector<u
     return buf;
 }
 
+// One group's part of a frame, kept from frame to frame (its vectors keep
+// their storage).
 struct BlobOut {
     bool visible = false;
     Billboard billboard;
@@ -155,11 +146,134 @@ struct Wrap {
     size_t outside = 0; // covered pixels outside the fitted outline (OutlineFit::Leaves)
 };
 
+// One worker's buffers, reused from blob to blob and from frame to frame
+// (they grow to the largest region the worker meets; equalize makes every
+// worker's as large as the largest), so a blob allocates nothing.
+struct Scratch {
+    raster::GBuffer group, blob, spare;
+    CoverageMask cov;
+    std::vector<uint8_t> inside, need;
+    std::vector<uint32_t> prim;
+    std::vector<float> ink;
+    std::vector<int> span_begin, span_end;
+    std::vector<uint32_t> blob_tris;
+    raster::ImageRGBA8 abstract, mask, detail, combined;
+    Wrap wrap;
+    std::vector<float> shrink;          // shrink_wrap's coordinates
+    std::vector<glm::vec2> poly, grown; // the outline; the one room_for_outline measures
+    BsplineScratch spline;
+    PolygonScratch fill;
+    FitScratch fit;
+    HeightField hf;
+    raster::Mesh blob_mesh;
+    std::vector<glm::dvec3> blob_vertices;
+    raster::ClipMesh blob_clip;
+    raster::DrawScratch draw;
+    OutlineScratch outline;
+    WashScratch wash;
+    PieceScratch pieces;
+};
+
+// Every buffer of a worker's scratch with its slot, in a fixed order. The
+// group G-buffer and its spare trade places (wrap_group), so they share slots.
+template <class F>
+void each_buffer(Scratch& s, F&& f) {
+    int slot = 0;
+    auto v = [&](auto& vec) { f(slot++, vec); };
+    auto gbuffer = [&](raster::GBuffer& g) {
+        v(g.depth);
+        v(g.id);
+        v(g.prim);
+        v(g.b1);
+        v(g.b2);
+    };
+    gbuffer(s.group);
+    slot -= 5;
+    gbuffer(s.spare);
+    gbuffer(s.blob);
+    v(s.cov.covered);
+    v(s.inside);
+    v(s.need);
+    v(s.prim);
+    v(s.ink);
+    v(s.span_begin);
+    v(s.span_end);
+    v(s.blob_tris);
+    for (raster::ImageRGBA8* im : {&s.abstract, &s.mask, &s.detail, &s.combined}) v(im->pixels);
+    v(s.wrap.sw.points);
+    v(s.wrap.sw.steps);
+    v(s.wrap.sw.landed);
+    v(s.shrink);
+    v(s.poly);
+    v(s.grown);
+    for (BsplineScratch* b : {&s.spline, &s.fit.spline}) {
+        v(b->weights);
+        v(b->xs);
+        v(b->ys);
+        v(b->ox);
+        v(b->oy);
+    }
+    for (PolygonScratch* p : {&s.fill, &s.fit.fill}) {
+        v(p->start);
+        v(p->fill);
+        v(p->xs);
+    }
+    v(s.fit.dir);
+    v(s.fit.rel);
+    v(s.fit.push);
+    v(s.fit.poly);
+    v(s.fit.start);
+    v(s.fit.segs);
+    v(s.fit.lo);
+    v(s.fit.len);
+    v(s.fit.at);
+    v(s.hf.h);
+    v(s.blob_mesh.positions);
+    v(s.blob_mesh.normals);
+    v(s.blob_mesh.uvs);
+    v(s.blob_mesh.indices);
+    v(s.blob_mesh.object_ids);
+    v(s.blob_mesh.material_ids);
+    v(s.blob_mesh.materials);
+    v(s.blob_vertices);
+    v(s.blob_clip.clip);
+    v(s.blob_clip.screen);
+    v(s.outline.inside);
+    v(s.outline.widths);
+    v(s.outline.edge);
+    v(s.wash.scene.lights);
+    v(s.wash.blend.lights);
+    v(s.wash.floats);
+    v(s.wash.bytes);
+    v(s.wash.where);
+    v(s.pieces.cut);
+    v(s.pieces.up);
+    v(s.pieces.reach);
+    v(s.pieces.full);
+}
+
+// Which worker draws which group varies from frame to frame, and a worker's
+// group G-buffer and its spare trade places, so after a frame every buffer
+// is grown to the largest of its slot in any worker: a frame drawn again
+// then needs no more than every worker holds.
+void equalize(std::vector<Scratch>& all, std::vector<size_t>& most) {
+    most.clear();
+    for (Scratch& s : all)
+        each_buffer(s, [&](int slot, auto& v) {
+            if (most.size() <= size_t(slot)) most.resize(size_t(slot) + 1, 0);
+            most[size_t(slot)] = std::max(most[size_t(slot)], v.capacity());
+        });
+    for (Scratch& s : all) each_buffer(s, [&](int slot, auto& v) { v.reserve(most[size_t(slot)]); });
+    for (Scratch& a : all)
+        for (const Scratch& b : all) a.draw.reserve_like(b.draw);
+}
+
 // The region grown to hold the outline through `points` (region pixels)
 // with `pad` pixels of room, clamped to the frame.
 raster::Rect room_for_outline(raster::Rect region, const std::vector<glm::vec2>& points,
-                              const BlobOptions& opt, int pad, int fw, int fh) {
-    const std::vector<glm::vec2> poly = bspline_closed(points, opt.spline_samples, true, opt.outline_curve);
+                              const BlobOptions& opt, int pad, int fw, int fh, Scratch& sc) {
+    std::vector<glm::vec2>& poly = sc.grown;
+    bspline_closed(points, opt.spline_samples, true, opt.outline_curve, poly, sc.spline);
     float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
     for (const glm::vec2& p : poly) {
         x0 = std::min(x0, p.x);
@@ -190,8 +304,14 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
                   raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc,
                   Wrap& w, raster::WorkBudget* budget) {
     raster::ThreadPool one(1);
+    w.on_screen = false;
+    w.centre = glm::vec2(0.0f);
+    w.radius = 0.0f;
+    w.outside = 0;
+    w.sw.centre = glm::vec2(0.0f);
+    w.sw.radius = 0.0f;
     raster::GBuffer& g = sc.group;
-    if (Status s = group_render(tree, tris, region, g, one, budget, closed, shade); !s) return s;
+    if (Status s = group_render(tree, tris, region, g, one, budget, closed, shade, &sc.draw); !s) return s;
     CoverageMask& cov = sc.cov;
     auto coverage = [&] {
         const size_t npix = size_t(region.width) * size_t(region.height);
@@ -208,13 +328,14 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
     if (!w.on_screen || !shrink) return {};
     w.centre = coverage_centroid(cov);
     w.radius = enclosing_radius(cov, w.centre);
-    w.sw = shrink_wrap(cov, w.centre, w.radius, opt.control_points, opt.shrink_step, opt.scalar_reference);
+    shrink_wrap(cov, w.centre, w.radius, opt.control_points, opt.shrink_step, opt.scalar_reference, w.sw,
+                sc.shrink);
     if (opt.outline_fit != OutlineFit::Leaves) return {};
     outermost_points(cov, w.sw);
-    w.outside =
-        fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference, sc.inside);
+    w.outside = fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference,
+                              sc.inside, sc.fit);
     const raster::Rect grown =
-        room_for_outline(region, w.sw.points, opt, pad, tree.camera.width, tree.camera.height);
+        room_for_outline(region, w.sw.points, opt, pad, tree.camera.width, tree.camera.height, sc);
     if (grown.x == region.x && grown.y == region.y && grown.width == region.width &&
         grown.height == region.height)
         return {};
@@ -243,8 +364,8 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
     w.centre += shift;
     w.sw.centre = w.centre;
     for (glm::vec2& p : w.sw.points) p += shift;
-    w.outside =
-        fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference, sc.inside);
+    w.outside = fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference,
+                              sc.inside, sc.fit);
     return {};
 }
 
@@ -273,22 +394,30 @@ raster::Rect planned_region(raster::Rect box, const BlobShape& shape, int pad, i
     return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
 }
 
-BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShape* planned, Scratch& sc,
-                    BlobStageTimes& times, BlobGroupPasses* passes) {
-    BlobOut r;
+// Group k's blob into `r` (its storage reused).
+void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShape* planned, Scratch& sc,
+                 BlobStageTimes& times, BlobGroupPasses* passes, BlobOut& r) {
+    r.visible = false;
+    r.status = {};
+    r.billboard.fade_under.clear();
+    r.info.control_points.clear();
+    r.info.missed_points = 0;
+    r.info.outside_pixels = 0;
+    r.pieces.clear();
+    r.piece_source.clear();
     raster::ThreadPool one(1);
     auto t = Clock::now();
     const plant::LeafGroup& group = sh.scene.grouping.groups[sh.scene.leafy[k]];
     const std::vector<uint32_t>& tris = sh.scene.triangles[k];
-    if (planned && !planned->visible) return r;
-    if (region.width <= 0) return r;
+    if (planned && !planned->visible) return;
+    if (region.width <= 0) return;
     raster::GBuffer& g = sc.group;
-    Wrap w;
+    Wrap& w = sc.wrap;
     if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.pad, sh.opt, !planned,
                               true, sc, w, sh.budget);
         !s) {
         r.status = s;
-        return r;
+        return;
     }
     const int W = region.width, H = region.height;
     const size_t npix = size_t(W) * size_t(H);
@@ -308,17 +437,18 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
         w.radius = rr;
     }
     times.group_render += since(t);
-    if (!planned && !w.on_screen) return r; // nothing on screen
+    if (!planned && !w.on_screen) return; // nothing on screen
 
     // Shrink-wrap and outline.
     const glm::vec2 centre = w.centre;
     const float radius = w.radius;
     const ShrinkWrap& sw = w.sw;
     times.shrink_wrap += since(t);
-    const std::vector<glm::vec2> poly =
-        bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference, sh.opt.outline_curve);
+    std::vector<glm::vec2>& poly = sc.poly;
+    bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference, sh.opt.outline_curve, poly,
+                   sc.spline);
     std::vector<uint8_t>& inside = sc.inside;
-    fill_polygon(poly, W, H, inside);
+    fill_polygon(poly, W, H, inside, sc.fill);
     times.spline += since(t);
 
     // Blob geometry: peaks, height field, mesh at the group's depth.
@@ -339,16 +469,20 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     lo = glm::max(lo - 2.0f, glm::vec2(0.0f)) + origin;
     hi = glm::min(hi + 2.0f, glm::vec2(float(W), float(H))) + origin;
     std::array<glm::vec2, 3> fpeaks{peaks[0] + origin, peaks[1] + origin, peaks[2] + origin};
-    const HeightField hf = height_field(lo, hi, fpeaks, sigma, limits::kHeightFieldCells);
+    HeightField& hf = sc.hf;
+    height_field(lo, hi, fpeaks, sigma, limits::kHeightFieldCells, hf);
     float vz = view_depth(sh.camera, glm::vec3(group.centre));
     if (!(vz < 0.0f)) vz = -1e-3f;
-    raster::Mesh blob = blob_mesh(hf, sh.camera, vz, sh.opt.blob_height, sh.scene.leaf_colour);
-    const raster::ClipMesh bcm = raster::transform(blob, sh.camera, one);
+    raster::Mesh& blob = sc.blob_mesh;
+    blob_mesh(hf, sh.camera, vz, sh.opt.blob_height, sh.scene.leaf_colour, blob, sc.blob_vertices);
+    raster::ClipMesh& bcm = sc.blob_clip;
+    raster::transform(blob, sh.camera, one, bcm);
     raster::GBuffer& bg = sc.blob;
     // The blob mesh lies over the outline's box: drawn only there (a
     // sub-rectangle gives the pixels a whole-frame draw gives), the rest of
     // the region is empty.
     raster::DrawOptions bd;
+    bd.scratch = &sc.draw;
     {
         raster::Rect box = screen_rect(bcm, blob_triangles(blob, sc.blob_tris), 1);
         const int x0 = std::max(box.x, region.x), y0 = std::max(box.y, region.y);
@@ -358,13 +492,13 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     }
     if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
         r.status = s;
-        return r;
+        return;
     }
     times.geometry += since(t);
 
     // The outline's ink first: where it is 1 the billboard is the ink alone.
     std::vector<float>& ink = sc.ink;
-    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference);
+    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference, &sc.outline);
     std::vector<uint8_t>& need = sc.need;
     need.resize(npix);
     for (size_t i = 0; i < npix; ++i) need[i] = uint8_t(inside[i] & uint8_t(ink[i] != 1.0f));
@@ -384,6 +518,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     wo.only = all ? nullptr : need.data();
     wo.out = region;
     wo.scalar_reference = sh.opt.scalar_reference;
+    wo.scratch = &sc.wash;
     shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask, wo);
     reshape(detail, W, H);
     if (all) {
@@ -471,7 +606,7 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
     }
     if (sh.opt.attach_branches && !sh.scene.segments.empty()) {
         attached_pieces(sh.scene, k, sh.opt.structure_level, sh.camera, region, inside, r.pieces,
-                        r.piece_source);
+                        r.piece_source, &sc.pieces);
         times.attach += since(t);
     }
 
@@ -517,7 +652,6 @@ BlobOut render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobS
         passes->billboard = r.billboard.image;
         flatten(passes->billboard, {255, 255, 255, 255});
     }
-    return r;
 }
 
 // The outline widths for this frame: BlobOptions::outline_reference.
@@ -584,20 +718,71 @@ Result<BlobFrame> render_blobs(const plant::TreeModel& model, const BlobOptions&
     return render_blobs(scene.value(), options, camera, pool, passes);
 }
 
+// What a workspace keeps (render_blobs.hpp BlobWorkspace).
+struct BlobWorkspace::Kept {
+    raster::ClipMesh tree; // the scene's mesh through the camera
+    VertexScreen screen;
+    raster::LightSet blend;
+    raster::GBuffer structure; // the structure's G-buffer (then its depth with the attached branches)
+    StructureScratch structure_scratch;
+    AttachScratch attach;
+    std::vector<raster::Rect> regions;
+    std::vector<uint32_t> order_of_work;
+    std::vector<BlobOut> outs; // per group
+    std::vector<BlobStageTimes> worker_times;
+    std::vector<Scratch> scratch; // per worker
+    std::vector<Billboard> billboards;
+    std::vector<uint32_t> billboard_group; // billboard -> leafy index
+    std::vector<int64_t> billboard_of;     // leafy index -> billboard
+    std::vector<plant::Segment> pieces;
+    std::vector<uint32_t> piece_source, piece_object;
+    std::vector<float> push_depth;
+    std::vector<size_t> order;
+    std::vector<size_t> most; // equalize's
+};
+
+BlobWorkspace::BlobWorkspace() = default;
+BlobWorkspace::~BlobWorkspace() = default;
+BlobWorkspace::BlobWorkspace(BlobWorkspace&&) noexcept = default;
+BlobWorkspace& BlobWorkspace::operator=(BlobWorkspace&&) noexcept = default;
+
 Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& options,
                                const raster::Camera& camera, raster::ThreadPool& pool, BlobPasses* passes,
                                raster::WorkBudget* budget, const FramePlan* plan, CompositeTrace* trace) {
-    if (Status s = validate_blob_options(options); !s) return s.error();
+    BlobFrame frame;
+    BlobRenderOptions how;
+    how.passes = passes;
+    how.budget = budget;
+    how.plan = plan;
+    how.trace = trace;
+    if (Status s = render_blobs_into(scene, options, camera, pool, frame, how); !s) return s.error();
+    return frame;
+}
+
+Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, const raster::Camera& camera,
+                         raster::ThreadPool& pool, BlobFrame& frame, const BlobRenderOptions& how) {
+    BlobPasses* const passes = how.passes;
+    raster::WorkBudget* const budget = how.budget;
+    const FramePlan* const plan = how.plan;
+    if (Status s = validate_blob_options(options); !s) return s;
     if (plan && plan->shapes.size() != scene.leafy.size())
         return make_error(ErrorKind::Internal, "frame plan: " + std::to_string(plan->shapes.size()) +
                                                    " shapes for " + std::to_string(scene.leafy.size()) +
                                                    " groups");
     auto t0 = Clock::now(), t = t0;
-    BlobFrame frame;
-    const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
-    if (!tree.status) return tree.status.error();
+    std::optional<BlobWorkspace> own;
+    BlobWorkspace& workspace = how.workspace ? *how.workspace : own.emplace();
+    if (!workspace.kept) workspace.kept = std::make_unique<BlobWorkspace::Kept>();
+    BlobWorkspace::Kept& ws = *workspace.kept;
+    raster::ImageRGBA8& image = how.image ? *how.image : frame.image;
+    if (how.image) frame.image = {};
+    frame.times = {};
+    raster::ClipMesh& tree = ws.tree;
+    raster::transform(scene.mesh.mesh, camera, pool, tree);
+    if (!tree.status) return tree.status;
 
-    Shared sh{scene, options, camera, tree, blend_lights(options.blend_light, camera), {}, {}, budget};
+    blend_lights(options.blend_light, camera, ws.blend);
+    Shared sh{scene, options, camera, tree, ws.blend, {}, {}, budget};
     std::tie(sh.outline.thin, sh.outline.wide) = frame_outline_widths(options, camera);
     glm::vec2 dir(options.outline_direction.x, -options.outline_direction.y);
     const float dl = glm::length(dir);
@@ -608,18 +793,21 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     // is drawn and shaded; the rest of the frame is the background). It needs
     // nothing of the blobs, so it is one more job beside them (the first),
     // drawn on one thread like a blob.
-    raster::GBuffer sg;
-    const VertexScreen vs = vertex_screen(tree, pool);
+    raster::GBuffer& sg = ws.structure;
+    sg.reshape(0, 0); // none until drawn (its storage kept)
+    sg.origin_x = sg.origin_y = 0;
+    VertexScreen& vs = ws.screen;
+    vertex_screen(tree, pool, vs);
     const raster::Rect structure_region = screen_rect(tree, vs, scene.structure_triangles, 1);
     Status structure_status;
     double structure_seconds = since(t);
     auto render_structure = [&] {
         auto ts = Clock::now();
         raster::ThreadPool one(1);
-        structure_status =
-            draw_structure(tree, scene.structure_triangles, structure_region, options.scene_lights,
-                           options.background, options.scalar_reference, sg, frame.image, one, budget);
-        if (passes) passes->structure = frame.image;
+        structure_status = draw_structure(tree, scene.structure_triangles, structure_region,
+                                          options.scene_lights, options.background, options.scalar_reference,
+                                          sg, image, one, budget, &ws.structure_scratch);
+        if (passes) passes->structure = image;
         structure_seconds += since(ts);
     };
 
@@ -630,8 +818,10 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     const size_t n = scene.leafy.size();
     const int pad = int(std::ceil(sh.outline.wide)) + 3;
     sh.pad = pad;
-    std::vector<raster::Rect> regions(n);
-    std::vector<uint32_t> order_of_work(n);
+    std::vector<raster::Rect>& regions = ws.regions;
+    std::vector<uint32_t>& order_of_work = ws.order_of_work;
+    regions.assign(n, raster::Rect{});
+    order_of_work.resize(n);
     pool.run(uint32_t(n), [&](uint32_t k, int) {
         regions[k] = screen_rect(tree, vs, scene.triangles[k], pad);
         if (plan && plan->shapes[k].visible)
@@ -643,31 +833,48 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     // detail, combine, billboard) visit its rectangle: charged before any runs.
     uint64_t group_pixels = 0;
     for (size_t k = 0; k < n; ++k) group_pixels += uint64_t(std::max<int64_t>(area(uint32_t(k)), 0));
-    if (Status s = raster::charge(budget, group_pixels); !s) return s.error();
-    std::stable_sort(order_of_work.begin(), order_of_work.end(),
-                     [&](uint32_t a, uint32_t b) { return area(a) > area(b); });
-    std::vector<BlobOut> outs(n);
-    std::vector<BlobStageTimes> worker_times(size_t(pool.size()));
-    std::vector<Scratch> scratch(size_t(pool.size()));
+    if (Status s = raster::charge(budget, group_pixels); !s) return s;
+    // Largest first, equal areas in group order (a stable sort's order,
+    // without its buffer).
+    std::sort(order_of_work.begin(), order_of_work.end(), [&](uint32_t a, uint32_t b) {
+        const int64_t sa = area(a), sb = area(b);
+        return sa != sb ? sa > sb : a < b;
+    });
+    std::vector<BlobOut>& outs = ws.outs;
+    outs.resize(n);
+    std::vector<BlobStageTimes>& worker_times = ws.worker_times;
+    worker_times.assign(size_t(pool.size()), BlobStageTimes{});
+    std::vector<Scratch>& scratch = ws.scratch;
+    if (scratch.size() < size_t(pool.size())) scratch.resize(size_t(pool.size()));
     std::vector<BlobGroupPasses> group_passes(passes ? n : 0);
     pool.run(uint32_t(n + 1), [&](uint32_t j, int worker) {
         if (j == 0) return render_structure();
         const uint32_t k = order_of_work[j - 1];
-        outs[k] = render_blob(sh, k, regions[k], plan ? &plan->shapes[k] : nullptr, scratch[size_t(worker)],
-                              worker_times[size_t(worker)], passes ? &group_passes[k] : nullptr);
+        render_blob(sh, k, regions[k], plan ? &plan->shapes[k] : nullptr, scratch[size_t(worker)],
+                    worker_times[size_t(worker)], passes ? &group_passes[k] : nullptr, outs[k]);
     });
-    if (!structure_status) return structure_status.error();
+    equalize(scratch, ws.most);
+    if (!structure_status) return structure_status;
     frame.times.structure = structure_seconds;
-    std::vector<Billboard> billboards;
-    std::vector<BlobInfo> infos;
-    std::vector<int64_t> billboard_of(n, -1); // leafy index -> billboard
+    // The visible groups' billboards, moved here to be composited (and back
+    // to their groups after, so their storage is kept).
+    std::vector<Billboard>& billboards = ws.billboards;
+    std::vector<uint32_t>& billboard_group = ws.billboard_group;
+    std::vector<int64_t>& billboard_of = ws.billboard_of;
+    billboards.clear();
+    billboard_group.clear();
+    billboard_of.assign(n, -1);
     // The groups' own branches (attach.hpp), in group order, with the group's
     // id and, per id, its billboard's depth.
-    std::vector<plant::Segment> pieces;
-    std::vector<uint32_t> piece_source, piece_object;
-    std::vector<float> push_depth;
+    std::vector<plant::Segment>& pieces = ws.pieces;
+    std::vector<uint32_t>&piece_source = ws.piece_source, &piece_object = ws.piece_object;
+    std::vector<float>& push_depth = ws.push_depth;
+    pieces.clear();
+    piece_source.clear();
+    piece_object.clear();
+    push_depth.clear();
     for (size_t k = 0; k < n; ++k) {
-        if (!outs[k].status) return outs[k].status.error();
+        if (!outs[k].status) return outs[k].status;
         if (!outs[k].visible) continue;
         if (!outs[k].pieces.empty()) {
             const uint32_t id = outs[k].billboard.id;
@@ -679,9 +886,20 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
         }
         billboard_of[k] = int64_t(billboards.size());
         billboards.push_back(std::move(outs[k].billboard));
-        infos.push_back(std::move(outs[k].info));
+        billboard_group.push_back(uint32_t(k));
         if (passes) passes->groups.push_back(std::move(group_passes[k]));
     }
+    // Back to their groups on every way out from here.
+    struct GiveBack {
+        std::vector<Billboard>& billboards;
+        const std::vector<uint32_t>& group;
+        std::vector<BlobOut>& outs;
+        ~GiveBack() {
+            for (size_t j = 0; j < billboards.size(); ++j)
+                outs[group[j]].billboard = std::move(billboards[j]);
+            billboards.clear();
+        }
+    } give_back{billboards, billboard_group, outs};
     for (const BlobStageTimes& w : worker_times) {
         frame.times.group_render += w.group_render;
         frame.times.shrink_wrap += w.shrink_wrap;
@@ -695,17 +913,18 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
     since(t);
     if (!pieces.empty()) {
         if (Status s = draw_attached(scene, pieces, piece_source, piece_object, push_depth, camera, options,
-                                     sg, frame.image, pool, budget);
+                                     sg, image, pool, budget, &ws.attach);
             !s)
-            return s.error();
-        if (passes) passes->structure = frame.image;
+            return s;
+        if (passes) passes->structure = image;
         frame.times.attach += since(t);
     }
     // The structure's depth (with the attached branches), if any.
     const raster::GBuffer* structure_depth = sg.width > 0 && sg.height > 0 ? &sg : nullptr;
-    std::vector<size_t> order;
+    std::vector<size_t>& order = ws.order;
     if (plan) {
         // The animation's order and cross-fades.
+        order.clear();
         for (uint32_t k : plan->order)
             if (k < n && billboard_of[k] >= 0) order.push_back(size_t(billboard_of[k]));
         if (order.size() != billboards.size())
@@ -715,14 +934,18 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
                 billboards[size_t(billboard_of[f.front])].fade_under.push_back(
                     {uint32_t(billboard_of[f.under]), f.s});
     } else {
-        order = painter_order(billboards);
+        painter_order(billboards, order);
     }
-    composite(billboards, order, structure_depth, frame.image, pool);
-    if (trace) trace_composite(billboards, order, structure_depth, camera.width, camera.height, *trace, pool);
-    for (size_t k : order) frame.blobs.push_back(infos[k]);
+    composite(billboards, order, structure_depth, image, pool);
+    if (how.trace)
+        trace_composite(billboards, order, structure_depth, camera.width, camera.height, *how.trace, pool);
+    // The blobs' infos in painter's order (copied over the kept ones, whose
+    // storage is reused).
+    frame.blobs.resize(order.size());
+    for (size_t i = 0; i < order.size(); ++i) frame.blobs[i] = outs[billboard_group[order[i]]].info;
     frame.times.composite = since(t);
     frame.times.total = std::chrono::duration<double>(Clock::now() - t0).count();
-    return frame;
+    return {};
 }
 
 Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOptions& options,

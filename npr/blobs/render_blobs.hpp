@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/status.hpp"
@@ -74,6 +75,36 @@ struct BlobFrame {
     BlobStageTimes times;
 };
 
+// What a blob frame keeps for the next, so that drawing the same scene again
+// (scene::Renderer) allocates nothing on the heap from the second frame on:
+// the frame's lists, each group's billboard, outline and branches, and each
+// worker's buffers (the G-buffers of a group, its wash, mask and detail, the
+// rasterizer's bins), grown to the largest group any worker met, so that
+// which worker takes which group (it varies from frame to frame) does not
+// matter. Its memory is what the frame's needed, kept. One frame at a time
+// (a workspace serves one render_blobs_into call at a time); it may be moved
+// but not copied. The bytes of a frame do not depend on it.
+struct BlobWorkspace {
+    BlobWorkspace();
+    ~BlobWorkspace();
+    BlobWorkspace(BlobWorkspace&&) noexcept;
+    BlobWorkspace& operator=(BlobWorkspace&&) noexcept;
+    struct Kept; // render_blobs.cpp
+    std::unique_ptr<Kept> kept;
+};
+
+// How render_blobs_into draws one frame (all optional).
+struct BlobRenderOptions {
+    BlobPasses* passes = nullptr;         // every stage too (Fig. 4); allocates
+    raster::WorkBudget* budget = nullptr; // charged by every draw (see render_blobs)
+    const FramePlan* plan = nullptr;      // an animation's in-between (see render_blobs)
+    CompositeTrace* trace = nullptr;      // who owns each pixel (see render_blobs); allocates
+    BlobWorkspace* workspace = nullptr;   // kept from frame to frame; nullptr = a temporary one
+    // The frame is drawn here (its storage reused when it has the frame's
+    // size) and BlobFrame::image is left empty; nullptr = into BlobFrame::image.
+    raster::ImageRGBA8* image = nullptr;
+};
+
 // Checks every option against its range; the message names the option.
 Status validate_blob_options(const BlobOptions& options);
 
@@ -94,5 +125,12 @@ Result<BlobFrame> render_blobs(const BlobScene& scene, const BlobOptions& option
                                const raster::Camera& camera, raster::ThreadPool& pool,
                                BlobPasses* passes = nullptr, raster::WorkBudget* budget = nullptr,
                                const FramePlan* plan = nullptr, CompositeTrace* trace = nullptr);
+
+// The same into `frame` (its blobs' storage reused). With a kept workspace,
+// the frame's image drawn into a kept image and no passes or trace, a frame
+// of the same scene, options and camera drawn again allocates nothing.
+[[nodiscard]] Status render_blobs_into(const BlobScene& scene, const BlobOptions& options,
+                                       const raster::Camera& camera, raster::ThreadPool& pool,
+                                       BlobFrame& frame, const BlobRenderOptions& how = {});
 
 } // namespace canopy::npr::blobs
