@@ -48,9 +48,12 @@ struct DrawCache {
     raster::DrawScratch draw;                  // the rasterizer's bins and tile buffers
     // The region style: its geometry for the scene's camera, the frame's
     // memory, and the painting as read (and scaled).
-    // The blob style: its options as drawn and its groups and mesh.
+    // The blob style: its options as drawn, its groups and mesh, the frame's
+    // memory and its blobs (the frame's image is the caller's).
     std::optional<npr::blobs::BlobOptions> blob_options;
     std::optional<npr::blobs::BlobScene> blob_scene;
+    npr::blobs::BlobWorkspace blobs;
+    npr::blobs::BlobFrame blob_frame;
     std::optional<npr::regions::RegionOptions> region_options;
     std::optional<npr::regions::RegionGeometry> region_geometry;
     npr::regions::RegionScratch regions;
@@ -91,6 +94,13 @@ Result<npr::blobs::BlobOptions> blob_options(const BlobsSpec& spec, const DrawCo
 // The blob style; with `passes`, every stage too (Fig. 4).
 Result<npr::blobs::BlobFrame> draw_blobs(const BlobsSpec& spec, const DrawContext& ctx,
                                          npr::blobs::BlobPasses* passes = nullptr);
+// The same with the frame drawn into `out` (its storage reused when it has
+// the frame's size) and its blobs into `frame` (its image left empty); with
+// ctx.cache, in the cache's kept workspace, so that a frame drawn again
+// allocates nothing.
+[[nodiscard]] Status draw_blobs_into(const BlobsSpec& spec, const DrawContext& ctx,
+                                     npr::blobs::BlobFrame& frame, raster::ImageRGBA8& out,
+                                     npr::blobs::BlobPasses* passes = nullptr);
 
 // What an animation adds to a region frame.
 struct RegionExtras {

@@ -26,24 +26,47 @@ Result<npr::blobs::BlobOptions> blob_options(const BlobsSpec& spec, const DrawCo
     return o;
 }
 
+namespace {
+
+// The options and the groups, made once for a scene drawn again (ctx.cache).
+Status blob_setup(const BlobsSpec& spec, const DrawContext& ctx, std::optional<npr::blobs::BlobOptions>& o,
+                  std::optional<npr::blobs::BlobScene>& scene) {
+    if (o && scene) return {};
+    auto opt = blob_options(spec, ctx);
+    if (!opt) return opt.error();
+    // A mesh from a file is drawn with its own triangles.
+    auto built = npr::blobs::build_blob_scene(*ctx.tree, *opt,
+                                              {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
+    if (!built) return built.error();
+    o = std::move(*opt);
+    scene = std::move(*built);
+    return {};
+}
+
+} // namespace
+
 Result<npr::blobs::BlobFrame> draw_blobs(const BlobsSpec& spec, const DrawContext& ctx,
                                          npr::blobs::BlobPasses* passes) {
-    // The options and the groups, made once for a scene drawn again (ctx.cache).
+    npr::blobs::BlobFrame frame;
+    raster::ImageRGBA8 image;
+    if (Status s = draw_blobs_into(spec, ctx, frame, image, passes); !s) return s.error();
+    frame.image = std::move(image);
+    return frame;
+}
+
+Status draw_blobs_into(const BlobsSpec& spec, const DrawContext& ctx, npr::blobs::BlobFrame& frame,
+                       raster::ImageRGBA8& out, npr::blobs::BlobPasses* passes) {
     std::optional<npr::blobs::BlobOptions> own_options;
     std::optional<npr::blobs::BlobScene> own_scene;
     auto& o = ctx.cache ? ctx.cache->blob_options : own_options;
     auto& scene = ctx.cache ? ctx.cache->blob_scene : own_scene;
-    if (!o || !scene) {
-        auto opt = blob_options(spec, ctx);
-        if (!opt) return opt.error();
-        // A mesh from a file is drawn with its own triangles.
-        auto built = npr::blobs::build_blob_scene(
-            *ctx.tree, *opt, {ctx.mesh, ctx.mesh_triangle_leaf, ctx.mesh_triangle_segment});
-        if (!built) return built.error();
-        o = std::move(*opt);
-        scene = std::move(*built);
-    }
-    return npr::blobs::render_blobs(*scene, *o, ctx.camera, *ctx.pool, passes, ctx.budget);
+    if (Status s = blob_setup(spec, ctx, o, scene); !s) return s;
+    npr::blobs::BlobRenderOptions how;
+    how.passes = passes;
+    how.budget = ctx.budget;
+    how.workspace = ctx.cache ? &ctx.cache->blobs : nullptr;
+    how.image = &out;
+    return npr::blobs::render_blobs_into(*scene, *o, ctx.camera, *ctx.pool, frame, how);
 }
 
 } // namespace canopy::scene

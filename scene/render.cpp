@@ -55,10 +55,9 @@ Status draw(Renderer::State& st, const RenderOptions& options, raster::ThreadPoo
         break;
     }
     case Style::Blobs: {
-        auto f = draw_blobs(scene.blobs, ctx, options.blob_passes);
-        if (!f) return f.error();
-        stats.groups = f->blobs.size();
-        out = std::move(f->image);
+        npr::blobs::BlobFrame& f = st.cache.blob_frame;
+        if (Status s = draw_blobs_into(scene.blobs, ctx, f, out, options.blob_passes); !s) return s;
+        stats.groups = f.blobs.size();
         break;
     }
     case Style::Regions: {

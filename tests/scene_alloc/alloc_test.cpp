@@ -1,14 +1,17 @@
 // A scene drawn again by one scene::Renderer allocates nothing on the heap
-// from its second frame on (issue 16 item 4, docs/embedding.md): every
-// operator new of this executable is replaced by one that counts while a
-// frame is drawn. Its own executable, so the counting new serves no other
-// suite. The blob style is not there yet (bench/memory says by how much).
+// from its second frame on (issue 16 item 4, docs/embedding.md), in every
+// style (photo, regions, blobs, the blobs also with the leaf-fitted outline
+// and silhouettes): every operator new of this executable is replaced by
+// one that counts while a frame is drawn. Its own executable, so the
+// counting new serves no other suite. bench/memory prints the same counts
+// at larger sizes.
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
 #include <catch2/catch.hpp>
 
+#include "npr/blobs/blob_options.hpp"
 #include "npr/regions/palette.hpp"
 #include "scene/render.hpp"
 
@@ -128,4 +131,29 @@ TEST_CASE("a repeated frame over a regions preset with layers of its own allocat
     auto once = scene::render(s);
     REQUIRE(once);
     CHECK(image.pixels == once->pixels);
+}
+
+TEST_CASE("a repeated blob frame allocates nothing", "[scene][alloc]") {
+    // The paper's outline, then the outline fitted to the leaves with the
+    // leaves' silhouettes (`--blobs-outline-fit leaves --blobs-silhouettes`): its
+    // regions grow while a frame is drawn, and its worker buffers trade places.
+    for (bool fitted : {false, true})
+        for (int threads : {1, 2}) {
+            CAPTURE(fitted, threads);
+            scene::Scene s;
+            s.style = scene::Style::Blobs;
+            s.width = 256;
+            s.height = 192;
+            if (fitted) {
+                s.blobs.options.outline_fit = npr::blobs::OutlineFit::Leaves;
+                s.blobs.options.silhouettes = true;
+            }
+            raster::ImageRGBA8 image;
+            CHECK(allocations_of_repeat(s, threads, image) == 0);
+            auto once = scene::render(s);
+            REQUIRE(once);
+            CHECK(image.width == 256);
+            CHECK(image.height == 192);
+            CHECK(image.pixels == once->pixels);
+        }
 }
