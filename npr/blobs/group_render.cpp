@@ -142,42 +142,11 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const std::vector<uint32_t>
     return clamp_box(b, pad, W, H);
 }
 
-VertexScreen vertex_screen(const raster::ClipMesh& cm, raster::ThreadPool& pool) {
-    VertexScreen vs;
-    const size_t n = cm.clip.size();
-    vs.x.resize(n);
-    vs.y.resize(n);
-    vs.front.resize(n);
-    const uint32_t block = 8192;
-    pool.run(uint32_t((n + block - 1) / block), [&](uint32_t b, int) {
-        for (size_t i = size_t(b) * block, end = std::min(n, size_t(b + 1) * block); i < end; ++i) {
-            double sx = 0.0, sy = 0.0;
-            vs.front[i] = project(cm.clip[i], cm.camera.width, cm.camera.height, sx, sy) ? 1 : 0;
-            vs.x[i] = sx;
-            vs.y[i] = sy;
-        }
-    });
-    return vs;
-}
-
-raster::Rect screen_rect(const raster::ClipMesh& cm, const VertexScreen& vs,
-                         const std::vector<uint32_t>& triangles, int pad) {
-    const int W = cm.camera.width, H = cm.camera.height;
-    Box b;
-    const auto& idx = cm.mesh->indices;
-    for (uint32_t t : triangles)
-        for (int k = 0; k < 3; ++k) {
-            const uint32_t v = idx[size_t(t) * 3 + size_t(k)];
-            if (!vs.front[v]) return {0, 0, W, H};
-            b.add(vs.x[v], vs.y[v]);
-        }
-    return clamp_box(b, pad, W, H);
-}
-
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget, bool closed,
-                    bool barycentrics) {
+                    bool barycentrics, raster::DrawScratch* scratch) {
     raster::DrawOptions d;
+    d.scratch = scratch;
     d.barycentrics = barycentrics;
     d.cull = closed ? raster::Cull::Back : raster::Cull::None;
     d.budget = budget;
