@@ -174,10 +174,12 @@ struct Scratch {
     PieceScratch pieces;
 };
 
-// Every buffer of a worker's scratch with its slot, in a fixed order. The
-// group G-buffer and its spare trade places (wrap_group), so they share slots.
+// Every buffer of a worker's scratch with its slot, in a fixed order. With
+// the outline fitted to the leaves, the group G-buffer and its spare trade
+// places (wrap_group), so they share slots; otherwise the spare is never
+// used and keeps slots (and no memory) of its own.
 template <class F>
-void each_buffer(Scratch& s, F&& f) {
+void each_buffer(Scratch& s, bool spare_used, F&& f) {
     int slot = 0;
     auto v = [&](auto& vec) { f(slot++, vec); };
     auto gbuffer = [&](raster::GBuffer& g) {
@@ -188,7 +190,7 @@ void each_buffer(Scratch& s, F&& f) {
         v(g.b2);
     };
     gbuffer(s.group);
-    slot -= 5;
+    if (spare_used) slot -= 5;
     gbuffer(s.spare);
     gbuffer(s.blob);
     v(s.cov.covered);
@@ -256,14 +258,15 @@ void each_buffer(Scratch& s, F&& f) {
 // group G-buffer and its spare trade places, so after a frame every buffer
 // is grown to the largest of its slot in any worker: a frame drawn again
 // then needs no more than every worker holds.
-void equalize(std::vector<Scratch>& all, std::vector<size_t>& most) {
+void equalize(std::vector<Scratch>& all, bool spare_used, std::vector<size_t>& most) {
     most.clear();
     for (Scratch& s : all)
-        each_buffer(s, [&](int slot, auto& v) {
+        each_buffer(s, spare_used, [&](int slot, auto& v) {
             if (most.size() <= size_t(slot)) most.resize(size_t(slot) + 1, 0);
             most[size_t(slot)] = std::max(most[size_t(slot)], v.capacity());
         });
-    for (Scratch& s : all) each_buffer(s, [&](int slot, auto& v) { v.reserve(most[size_t(slot)]); });
+    for (Scratch& s : all)
+        each_buffer(s, spare_used, [&](int slot, auto& v) { v.reserve(most[size_t(slot)]); });
     for (Scratch& a : all)
         for (const Scratch& b : all) a.draw.reserve_like(b.draw);
 }
@@ -854,7 +857,7 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
         render_blob(sh, k, regions[k], plan ? &plan->shapes[k] : nullptr, scratch[size_t(worker)],
                     worker_times[size_t(worker)], passes ? &group_passes[k] : nullptr, outs[k]);
     });
-    equalize(scratch, ws.most);
+    equalize(scratch, options.outline_fit == OutlineFit::Leaves, ws.most);
     if (!structure_status) return structure_status;
     frame.times.structure = structure_seconds;
     // The visible groups' billboards, moved here to be composited (and back
