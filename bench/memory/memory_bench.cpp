@@ -3,8 +3,8 @@
 // twice by one scene::Renderer on one thread; the second frame's heap
 // allocations (calls to operator new and their bytes, counted by the
 // replacement below) and this process's peak RSS so far. docs/embedding.md.
-// Not a test: the zero-allocation target of issue 16 is not met yet, and
-// this says by how much.
+// tests/scene_alloc holds the counts to zero at a small size; this prints
+// them at 512^2 and 1024^2, beside the process's peak RSS.
 #include <sys/resource.h>
 
 #include <atomic>
