@@ -295,23 +295,7 @@ int run_animate(AnimArgs& a, const std::vector<Style>& styles, CLI::App& sub) {
             const auto tw = Clock::now();
             if (Status s = io::write_png(file, fr->image); !s) return report(s.error());
             rec.write_seconds = seconds_since(tw);
-            if (spec.trace) {
-                anim::FrameObservation obs;
-                obs.frame = f;
-                obs.camera = fr->camera;
-                obs.target = framing.target;
-                obs.image = &fr->image;
-                obs.trace = fr->has_trace ? &fr->trace : nullptr;
-                obs.points = fr->points;
-                obs.rank = fr->rank;
-                anim::observe(meter, obs);
-                anim::LeafTrace lt;
-                lt.frame = f;
-                lt.layer = &fr->leaf_layer;
-                lt.colour = &fr->leaf_colour;
-                lt.pixels = &fr->leaf_pixels;
-                if (!fr->leaf_layer.empty()) anim::observe_leaves(stability, lt);
-            }
+            if (spec.trace) scene::observe_frame(*fr, f, framing, meter, stability);
             image = std::move(fr->image);
         }
         rec.pixels = io::pixel_hash(image);

@@ -95,23 +95,7 @@ Status draw_wind_movies(raster::ThreadPool& pool, const FigureSink& sink) {
         for (int f = 0; f < kFrames; ++f) {
             auto fr = (*renderer)(f);
             if (!fr) return fr.error();
-            anim::FrameObservation obs;
-            obs.frame = f;
-            obs.camera = fr->camera;
-            obs.target = framing.target;
-            obs.image = &fr->image;
-            obs.trace = fr->has_trace ? &fr->trace : nullptr;
-            obs.points = fr->points;
-            obs.rank = fr->rank;
-            anim::observe(meter, obs);
-            if (!fr->leaf_layer.empty()) {
-                anim::LeafTrace lt;
-                lt.frame = f;
-                lt.layer = &fr->leaf_layer;
-                lt.colour = &fr->leaf_colour;
-                lt.pixels = &fr->leaf_pixels;
-                anim::observe_leaves(stability, lt);
-            }
+            scene::observe_frame(*fr, f, framing, meter, stability);
             fig.images.push_back(std::move(fr->image));
         }
         fig.render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -278,4 +278,24 @@ Result<FrameRenderer> animate(const Scene& scene, const LoadedScene& loaded, con
     }
 }
 
+void observe_frame(const AnimFrame& fr, int index, const npr::animate::Framing& framing,
+                   npr::animate::FlickerMeter& flicker, npr::animate::RegionStabilityMeter& stability) {
+    npr::animate::FrameObservation obs;
+    obs.frame = index;
+    obs.camera = fr.camera;
+    obs.target = framing.target;
+    obs.image = &fr.image;
+    obs.trace = fr.has_trace ? &fr.trace : nullptr;
+    obs.points = fr.points;
+    obs.rank = fr.rank;
+    npr::animate::observe(flicker, obs);
+    if (fr.leaf_layer.empty()) return;
+    npr::animate::LeafTrace lt;
+    lt.frame = index;
+    lt.layer = &fr.leaf_layer;
+    lt.colour = &fr.leaf_colour;
+    lt.pixels = &fr.leaf_pixels;
+    npr::animate::observe_leaves(stability, lt);
+}
+
 } // namespace canopy::scene

@@ -45,6 +45,8 @@
 #include "core/status.hpp"
 #include "npr/animate/blob_animation.hpp"
 #include "npr/animate/camera_path.hpp"
+#include "npr/animate/flicker.hpp"
+#include "npr/animate/region_stability.hpp"
 #include "npr/blobs/composite.hpp"
 #include "plant/wind.hpp"
 #include "raster/camera.hpp"
@@ -112,5 +114,12 @@ struct AnimateOptions {
 // (load_scene of the same scene).
 [[nodiscard]] Result<FrameRenderer> animate(const Scene& scene, const LoadedScene& loaded,
                                             const AnimSpec& spec, const AnimateOptions& options = {});
+
+// What `canopy animate --report` measures, fed one drawn frame (of a shot
+// set up with AnimSpec::trace): its flicker (npr/animate/flicker.hpp) and,
+// for the region style, how still its colour regions stay
+// (npr/animate/region_stability.hpp). `framing` is the shot's.
+void observe_frame(const AnimFrame& frame, int index, const npr::animate::Framing& framing,
+                   npr::animate::FlickerMeter& flicker, npr::animate::RegionStabilityMeter& stability);
 
 } // namespace canopy::scene
