@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/status.hpp"
 #include "npr/blobs/blob_options.hpp"
 #include "raster/camera.hpp"
 #include "raster/gbuffer.hpp"
@@ -95,6 +96,34 @@ struct WashScratch {
     std::vector<uint8_t> bytes;
     std::vector<int> where;
 };
+
+// The wash, the mask and their mix with the detail in one pass over the blob
+// mesh's tiles (raster::rasterize_tiles), for a caller that needs only the
+// mix: no G-buffer of the blob, no image of the wash or of the mask (about
+// 28 bytes per region pixel less). `out` is the frame rectangle of `need`,
+// `covered` and `detail`. Where need[i] == 1 and the blob is drawn, the
+// wash and the mask are what shade_wash_and_mask gives there and detail[i]
+// becomes combine(wash, mask, covered[i] ? detail[i] : wash); need[i] is
+// then 2. mix_unshaded then mixes the other pixels of a row: those
+// shade_wash_and_mask leaves empty (wash = colour, mask = white). Together
+// they give the bytes of shade_wash_and_mask(only = need), the detail
+// filled with the wash where not covered, and combine.
+struct WashMix {
+    glm::vec3 colour{0.0f};
+    const raster::LightSet* scene = nullptr;
+    const raster::LightSet* blend = nullptr;
+    raster::Rect out;
+    uint8_t* need = nullptr;
+    const uint8_t* covered = nullptr;
+    float amount = 1.0f; // BlobOptions::detail
+    raster::ImageRGBA8* detail = nullptr;
+    bool scalar_reference = false;
+    WashScratch* scratch = nullptr; // required (its lights; the rows are on the stack)
+};
+Status wash_and_mix(const raster::ClipMesh& blob_clip, const raster::Mesh& blob,
+                    const raster::DrawOptions& draw, const WashMix& mix, raster::ThreadPool& pool);
+// Row y of `out` (region pixels), columns [x0, x1): the pixels with need != 2.
+void mix_unshaded(const WashMix& mix, int y, int x0, int x1);
 
 // out[i] = to_u8(A*a + D*(1 - a)) per byte i, with A = abstract[i]/255,
 // D = detail[i]/255, a = 1 - amount * (1 - mask[i]/255); all channels alike

@@ -493,9 +493,14 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         const int y1 = std::min(box.y + box.height, region.y + region.height);
         bd.region = x1 > x0 && y1 > y0 ? raster::Rect{x0, y0, x1 - x0, y1 - y0} : region;
     }
-    if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
-        r.status = s;
-        return;
+    // With passes to keep, the blob's G-buffer, wash and mask are kept
+    // whole; otherwise they are made tile by tile, mixed at once (below).
+    const bool all = passes != nullptr;
+    if (all) {
+        if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
+            r.status = s;
+            return;
+        }
     }
     times.geometry += since(t);
 
@@ -512,7 +517,6 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     // multiplied by 1 - ink = 0), so without passes to keep, the wash, the
     // mask and the detail are shaded only where `need`; the other pixels of
     // these images take their empty values and never reach the billboard.
-    const bool all = passes != nullptr;
     raster::ShadeOptions so;
     so.scalar_reference = sh.opt.scalar_reference;
     so.background = glm::vec4(0.0f);
@@ -522,7 +526,9 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     wo.out = region;
     wo.scalar_reference = sh.opt.scalar_reference;
     wo.scratch = &sc.wash;
-    shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask, wo);
+    if (all)
+        shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask,
+                            wo);
     reshape(detail, W, H);
     if (all) {
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
@@ -563,6 +569,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         while (x1 > x0 && !in[x1 - 1]) --x1;
         x0s[size_t(y)] = x0;
         x1s[size_t(y)] = x1;
+        if (!all) continue;
         for (size_t i = size_t(y) * size_t(W) + size_t(x0), end = size_t(y) * size_t(W) + size_t(x1); i < end;
              ++i)
             if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
@@ -572,7 +579,27 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     // In place over the detail: the mix reads each byte before it writes it,
     // and nothing reads the detail after (a fifth less memory per worker).
     raster::ImageRGBA8& combined = detail_filled;
-    for (int y = 0; y < H; ++y) {
+    if (!all) {
+        // The wash and the mask tile by tile, each pixel mixed at once (the
+        // same bytes as the whole images, the fill and the mix below).
+        WashMix wm;
+        wm.colour = sh.scene.leaf_colour;
+        wm.scene = &sh.opt.scene_lights;
+        wm.blend = &sh.blend;
+        wm.out = region;
+        wm.need = need.data();
+        wm.covered = cov.covered.data();
+        wm.amount = sh.opt.detail;
+        wm.detail = &detail;
+        wm.scalar_reference = sh.opt.scalar_reference;
+        wm.scratch = &sc.wash;
+        if (Status s = wash_and_mix(bcm, blob, bd, wm, one); !s) {
+            r.status = s;
+            return;
+        }
+        for (int y = 0; y < H; ++y) mix_unshaded(wm, y, x0s[size_t(y)], x1s[size_t(y)]);
+    }
+    for (int y = 0; all && y < H; ++y) {
         const size_t at = (size_t(y) * size_t(W) + size_t(x0s[size_t(y)])) * 4;
         const size_t bytes = size_t(x1s[size_t(y)] - x0s[size_t(y)]) * 4;
         if (sh.opt.scalar_reference)
