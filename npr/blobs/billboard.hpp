@@ -42,9 +42,14 @@ void set_spans(Billboard& b);
 // combined: wash/detail mix (region size); inside: fill_polygon mask; ink:
 // outline_ink; ink_colour: the outline's colour. With span_begin/span_end,
 // also the row spans of the pixels drawn (as set_spans would find them, or
-// wider). The storage of `out` and the spans is reused.
+// wider). With `crop`, `out` holds only the box of the pixels drawn, which
+// *crop is set to (in the images' pixels; width 0 = none drawn), and the
+// spans are relative to it: a blob's outline keeps well inside the group's
+// region, so its box is about 40 % of the region's pixels. The storage of
+// `out` and the spans is reused.
 void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8_t>& inside,
                      const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out,
-                     std::vector<int32_t>* span_begin = nullptr, std::vector<int32_t>* span_end = nullptr);
+                     std::vector<int32_t>* span_begin = nullptr, std::vector<int32_t>* span_end = nullptr,
+                     raster::Rect* crop = nullptr);
 
 } // namespace canopy::npr::blobs

@@ -612,14 +612,18 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     times.combine += since(t);
 
     r.billboard.id = group.id;
-    r.billboard.region = region;
     r.billboard.depth = depth;
     {
         const glm::vec4 c = sh.camera.view_proj() * glm::vec4(glm::vec3(group.centre), 1.0f);
         r.billboard.centre_depth = c.w > 0.0f ? c.z / c.w * 0.5f + 0.5f : depth;
     }
+    // Kept to the drawn pixels' box until the composite (the passes show
+    // the whole region).
+    raster::Rect crop;
     clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image, &r.billboard.span_begin,
-                    &r.billboard.span_end);
+                    &r.billboard.span_end, all ? nullptr : &crop);
+    r.billboard.region =
+        all ? region : raster::Rect{region.x + crop.x, region.y + crop.y, crop.width, crop.height};
     if (planned && planned->alpha < 1.0f) // fading in or out
         for (size_t i = 3; i < r.billboard.image.pixels.size(); i += 4)
             r.billboard.image.pixels[i] =
