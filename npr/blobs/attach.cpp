@@ -306,8 +306,10 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
     }
     // `structure` becomes the depth alone (its other arrays emptied, their
     // storage kept for the next frame's structure); `both` takes the old
-    // depth's storage, grown to this size for the next frame.
+    // depth's storage, grown to this size for the next frame (emptied
+    // first, so growing copies nothing and touches no page of it).
     std::swap(structure.depth, both.depth);
+    both.depth.clear();
     both.depth.reserve(structure.depth.size());
     structure.width = both.width;
     structure.height = both.height;
