@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -150,7 +151,7 @@ struct Wrap {
 // (they grow to the largest region the worker meets; equalize makes every
 // worker's as large as the largest), so a blob allocates nothing.
 struct Scratch {
-    raster::GBuffer group, blob, spare;
+    raster::GBuffer group, blob;
     CoverageMask cov;
     std::vector<uint8_t> inside, need;
     std::vector<uint32_t> prim;
@@ -174,12 +175,9 @@ struct Scratch {
     PieceScratch pieces;
 };
 
-// Every buffer of a worker's scratch with its slot, in a fixed order. With
-// the outline fitted to the leaves, the group G-buffer and its spare trade
-// places (wrap_group), so they share slots; otherwise the spare is never
-// used and keeps slots (and no memory) of its own.
+// Every buffer of a worker's scratch with its slot, in a fixed order.
 template <class F>
-void each_buffer(Scratch& s, bool spare_used, F&& f) {
+void each_buffer(Scratch& s, F&& f) {
     int slot = 0;
     auto v = [&](auto& vec) { f(slot++, vec); };
     auto gbuffer = [&](raster::GBuffer& g) {
@@ -190,8 +188,6 @@ void each_buffer(Scratch& s, bool spare_used, F&& f) {
         v(g.b2);
     };
     gbuffer(s.group);
-    if (spare_used) slot -= 5;
-    gbuffer(s.spare);
     gbuffer(s.blob);
     v(s.cov.covered);
     v(s.inside);
@@ -254,19 +250,17 @@ void each_buffer(Scratch& s, bool spare_used, F&& f) {
     v(s.pieces.full);
 }
 
-// Which worker draws which group varies from frame to frame, and a worker's
-// group G-buffer and its spare trade places, so after a frame every buffer
-// is grown to the largest of its slot in any worker: a frame drawn again
-// then needs no more than every worker holds.
-void equalize(std::vector<Scratch>& all, bool spare_used, std::vector<size_t>& most) {
+// Which worker draws which group varies from frame to frame, so after a
+// frame every buffer is grown to the largest of its slot in any worker: a
+// frame drawn again then needs no more than every worker holds.
+void equalize(std::vector<Scratch>& all, std::vector<size_t>& most) {
     most.clear();
     for (Scratch& s : all)
-        each_buffer(s, spare_used, [&](int slot, auto& v) {
+        each_buffer(s, [&](int slot, auto& v) {
             if (most.size() <= size_t(slot)) most.resize(size_t(slot) + 1, 0);
             most[size_t(slot)] = std::max(most[size_t(slot)], v.capacity());
         });
-    for (Scratch& s : all)
-        each_buffer(s, spare_used, [&](int slot, auto& v) { v.reserve(most[size_t(slot)]); });
+    for (Scratch& s : all) each_buffer(s, [&](int slot, auto& v) { v.reserve(most[size_t(slot)]); });
     for (Scratch& a : all)
         for (const Scratch& b : all) a.draw.reserve_like(b.draw);
 }
@@ -293,6 +287,32 @@ raster::Rect room_for_outline(raster::Rect region, const std::vector<glm::vec2>&
     const int by1 = std::min(
         fh, std::max(region.y + region.height, region.y + int(std::ceil(std::min(y1, lim))) + pad + 1));
     return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
+}
+
+// One plane of a G-buffer over `from` grown in place to `to` (which holds
+// it): each pixel moves to its place in the bigger rows, the new pixels take
+// `empty`, as a G-buffer resized to `to` and copied into would hold. The
+// rows move last to first, so none is overwritten before it has moved.
+template <class T>
+void grow_plane(std::vector<T>& v, raster::Rect from, raster::Rect to, T empty) {
+    const size_t W = size_t(from.width), GW = size_t(to.width);
+    const size_t dx = size_t(from.x - to.x), dy = size_t(from.y - to.y);
+    v.resize(GW * size_t(to.height), empty);
+    for (size_t y = size_t(from.height); y-- > 0;) {
+        const size_t a = y * W, b = (y + dy) * GW + dx;
+        if (a != b)
+            std::copy_backward(v.begin() + ptrdiff_t(a), v.begin() + ptrdiff_t(a + W),
+                               v.begin() + ptrdiff_t(b + W));
+    }
+    for (size_t y = 0; y < size_t(to.height); ++y) {
+        T* row = v.data() + y * GW;
+        if (y < dy || y >= dy + size_t(from.height)) {
+            std::fill(row, row + GW, empty);
+        } else {
+            std::fill(row, row + dx, empty);
+            std::fill(row + dx + W, row + GW, empty);
+        }
+    }
 }
 
 // Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap
@@ -345,22 +365,16 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
     const int64_t more =
         int64_t(grown.width) * int64_t(grown.height) - int64_t(region.width) * int64_t(region.height);
     if (Status s = raster::charge(budget, uint64_t(std::max<int64_t>(more, 0))); !s) return s;
-    raster::GBuffer& ng = sc.spare;
-    ng.resize(grown.width, grown.height);
-    ng.origin_x = grown.x;
-    ng.origin_y = grown.y;
     const int dx = region.x - grown.x, dy = region.y - grown.y;
-    for (int y = 0; y < region.height; ++y) {
-        const size_t from = size_t(y) * size_t(region.width);
-        const size_t to = size_t(y + dy) * size_t(grown.width) + size_t(dx);
-        const size_t len = size_t(region.width);
-        std::copy_n(g.depth.begin() + ptrdiff_t(from), len, ng.depth.begin() + ptrdiff_t(to));
-        std::copy_n(g.id.begin() + ptrdiff_t(from), len, ng.id.begin() + ptrdiff_t(to));
-        std::copy_n(g.prim.begin() + ptrdiff_t(from), len, ng.prim.begin() + ptrdiff_t(to));
-        std::copy_n(g.b1.begin() + ptrdiff_t(from), len, ng.b1.begin() + ptrdiff_t(to));
-        std::copy_n(g.b2.begin() + ptrdiff_t(from), len, ng.b2.begin() + ptrdiff_t(to));
-    }
-    std::swap(g, ng);
+    grow_plane(g.depth, region, grown, std::numeric_limits<float>::infinity());
+    grow_plane(g.id, region, grown, 0u);
+    grow_plane(g.prim, region, grown, 0u);
+    grow_plane(g.b1, region, grown, 0.0f);
+    grow_plane(g.b2, region, grown, 0.0f);
+    g.width = grown.width;
+    g.height = grown.height;
+    g.origin_x = grown.x;
+    g.origin_y = grown.y;
     region = grown;
     coverage();
     const glm::vec2 shift = glm::vec2(float(dx), float(dy));
@@ -888,7 +902,7 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
         render_blob(sh, k, regions[k], plan ? &plan->shapes[k] : nullptr, scratch[size_t(worker)],
                     worker_times[size_t(worker)], passes ? &group_passes[k] : nullptr, outs[k]);
     });
-    equalize(scratch, options.outline_fit == OutlineFit::Leaves, ws.most);
+    equalize(scratch, ws.most);
     if (!structure_status) return structure_status;
     frame.times.structure = structure_seconds;
     // The visible groups' billboards, moved here to be composited (and back

@@ -13,7 +13,8 @@ using namespace canopy::npr::blobs;
 TEST_CASE("blob frame: the shaded-only-where-shown path gives the full path's bytes", "[blobs][frame]") {
     const auto& t = test::grown("broadleaf");
     const raster::Camera cam = test::preset_camera("broadleaf", 200, 180);
-    std::vector<BlobOptions> variants(4);
+    std::vector<BlobOptions> variants(5);
+    variants[4].outline_fit = OutlineFit::Leaves; // regions grown in place around fitted outlines
     variants[1].silhouettes = true;
     variants[1].detail = 0.4f;
     variants[2].outline_width = 0.0f; // no ink over the inside: nothing skipped for it
