@@ -1,6 +1,8 @@
 // canopy gallery DIR: the papers' figures that a renderer can show, as PNGs
 // with an index.html that puts them side by side with their captions.
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -72,8 +74,8 @@ std::string movie_html(const Figure& m) {
            number("%.5f", f.luminance) + "</td></tr></table></figcaption></figure>\n";
 }
 
-// Dudley & Grimm's motion: the strips (Fig. 6), then the movies, a row per
-// group in the order they came.
+// Dudley & Grimm's movies, a row per group in the order they came (the
+// Fig. 6 strip is with the stills, in paper order).
 std::string movies_html(const std::vector<Figure>& figures) {
     std::string h =
         "<h2>Animation</h2>\n<p>Dudley &amp; Grimm &sect;5 and the paper's attached movie: a blob "
@@ -84,13 +86,6 @@ std::string movies_html(const std::vector<Figure>& figures) {
         "motion (docs/animation.md): outline jitter is the mean second difference of the control "
         "points, popping the pixels whose blob changes against the reprojected previous frame "
         "where two blobs swapped order or one appeared, per frame pair.</p>\n";
-    for (const Figure& f : figures)
-        if (f.paper == gallery::Paper::DudleyGrimm && f.kind == FigureKind::Strip)
-            h += "<figure style=\"width:auto\"><a href=\"" + html_escape(file_of(f)) +
-                 "\"><img style=\"width:auto;max-width:100%\" "
-                 "src=\"" +
-                 html_escape(file_of(f)) + "\" alt=\"Fig. " + html_escape(f.number) + "\"></a><figcaption>" +
-                 html_escape(f.caption) + "</figcaption></figure>\n";
     const std::string* group = nullptr;
     for (const Figure& f : figures) {
         if (f.paper != gallery::Paper::DudleyGrimm || f.kind != FigureKind::Movie) continue;
@@ -146,24 +141,42 @@ std::string wind_html(const std::vector<Figure>& wind) {
     return h + "</section>\n";
 }
 
+// The paper's figure number as a number ("10" after "9"); 0 for none.
+int figure_order(const Figure& f) {
+    return std::atoi(f.number.c_str());
+}
+
 std::string index_html(const std::vector<Figure>& figures, const std::vector<Figure>& wind) {
     std::string h = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
                     "<title>Canopy gallery</title>\n<style>\n"
                     "body{font-family:sans-serif;margin:2em;background:#f4f4f0;color:#222}\n"
                     "section{display:flex;flex-wrap:wrap;gap:1.5em}\n"
-                    "figure{margin:0;width:384px}img{width:384px;background:#fff;border:1px solid #ccc}\n"
-                    "figcaption{font-size:0.9em;margin-top:0.4em}\n</style></head><body>\n"
+                    "figure{margin:0;width:min-content;min-width:256px}\n"
+                    "img{display:block;background:#fff;border:1px solid #ccc}\n"
+                    "figure.wide{width:auto;max-width:100%}figure.wide img{max-width:100%;height:auto}\n"
+                    "figcaption{font-size:0.9em;margin-top:0.4em}\n"
+                    "figcaption code{display:block;white-space:pre-wrap;overflow-wrap:anywhere;"
+                    "margin-top:0.3em;color:#445}\n</style></head><body>\n"
                     "<h1>Canopy gallery</h1>\n<p>The papers' figures as Canopy renders them. Every image is "
                     "deterministic: the same bytes on every machine.</p>\n";
-    // One paper's stills, in the order they came.
+    // One paper's stills and strips in the paper's order (by figure number;
+    // a figure's images in the order they came), each image at its own size
+    // with its caption and the command that makes it.
     auto section = [&](const char* title, const char* citation, gallery::Paper paper) {
         h += std::string("<h2>") + title + "</h2>\n<p>" + citation + "</p>\n<section>\n";
-        for (const Figure& f : figures) {
-            if (f.paper != paper || f.kind != FigureKind::Still) continue;
-            const std::string file = file_of(f);
-            h += "<figure><a href=\"" + html_escape(file) + "\"><img src=\"" + html_escape(file) +
-                 "\" alt=\"" + html_escape(f.caption) + "\"></a><figcaption>" + html_escape(f.caption) +
-                 "</figcaption></figure>\n";
+        std::vector<const Figure*> in;
+        for (const Figure& f : figures)
+            if (f.paper == paper && f.kind != FigureKind::Movie) in.push_back(&f);
+        std::stable_sort(in.begin(), in.end(), [](const Figure* a, const Figure* b) {
+            return figure_order(*a) < figure_order(*b);
+        });
+        for (const Figure* f : in) {
+            const std::string file = file_of(*f);
+            const bool wide = f->kind == FigureKind::Strip || f->command.rfind("(a) ", 0) == 0;
+            h += std::string("<figure") + (wide ? " class=\"wide\"" : "") + "><a href=\"" +
+                 html_escape(file) + "\"><img src=\"" + html_escape(file) + "\" alt=\"" +
+                 html_escape(f->caption) + "\"></a><figcaption>" + html_escape(f->caption) + "<code>" +
+                 html_escape(f->command) + "</code></figcaption></figure>\n";
         }
         h += "</section>\n";
     };
@@ -188,11 +201,18 @@ struct FigureWriter {
     int stills = 0, movie_frames = 0; // stills counts strips too
     size_t movies = 0;
     double movie_seconds = 0.0;
-    std::vector<size_t> frames; // per kept figure, its images
+    std::vector<size_t> frames;      // per kept figure, its images
+    std::vector<std::string> inputs; // the input files written
 
     Status operator()(Figure&& f) {
         if (f.images.empty())
             return make_error(ErrorKind::Internal, "gallery: figure " + f.name + " has no image");
+        for (const Figure::Input& in : f.inputs)
+            if (std::find(inputs.begin(), inputs.end(), in.name) == inputs.end()) {
+                if (Status s = io::write_png(dir + "/" + in.name, in.image); !s) return s;
+                inputs.push_back(in.name);
+            }
+        f.inputs = {};
         const std::string path = dir + "/" + f.name + ".png";
         if (f.kind == FigureKind::Movie) {
             io::ApngEncoder enc({1, f.fps, 0});

@@ -1,12 +1,17 @@
-// The stills of Dudley & Grimm's figures (gallery/blob_figures.hpp), moved
-// from cli/style_blobs.cpp's write_blob_gallery with the same pixels: each
-// image once written to DIR/NAME.png is now handed to the sink as NAME.
+// The stills of Dudley & Grimm's figures (gallery/blob_figures.hpp). Every
+// frame is drawn through scene::render from a scene::Scene, as `canopy
+// render` draws it (the same framing, the same defaults), and carries the
+// command line that makes the same pixels; a stage image names the
+// `--passes` file it is. A figure the paper prints as panels (a), (b), ...
+// is one image of its panels side by side, one command per panel.
 #include "gallery/blob_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,190 +21,286 @@
 #include "plant/presets.hpp"
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
+#include "scene/load_scene.hpp"
+#include "scene/render.hpp"
 
 namespace canopy::gallery {
 namespace {
 
-using npr::blobs::BlobOptions;
+constexpr int kSize = 512;
+
+// A blob frame of a preset, and the flags that give the same scene to
+// `canopy render` (after the preset, style and size).
+struct Shot {
+    scene::Scene scene;
+    std::string flags;
+};
+
+Shot shot_of(const char* preset) {
+    Shot s;
+    s.scene.tree.preset = preset;
+    s.scene.style = scene::Style::Blobs;
+    s.scene.width = s.scene.height = kSize;
+    s.flags = std::string("--preset ") + preset + " --style blobs --size " + std::to_string(kSize) + "x" +
+              std::to_string(kSize);
+    return s;
+}
+
+std::string command(const Shot& s, const std::string& file) {
+    return "canopy render " + s.flags + " -o " + file + ".png";
+}
+
+std::string passes_command(const Shot& s, const std::string& how) {
+    return "canopy render " + s.flags + " --passes passes/ -o frame.png  # " + how;
+}
+
+struct Drawn {
+    std::unique_ptr<scene::LoadedScene> loaded;
+    raster::ImageRGBA8 image;
+};
+
+Result<Drawn> draw(const Shot& s, raster::ThreadPool& pool, npr::blobs::BlobPasses* passes = nullptr) {
+    auto loaded = scene::load_scene(s.scene);
+    if (!loaded) return loaded.error();
+    scene::RenderOptions ro;
+    ro.pool = &pool;
+    ro.blob_passes = passes;
+    auto image = scene::render(s.scene, **loaded, ro);
+    if (!image) return image.error();
+    return Drawn{std::move(loaded.value()), std::move(image.value())};
+}
 
 Status still(const FigureSink& sink, std::string name, const char* number, std::string caption,
-             raster::ImageRGBA8 image) {
+             std::string command, raster::ImageRGBA8 image) {
     Figure f;
     f.name = std::move(name);
     f.paper = Paper::DudleyGrimm;
     f.number = number;
     f.caption = std::move(caption);
+    f.command = std::move(command);
     f.images.push_back(std::move(image));
     return sink(std::move(f));
 }
 
-Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
-    constexpr int kSize = 512;
-    struct Tree {
-        plant::GrownTree grown;
-        raster::Camera camera;
-        double division;
-    };
-    auto grow = [&](const char* name) -> Result<Tree> {
-        const plant::Preset* p = plant::find_preset(name);
-        if (!p) return make_error(ErrorKind::Internal, std::string("no preset ") + name);
-        auto g = plant::grow_preset(*p);
-        if (!g) return g.error();
-        const plant::Bounds b = plant::bounds_of(g->model);
-        raster::Camera cam =
-            raster::frame_bounds(glm::vec3(b.min), glm::vec3(b.max), -glm::vec3(p->camera_direction),
-                                 glm::vec3(0, 1, 0), 35.0f, kSize, kSize, 1.05f);
-        return Tree{std::move(g.value()), cam, p->division_diameter};
-    };
-    auto tree = grow("broadleaf");
-    if (!tree) return tree.error();
-    auto shot = [&](const Tree& t, BlobOptions o, const std::string& file, const char* number,
-                    const std::string& caption, npr::blobs::BlobPasses* passes = nullptr) -> Status {
-        o.division_diameter = t.division;
-        auto f = npr::blobs::render_blobs(t.grown.model, o, t.camera, pool, passes);
-        if (!f) return f.error();
-        return still(sink, file, number, caption, std::move(f->image));
-    };
-    BlobOptions base;
-    BlobOptions edges = base;
-    edges.silhouettes = true;
-    // Fig. 3: the detail pass itself (every group's leaves, photoreal, in
-    // painter's order over the trunk), without and with edges, and the
-    // textures it uses; not the blended frame.
-    auto detail_pass = [&](BlobOptions o, const std::string& file, const std::string& caption) -> Status {
-        o.division_diameter = tree->division;
-        npr::blobs::BlobPasses ps;
-        auto f = npr::blobs::render_blobs(tree->grown.model, o, tree->camera, pool, &ps);
-        if (!f) return f.error();
-        raster::ImageRGBA8 img = ps.structure;
-        if (img.width != f->image.width || img.height != f->image.height)
-            img = raster::ImageRGBA8(f->image.width, f->image.height);
-        for (const npr::blobs::BlobInfo& b : f->blobs)
-            for (const npr::blobs::BlobGroupPasses& g : ps.groups) {
-                if (g.id != b.id || g.detail.width != g.region.width || g.detail.height != g.region.height)
-                    continue;
-                for (int y = 0; y < g.region.height; ++y)
-                    for (int x = 0; x < g.region.width; ++x) {
-                        const int fx = g.region.x + x, fy = g.region.y + y;
-                        if (fx < 0 || fy < 0 || fx >= img.width || fy >= img.height) continue;
-                        // The pass is flattened on white for viewing: pure white is no leaf.
-                        const uint8_t* sp = g.detail.at(x, y);
-                        if (sp[0] == 255 && sp[1] == 255 && sp[2] == 255) continue;
-                        std::memcpy(img.at(fx, fy), sp, 4);
-                    }
-            }
-        return still(sink, file, "3", caption, std::move(img));
-    };
-    if (Status s = detail_pass(base, "blobs_fig3_edges_off",
-                               "Fig. 3: the detail pass, every group's leaves photoreal, without edges");
-        !s)
-        return s;
-    if (Status s =
-            detail_pass(edges, "blobs_fig3_edges_on", "Fig. 3: the detail pass with black silhouette edges");
-        !s)
-        return s;
-    {
-        BlobOptions o = base;
-        o.division_diameter = tree->division;
-        auto scene = npr::blobs::build_blob_scene(tree->grown.model, o);
-        if (!scene) return scene.error();
-        const raster::Mesh& m = scene->mesh.mesh;
-        const std::pair<uint16_t, const char*> kinds[] = {{plant::kLeafMaterial, "leaf"},
-                                                          {plant::kBarkMaterial, "bark"}};
-        for (const auto& [mat, kind] : kinds) {
-            if (mat >= m.materials.size()) continue;
-            const int t = m.materials[mat].texture;
-            if (t < 0 || size_t(t) >= m.textures.size()) continue;
-            const raster::Texture& tx = m.textures[size_t(t)];
-            raster::ImageRGBA8 img(tx.width, tx.height);
-            img.pixels = tx.rgba;
-            if (Status st = still(sink, std::string("blobs_fig3_texture_") + kind, "3",
-                                  std::string("Fig. 3: the ") + kind + " texture the detail pass uses",
-                                  std::move(img));
-                !st)
-                return st;
-        }
+// One figure of panels: each shot drawn, side by side, one command line each.
+Status panels(raster::ThreadPool& pool, const FigureSink& sink, const std::string& name, const char* number,
+              const std::string& caption, const std::vector<Shot>& shots,
+              std::vector<raster::ImageRGBA8>* images = nullptr) {
+    std::vector<raster::ImageRGBA8> own;
+    std::vector<raster::ImageRGBA8>& drawn = images ? *images : own;
+    drawn.clear();
+    std::string commands;
+    for (size_t i = 0; i < shots.size(); ++i) {
+        auto d = draw(shots[i], pool);
+        if (!d) return d.error();
+        drawn.push_back(std::move(d->image));
+        if (i) commands += "\n";
+        commands += std::string("(") + char('a' + i) + ") " +
+                    command(shots[i], name + "_" + std::string(1, char('a' + i)));
     }
+    return still(sink, name, number, caption, commands, side_by_side(drawn));
+}
+
+Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
+    const Shot tree = shot_of("broadleaf");
+    Shot edges = tree;
+    edges.scene.blobs.options.silhouettes = true;
+    edges.flags += " --silhouettes";
+
+    // Fig. 3, as the paper prints it: the textures used (left), the detail
+    // pass without edges (centre) and with them (right). The detail pass is
+    // every group's leaves photoreal (the --passes g_detail images), laid
+    // over the trunk in painter's order; not the blended frame.
+    {
+        std::vector<raster::ImageRGBA8> parts;
+        {
+            npr::blobs::BlobOptions o = tree.scene.blobs.options;
+            auto loaded = scene::load_scene(tree.scene);
+            if (!loaded) return loaded.error();
+            o.division_diameter = (*loaded)->draw().division_diameter;
+            auto bs = npr::blobs::build_blob_scene((*loaded)->tree(), o);
+            if (!bs) return bs.error();
+            const raster::Mesh& m = bs->mesh.mesh;
+            // The leaf texture above the bark texture, in one panel.
+            std::vector<const raster::Texture*> tex;
+            for (uint16_t mat : {plant::kLeafMaterial, plant::kBarkMaterial}) {
+                if (mat >= m.materials.size()) continue;
+                const int t = m.materials[mat].texture;
+                if (t >= 0 && size_t(t) < m.textures.size()) tex.push_back(&m.textures[size_t(t)]);
+            }
+            int w = 0, h = 0;
+            for (const raster::Texture* t : tex) {
+                w = std::max(w, t->width);
+                h += t->height + (h ? 8 : 0);
+            }
+            raster::ImageRGBA8 panel(std::max(w, 1), std::max(h, 1));
+            std::fill(panel.pixels.begin(), panel.pixels.end(), uint8_t(255));
+            int y0 = 0;
+            for (const raster::Texture* t : tex) {
+                for (int y = 0; y < t->height; ++y)
+                    std::memcpy(panel.at(0, y0 + y), &t->rgba[size_t(y) * size_t(t->width) * 4],
+                                size_t(t->width) * 4);
+                y0 += t->height + 8;
+            }
+            parts.push_back(std::move(panel));
+        }
+        for (const Shot* s : {&tree, static_cast<const Shot*>(&edges)}) {
+            // Drawn by the blob style itself, for its frame's blob list:
+            // the painter's order the detail images are laid down in.
+            auto loaded = scene::load_scene(s->scene);
+            if (!loaded) return loaded.error();
+            npr::blobs::BlobOptions o = s->scene.blobs.options;
+            o.division_diameter = (*loaded)->draw().division_diameter;
+            o.background = s->scene.background;
+            npr::blobs::BlobPasses ps;
+            auto f = npr::blobs::render_blobs((*loaded)->tree(), o, (*loaded)->camera, pool, &ps);
+            if (!f) return f.error();
+            raster::ImageRGBA8 img = ps.structure;
+            if (img.width != f->image.width || img.height != f->image.height)
+                img = raster::ImageRGBA8(f->image.width, f->image.height);
+            for (const npr::blobs::BlobInfo& bi : f->blobs)
+                for (const npr::blobs::BlobGroupPasses& g : ps.groups) {
+                    if (g.id != bi.id || g.detail.width != g.region.width ||
+                        g.detail.height != g.region.height)
+                        continue;
+                    for (int y = 0; y < g.region.height; ++y)
+                        for (int x = 0; x < g.region.width; ++x) {
+                            const int fx = g.region.x + x, fy = g.region.y + y;
+                            if (fx < 0 || fy < 0 || fx >= img.width || fy >= img.height) continue;
+                            // The pass is flattened on white for viewing: pure white is no leaf.
+                            const uint8_t* sp = g.detail.at(x, y);
+                            if (sp[0] == 255 && sp[1] == 255 && sp[2] == 255) continue;
+                            std::memcpy(img.at(fx, fy), sp, 4);
+                        }
+                }
+            parts.push_back(std::move(img));
+        }
+        const std::string how = "every passes/blob*_g_detail.png over passes/structure.png, back to front";
+        if (Status s = still(sink, "blobs_fig3", "3",
+                             "Fig. 3: (left) the leaf and bark textures the detail pass uses; (centre) the "
+                             "detail pass, every group's leaves photoreal, without edges; (right) with "
+                             "black silhouette edges",
+                             "(a) the built-in textures: the detail pass samples them (plant/texture)\n(b) " +
+                                 passes_command(tree, how) + "\n(c) " + passes_command(edges, how),
+                             side_by_side(parts));
+            !s)
+            return s;
+    }
+
+    // Fig. 4: the frame, then the largest blob's stages a-h.
     npr::blobs::BlobPasses passes;
-    if (Status s = shot(*tree, base, "blobs_fig4_frame", "4", "Fig. 4: the frame the blob stages come from",
-                        &passes);
+    auto frame = draw(tree, pool, &passes);
+    if (!frame) return frame.error();
+    if (Status s = still(sink, "blobs_fig4_frame", "4", "Fig. 4: the frame the blob stages come from",
+                         command(tree, "blobs_fig4_frame"), frame->image);
         !s)
         return s;
     if (!passes.groups.empty()) {
-        // The largest blob's stages a-h.
         size_t best = 0;
         for (size_t i = 0; i < passes.groups.size(); ++i)
             if (passes.groups[i].region.width * passes.groups[i].region.height >
                 passes.groups[best].region.width * passes.groups[best].region.height)
                 best = i;
         const auto& g = passes.groups[best];
-        // a) the group rendered (Phong under the scene lights, in flat material colours), not its id
-        // silhouette; g) is the same leaves photoreal.
+        // a) the group rendered (Phong under the scene lights, in flat
+        // material colours), not its id silhouette; g) is the same leaves
+        // photoreal.
         raster::ImageRGBA8 rendered;
         {
-            BlobOptions o = base;
-            o.division_diameter = tree->division;
-            auto scene = npr::blobs::build_blob_scene(tree->grown.model, o);
-            if (!scene) return scene.error();
+            npr::blobs::BlobOptions o = tree.scene.blobs.options;
+            o.division_diameter = frame->loaded->draw().division_diameter;
+            auto bs = npr::blobs::build_blob_scene(frame->loaded->tree(), o);
+            if (!bs) return bs.error();
             size_t k = 0;
-            while (k < scene->leafy.size() && scene->grouping.groups[scene->leafy[k]].id != g.id) ++k;
-            if (k == scene->leafy.size())
+            while (k < bs->leafy.size() && bs->grouping.groups[bs->leafy[k]].id != g.id) ++k;
+            if (k == bs->leafy.size())
                 return make_error(ErrorKind::Internal, "gallery: Fig. 4's group is gone");
-            raster::Mesh plain = scene->mesh.mesh;
+            raster::Mesh plain = bs->mesh.mesh;
             // Each material in its texture's mean colour (the scene's leaf and bark colours).
             for (size_t mi = 0; mi < plain.materials.size(); ++mi) {
                 plain.materials[mi].texture = -1;
-                if (mi == plant::kLeafMaterial) plain.materials[mi].diffuse = scene->leaf_colour;
-                if (mi == plant::kBarkMaterial) plain.materials[mi].diffuse = scene->bark_colour;
+                if (mi == plant::kLeafMaterial) plain.materials[mi].diffuse = bs->leaf_colour;
+                if (mi == plant::kBarkMaterial) plain.materials[mi].diffuse = bs->bark_colour;
             }
-            const raster::ClipMesh cm = raster::transform(plain, tree->camera, pool);
+            const raster::ClipMesh cm = raster::transform(plain, frame->loaded->camera, pool);
             raster::GBuffer gb;
-            if (Status st = npr::blobs::group_render(cm, scene->triangles[k], g.region, gb, pool); !st)
+            if (Status st = npr::blobs::group_render(cm, bs->triangles[k], g.region, gb, pool); !st)
                 return st;
             raster::ShadeOptions so;
             so.background = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
             raster::shade_phong(cm, gb, o.scene_lights, so, rendered, pool);
         }
-        const std::pair<const char*, const raster::ImageRGBA8*> st[] = {
-            {"a) render leaf group", &rendered},
-            {"b) shrink-wrap in the image plane", &g.shrink},
-            {"c) regional centres, screen-aligned mesh", &g.peaks},
-            {"d) blob mesh from the side", &g.side},
-            {"e) blob mesh, average leaf colour, scene lights", &g.abstract},
-            {"f) blob mesh, blend lights (alpha mask)", &g.mask},
-            {"g) the leaves, photoreal", &g.detail},
-            {"h) final blob billboard", &g.billboard}};
+        char id[16];
+        std::snprintf(id, sizeof id, "blob%03u", g.id);
+        const struct {
+            const char* caption;
+            const raster::ImageRGBA8* image;
+            const char* file; // in the passes folder
+        } st[] = {{"a) render leaf group", &rendered, nullptr},
+                  {"b) shrink-wrap in the image plane", &g.shrink, "b_shrink_wrap"},
+                  {"c) regional centres, screen-aligned mesh", &g.peaks, "c_peaks"},
+                  {"d) blob mesh from the side", &g.side, "d_side"},
+                  {"e) blob mesh, average leaf colour, scene lights", &g.abstract, "e_abstract"},
+                  {"f) blob mesh, blend lights (alpha mask)", &g.mask, "f_mask"},
+                  {"g) the leaves, photoreal", &g.detail, "g_detail"},
+                  {"h) final blob billboard", &g.billboard, "h_billboard"}};
         for (int i = 0; i < 8; ++i) {
-            if (Status s = still(sink, std::string("blobs_fig4") + char('a' + i), "4",
-                                 std::string("Fig. 4") + st[i].first, *st[i].second);
+            const std::string how =
+                st[i].file ? std::string("passes/") + id + "_" + st[i].file + ".png"
+                           : std::string("the group of passes/") + id +
+                                 "_a_group.png drawn alone under the scene lights in its materials' colours";
+            if (Status s =
+                    still(sink, std::string("blobs_fig4") + char('a' + i), "4",
+                          std::string("Fig. 4") + st[i].caption, passes_command(tree, how), *st[i].image);
                 !s)
                 return s;
         }
     }
-    auto bush = grow("bush");
-    if (!bush) return bush.error();
-    if (Status s = shot(*bush, base, "blobs_fig7_bush", "7", "Fig. 7: bush rendering"); !s) return s;
-    for (int n : {10, 20, 30}) {
-        BlobOptions o = base;
-        o.control_points = n;
-        if (Status s = shot(*tree, o, "blobs_fig8_" + std::to_string(n) + "_points", "8",
-                            "Fig. 8: " + std::to_string(n) + " control points");
+
+    // Fig. 7: the bush.
+    {
+        const Shot bush = shot_of("bush");
+        auto f = draw(bush, pool);
+        if (!f) return f.error();
+        if (Status s = still(sink, "blobs_fig7_bush", "7", "Fig. 7: bush rendering",
+                             command(bush, "blobs_fig7_bush"), std::move(f->image));
             !s)
             return s;
     }
+
+    // Fig. 8: (a) 10, (b) 20 (the default), (c) 30 control points.
     {
-        // Fig. 9: the default light (right and up) and its mirror image;
-        // the captions give how far apart the two frames are.
-        BlobOptions above = base, below = base;
-        below.blend_light.direction.x = -above.blend_light.direction.x;
-        below.blend_light.direction.y = -above.blend_light.direction.y;
-        above.division_diameter = below.division_diameter = tree->division;
-        auto a = npr::blobs::render_blobs(tree->grown.model, above, tree->camera, pool);
-        if (!a) return a.error();
-        auto b = npr::blobs::render_blobs(tree->grown.model, below, tree->camera, pool);
-        if (!b) return b.error();
+        std::vector<Shot> shots;
+        for (int n : {10, 20, 30}) {
+            Shot s = tree;
+            s.scene.blobs.options.control_points = n;
+            s.flags += " --control-points " + std::to_string(n);
+            shots.push_back(std::move(s));
+        }
+        if (Status s = panels(pool, sink, "blobs_fig8", "8",
+                              "Fig. 8: the number of control points in the outlines: (a) 10, (b) 20 (the "
+                              "default), (c) 30",
+                              shots);
+            !s)
+            return s;
+    }
+
+    // Fig. 9: (a) the default blend light (right and up of the viewer) and
+    // (b) its mirror image; the caption gives how far apart the two are.
+    {
+        Shot above = tree, below = tree;
+        const glm::vec3 d = above.scene.blobs.options.blend_light.direction;
+        below.scene.blobs.options.blend_light.direction = glm::vec3(-d.x, -d.y, d.z);
+        char flag[96];
+        std::snprintf(flag, sizeof flag, " --blend-light=%g,%g,%g", double(-d.x), double(-d.y), double(d.z));
+        below.flags += flag;
+        std::vector<raster::ImageRGBA8> two;
         // Mean |a - b| over R, G, B of the pixels either frame draws (not
         // the background, which the corner pixel shows).
+        auto a = draw(above, pool);
+        if (!a) return a.error();
+        auto b = draw(below, pool);
+        if (!b) return b.error();
         double sum = 0.0;
         size_t drawn = 0;
         const auto& pa = a->image.pixels;
@@ -212,31 +313,41 @@ Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
             ++drawn;
             for (size_t c = 0; c < 3; ++c) sum += std::abs(int(pa[i + c]) - int(pb[i + c])) / 3.0;
         }
-        char diff[96];
+        char diff[128];
         std::snprintf(diff, sizeof diff,
                       " (the two differ by %.1f/255 on average over the tree's %zu pixels)",
                       drawn ? sum / double(drawn) : 0.0, drawn);
+        two.push_back(std::move(a->image));
+        two.push_back(std::move(b->image));
         if (Status s =
-                still(sink, "blobs_fig9_above_right", "9",
-                      std::string("Fig. 9a: blend light above and right of the viewer (the default)") + diff,
-                      std::move(a->image));
-            !s)
-            return s;
-        if (Status s = still(sink, "blobs_fig9_below_left", "9",
-                             std::string("Fig. 9b: blend light below and left of the viewer") + diff,
-                             std::move(b->image));
+                still(sink, "blobs_fig9", "9",
+                      std::string("Fig. 9: the blending light (a) above and to the right of the viewer (the "
+                                  "default), (b) below and to the left") +
+                          diff,
+                      "(a) " + command(above, "blobs_fig9_a") + "\n(b) " + command(below, "blobs_fig9_b"),
+                      side_by_side(two));
             !s)
             return s;
     }
-    const std::pair<float, const char*> tones[] = {
-        {-1.0f, "black"}, {0.0f, "the leaf average"}, {1.0f, "white"}};
-    for (int i = 0; i < 3; ++i) {
-        BlobOptions o = edges;
-        o.silhouette_tone = tones[i].first;
-        if (i == 2) o.outline_color = glm::vec3(1.0f);
-        if (Status s = shot(*tree, o, "blobs_fig10_" + std::to_string(i + 1), "10",
-                            std::string("Fig. 10: silhouettes in ") + tones[i].second +
-                                (i == 2 ? ", white outline" : ", black outline"));
+
+    // Fig. 10: three silhouette styles.
+    {
+        std::vector<Shot> shots;
+        const std::pair<float, const char*> tones[] = {{-1.0f, "-1"}, {0.0f, "0"}, {1.0f, "1"}};
+        for (int i = 0; i < 3; ++i) {
+            Shot s = edges;
+            s.scene.blobs.options.silhouette_tone = tones[i].first;
+            s.flags += std::string(" --silhouette-tone ") + tones[i].second;
+            if (i == 2) {
+                s.scene.blobs.options.outline_color = glm::vec3(1.0f);
+                s.flags += " --outline-color white";
+            }
+            shots.push_back(std::move(s));
+        }
+        if (Status s = panels(pool, sink, "blobs_fig10", "10",
+                              "Fig. 10: the silhouette style: edges in (a) black, (b) the leaf average, both "
+                              "with black outlines, (c) white with a white outline",
+                              shots);
             !s)
             return s;
     }

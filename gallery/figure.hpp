@@ -39,17 +39,26 @@ enum class FigureKind {
 };
 
 struct Figure {
-    std::string name; // the file stem, unique in the gallery: "blobs_fig3_edges_off"
+    std::string name; // the file stem, unique in the gallery: "blobs_fig4_frame"
     Paper paper = Paper::DudleyGrimm;
     FigureKind kind = FigureKind::Still;
     std::string number;  // the paper's figure number as printed ("3", "10"); "" for the movies
     std::string caption; // for a movie, what tells it from its pair ("--coherence none")
     std::string group;   // movies: the row they are shown in ("Tree, turntable (96 frames at 24 fps)")
-    // The canopy command line that draws the same pixels; "" when no single
-    // command does (a still made of a style's internal passes).
+    // The canopy command line that draws the same pixels. A still of
+    // panels (side_by_side) has one line per panel, each "(a) canopy ...".
+    // A still made of a style's intermediate passes names the `--passes`
+    // command whose files it shows, and how (after " # ").
     std::string command;
     std::vector<raster::ImageRGBA8> images; // one for a still or strip; a movie's frames in order
-    int fps = 0;                            // movies: frames per second
+    // Files the command reads (a painting), written beside the figure
+    // under these names (`canopy gallery` writes each name once).
+    struct Input {
+        std::string name;
+        raster::ImageRGBA8 image;
+    };
+    std::vector<Input> inputs;
+    int fps = 0; // movies: frames per second
     // Movies: the flicker figures `canopy animate --report` gives for the same frames.
     std::optional<npr::animate::FlickerSummary> flicker;
     // Wind movies of the region style: how still the colour regions stay
@@ -57,6 +66,10 @@ struct Figure {
     std::optional<npr::animate::RegionStabilitySummary> stability;
     double render_seconds = 0.0; // movies: time spent drawing the frames (for a progress line, not a page)
 };
+
+// Panels (a), (b), ... left to right on white, `gutter` pixels apart and
+// around, tops aligned: one figure as the papers print theirs.
+raster::ImageRGBA8 side_by_side(const std::vector<raster::ImageRGBA8>& panels, int gutter = 8);
 
 // Takes a finished figure. An error stops the run that called it and is
 // that run's result.

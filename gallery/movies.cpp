@@ -326,6 +326,13 @@ Status draw_blob_movies(raster::ThreadPool& pool, const FigureSink& sink) {
                     ", the pair alone, magnified). Top, keyframed: blob " + std::to_string(c->front) +
                     " comes to the front over 8 frames. Bottom, --coherence none: the same frames, each "
                     "shrink-wrapped and sorted on its own.";
+                // Frame numbers are 0-based, as --frames takes them.
+                f.command =
+                    "(top) canopy animate --preset broadleaf --style blobs --size " + std::to_string(kSize) +
+                    "x" + std::to_string(kSize) + " --frame-count " + std::to_string(kStripShotFrames) +
+                    " --frames " + std::to_string(first) + "-" + std::to_string(first + kStripFrames - 1) +
+                    " -o fig6/frame_%04d.png  # the pair alone (the other blobs hidden), cropped to them, "
+                    "magnified\n(bottom) the same with --coherence none";
                 f.images.push_back(std::move(fig6->strip));
                 if (Status st = sink(std::move(f)); !st) return st;
             }

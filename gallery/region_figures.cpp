@@ -1,6 +1,7 @@
-// The colour-region figures of `canopy gallery` (gallery/region_figures.hpp),
-// moved from cli/gallery_regions.cpp with the same pixels: each image once
-// written to DIR/NAME.png is now handed to the sink as NAME.
+// The colour-region figures of `canopy gallery` (gallery/region_figures.hpp).
+// The frames are drawn by npr::regions with the options and the camera that
+// `canopy render` gives the command line each names; tests/gallery/
+// commands_test.cpp runs those lines and holds the figures to their pixels.
 #include "gallery/region_figures.hpp"
 
 #include <algorithm>
@@ -24,6 +25,8 @@
 #include "raster/primitives.hpp"
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
+#include "scene/load_scene.hpp"
+#include "scene/scene.hpp"
 
 namespace canopy::gallery {
 namespace {
@@ -96,6 +99,12 @@ void lay_over(raster::ImageRGBA8& under, const raster::ImageRGBA8& over, float o
     }
 }
 
+std::string hex(const Rgb8& c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "%02x%02x%02x", c[0], c[1], c[2]);
+    return buf;
+}
+
 // A swatch strip of the style's paints (the "mapping colours" of Fig. 1's
 // lower row): the base, then each layer in order, as wide bands.
 raster::ImageRGBA8 swatches(const RegionOptions& o) {
@@ -137,39 +146,57 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
     if (!narrow_grown) return narrow_grown.error();
     // A tree's view from its preset's camera side, turned by `turn` degrees
     // about +y, framing `extra` too (Fig. 5's spheres).
+    // Framed as `canopy render` frames a tree (scene::framing_points, the
+    // default field of view and margin).
     auto view_of = [&](const plant::TreeModel& m, glm::dvec3 d, double turn,
                        const plant::Bounds* extra = nullptr) {
-        plant::Bounds bb = plant::bounds_of(m);
-        if (extra && !extra->empty) {
-            bb.add(extra->min);
-            bb.add(extra->max);
+        std::vector<glm::vec3> pts;
+        const float pad = scene::framing_points(m, pts);
+        if (extra && !extra->empty)
+            for (int k = 0; k < 8; ++k)
+                pts.emplace_back(glm::vec3(k & 1 ? extra->max.x : extra->min.x,
+                                           k & 2 ? extra->max.y : extra->min.y,
+                                           k & 4 ? extra->max.z : extra->min.z));
+        glm::dvec3 t = d;
+        if (turn != 0.0) { // as `--azimuth` turns the view (scene::load_scene)
+            double az, el;
+            scene::angles_of(d, az, el);
+            t = scene::direction_from(az + turn, el);
         }
-        const double r = turn * (dmath::kPi / 180.0), c = dmath::cos(r), s = dmath::sin(r);
-        const glm::dvec3 t(c * d.x + s * d.z, d.y, -s * d.x + c * d.z);
-        return raster::frame_box(glm::vec3(bb.min), glm::vec3(bb.max), -glm::vec3(t), glm::vec3(0, 1, 0),
-                                 35.0f, kGallerySize, kGallerySize, 1.05f);
+        const scene::CameraSpec cs;
+        return raster::frame_points(pts, pad, -glm::vec3(t), glm::vec3(0, 1, 0), float(cs.fov), kGallerySize,
+                                    kGallerySize, float(cs.margin));
     };
     auto view = [&](double turn) { return view_of(tree, p->camera_direction, turn); };
     const raster::Camera front = view(0.0);
     // Hands one still to the sink: `name` is its file stem, `number` the paper's figure.
-    auto write = [&](raster::ImageRGBA8 img, std::string name, std::string number,
-                     std::string caption) -> Status {
+    auto write = [&](raster::ImageRGBA8 img, std::string name, std::string number, std::string caption,
+                     std::string command = {}, std::vector<Figure::Input> inputs = {}) -> Status {
         Figure fig;
+        fig.inputs = std::move(inputs);
         fig.name = std::move(name);
         fig.paper = Paper::Akagi;
         fig.number = std::move(number);
         fig.caption = std::move(caption);
+        fig.command = std::move(command);
         fig.images.push_back(std::move(img));
         return sink(std::move(fig));
     };
     auto shot = [&](const RegionOptions& o, const raster::Camera& cam, const std::string& name,
-                    const std::string& number, const std::string& caption,
+                    const std::string& number, const std::string& caption, const std::string& command,
                     npr::regions::RegionPasses* passes = nullptr) -> Status {
         auto f = npr::regions::render_regions(tree, o, cam, pool, passes);
         if (!f) return f.error();
         on_canvas(f->image);
-        return write(std::move(f->image), name, number, caption);
+        return write(std::move(f->image), name, number, caption, command);
     };
+    // The command of the paper preset's passes, which hold the SLF and mask images.
+    const std::string size = std::to_string(kGallerySize) + "x" + std::to_string(kGallerySize);
+    auto passes_of = [&](const std::string& preset, const std::string& file) {
+        return "canopy render --preset " + preset + " --style regions --regions-preset paper --size " + size +
+               " --passes passes/ -o frame.png  # passes/regions_" + file + ".png";
+    };
+    const std::string canvas = " --background '#eee9dc'";
     auto pass = [](const npr::regions::RegionPasses& ps,
                    const std::string& name) -> const raster::ImageRGBA8* {
         for (const auto& n : ps.images)
@@ -199,41 +226,68 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
         double rate;
         Landscape light;
         const char *name, *caption;
+        const char *style_flag, *rate_text;
+        const char* preset; // the tree's preset; nullptr = grown here
+        const char* light_name;
     };
     const Fig1 fig1[] = {
         {&tree, p->camera_direction, &*paper, 0.36, Landscape::Day, "regions_fig1_left",
          "Fig. 1 (left): the default tree, the nine-colour style (Table 2), facing rate 0.36, over a painted "
-         "landscape"},
+         "landscape",
+         "paper", "0.36", "broadleaf", "day"},
         {&narrow_grown->model, p->camera_direction, &*oil, 0.87, Landscape::Evening, "regions_fig1_centre",
          "Fig. 1 (centre): a narrower tree of the same grammar (BA 34, LR 0.88), the oil style, facing rate "
-         "0.87, over an evening landscape"},
+         "0.87, over an evening landscape",
+         "oil", "0.87", nullptr, "evening"},
         {&bush_grown->model, bush_preset->camera_direction, &*watercolor, 1.0, Landscape::Mist,
          "regions_fig1_right",
-         "Fig. 1 (right): the bush, the watercolour style, facing rate 1.0, over a misty landscape"},
+         "Fig. 1 (right): the bush, the watercolour style, facing rate 1.0, over a misty landscape",
+         "watercolor", "1", "bush", "mist"},
     };
     for (const Fig1& f1 : fig1) {
         RegionOptions o = *f1.style;
         o.facing_rate = f1.rate;
-        const raster::ImageRGBA8 painting = paint_landscape(kGallerySize * 5 / 4, kGallerySize, f1.light);
+        // The painting is the frame's size, as `--painting` makes the
+        // output the painting's size (the tree at its centre).
+        const raster::ImageRGBA8 painting = paint_landscape(kGallerySize, kGallerySize, f1.light);
         o.background = &painting;
-        o.background_x = (painting.width - kGallerySize) / 2;
+        o.background_x = 0;
         o.background_y = 0;
         npr::regions::RegionPasses ps;
         const bool left = f1.style == &*paper;
         auto f = npr::regions::render_regions(*f1.model, o, view_of(*f1.model, f1.direction, 0.0), pool,
                                               left ? &ps : nullptr);
         if (!f) return f.error();
-        CANOPY_TRY(write(std::move(f->image), f1.name, "1", f1.caption));
+        const std::string painting_file = std::string("landscape_") + f1.light_name + ".png";
+        CANOPY_TRY(write(
+            std::move(f->image), f1.name, "1", f1.caption,
+            f1.preset
+                ? "canopy render --preset " + std::string(f1.preset) + " --style regions --regions-preset " +
+                      f1.style_flag + " --facing-rate " + f1.rate_text + " --size " + size + " --painting " +
+                      painting_file + " -o " + f1.name + ".png"
+                : std::string("# the default grammar with #define BA 34 and LR 0.88, the ") + f1.style_flag +
+                      " style, --facing-rate " + f1.rate_text + ", over " + painting_file,
+            {{painting_file, painting}}));
         if (!left) continue;
-        // The lower row: layers A (the ground colour, everywhere on the leaves) and B, and the paints.
+        // The lower row: layer B's mask (over A, the ground colour under
+        // every leaf) beside the paints, as one figure.
+        std::vector<raster::ImageRGBA8> row;
+        std::string mask_file;
         for (const auto& n : ps.images)
-            if (n.name.rfind("mask_1_", 0) == 0)
-                CANOPY_TRY(write(n.image, "regions_fig1_layer_b", "1",
-                                 "Fig. 1 (lower row): the left result's layer B (" + paper->layers[0].name +
-                                     "), its mask in grey over A (" + "the ground colour under every leaf)"));
-        CANOPY_TRY(write(swatches(o), "regions_fig1_colours", "1",
-                         "Fig. 1 (lower row): the colours mapped in the left result, A (ground) then B-I in "
-                         "compositing order"));
+            if (n.name.rfind("mask_1_", 0) == 0) {
+                row.push_back(n.image);
+                mask_file = n.name;
+            }
+        raster::ImageRGBA8 sw = swatches(o);
+        row.push_back(std::move(sw));
+        CANOPY_TRY(
+            write(side_by_side(row), "regions_fig1_lower", "1",
+                  "Fig. 1 (lower row): (a) the left result's layer B (" + paper->layers[0].name +
+                      "), its mask in grey over A (the ground colour under every leaf); (b) the colours "
+                      "mapped, A (ground) then B-I in compositing order",
+                  "(a) " + passes_of("broadleaf", mask_file) +
+                      " (with --facing-rate 0.36)\n(b) the paints of --regions-preset paper "
+                      "(docs/regions.md, Table 2)"));
     }
 
     // Fig. 3-4: the diffuse SLF, and a layer that paints it.
@@ -251,10 +305,16 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
         if (!f) return f.error();
         if (const auto* img = pass(ps, "slf_diffuse"))
             CANOPY_TRY(write(*img, "regions_fig3_diffuse", "3",
-                             "Fig. 3: the diffuse SLF (leaf normal . light), grey"));
+                             "Fig. 3: the diffuse SLF (leaf normal . light), grey",
+                             passes_of("broadleaf", "slf_diffuse")));
         on_canvas(f->image);
         CANOPY_TRY(write(std::move(f->image), "regions_fig4_diffuse_colour", "4",
-                         "Fig. 4: a leaf green mapped to the diffuse SLF (ramp 0.3-0.9) over a dark ground"));
+                         "Fig. 4: a leaf green mapped to the diffuse SLF (ramp 0.3-0.9) over a dark ground",
+                         "canopy render --preset broadleaf --style regions --regions-preset paper --size " +
+                             size +
+                             " --regions-clear-layers --base-color 284634 --regions-layer "
+                             "'Diffuse Light:color=78b24a;diffuse=1,0,0,0;contrast=0.3,0.9'" +
+                             canvas + " -o regions_fig4_diffuse_colour.png"));
     }
 
     // Fig. 5: cluster spheres per generation and the spherical SLF they give.
@@ -280,20 +340,28 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
             if (!img) return img.error();
             lay_over(under->image, *img, 0.45f);
             const std::string gs = std::to_string(g);
-            CANOPY_TRY(write(std::move(under->image), "regions_fig5_spheres_g" + gs, "5",
-                             "Fig. 5: cluster spheres of generation " + gs +
-                                 " (centre C, radius R), shaded, over the tree"));
+            CANOPY_TRY(
+                write(std::move(under->image), "regions_fig5_spheres_g" + gs, "5",
+                      "Fig. 5: cluster spheres of generation " + gs +
+                          " (centre C, radius R), shaded, over the tree",
+                      "# the spheres of npr::regions::region_clusters (generation " + gs +
+                          "), shaded and laid at 45 % over the paper-preset frame, framed to hold them"));
             if (const auto* s = pass(ps, "slf_spherical_g" + gs))
                 CANOPY_TRY(write(*s, "regions_fig5_spherical_g" + gs, "5",
-                                 "Fig. 5: the spherical SLF of generation " + gs + ", grey"));
+                                 "Fig. 5: the spherical SLF of generation " + gs + ", grey",
+                                 passes_of("broadleaf", "slf_spherical_g" + gs)));
         }
-        // Fig. 6: each SLF as grey (generation 2, where clusters show).
-        if (const auto* s = pass(ps, "slf_diffuse"))
-            CANOPY_TRY(write(*s, "regions_fig6_diffuse", "6", "Fig. 6: diffuse SLF"));
-        for (const char* n : {"spherical", "centre", "view"})
-            if (const auto* s = pass(ps, std::string("slf_") + n + "_g2"))
-                CANOPY_TRY(write(*s, std::string("regions_fig6_") + n, "6",
-                                 std::string("Fig. 6: ") + n + " SLF, generation 2"));
+        // Fig. 6: each SLF as grey (generation 2, where clusters show), as
+        // one figure of panels.
+        std::vector<raster::ImageRGBA8> fig6;
+        std::string fig6_commands;
+        const char* const fig6_passes[] = {"slf_diffuse", "slf_spherical_g2", "slf_centre_g2", "slf_view_g2"};
+        for (const char* n : fig6_passes)
+            if (const auto* s = pass(ps, n)) {
+                fig6_commands +=
+                    std::string("(") + char('a' + fig6.size()) + ") " + passes_of("broadleaf", n) + "\n";
+                fig6.push_back(*s);
+            }
         {
             // Age on a tree whose leaves have graded path lengths (every leaf of
             // the default tree sits at one of two): the bush, over the whole tree.
@@ -302,11 +370,18 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
                 bush_grown->model, *paper, view_of(bush_grown->model, bush_preset->camera_direction, 0.0),
                 pool, &bp);
             if (!bf) return bf.error();
-            if (const auto* s = pass(bp, "slf_age_g1"))
-                CANOPY_TRY(
-                    write(*s, "regions_fig6_age", "6",
-                          "Fig. 6: age SLF, generation 1, on the bush, whose leaves have graded path lengths "
-                          "(eq. 7 as printed: light near the root, dark far along the branches)"));
+            if (const auto* s = pass(bp, "slf_age_g1")) {
+                fig6_commands +=
+                    std::string("(") + char('a' + fig6.size()) + ") " + passes_of("bush", "slf_age_g1");
+                fig6.push_back(*s);
+            }
+            CANOPY_TRY(
+                write(side_by_side(fig6), "regions_fig6", "6",
+                      "Fig. 6: each shading layer function, grey: (a) diffuse, (b) spherical, (c) centre "
+                      "distance, (d) view depth, all of generation 2; (e) age, generation 1, on the bush, "
+                      "whose leaves have graded path lengths (eq. 7 as printed: light near the root, dark "
+                      "far along the branches)",
+                      fig6_commands));
         }
 
         // Fig. 9: the masks of layers B-I and their synthesis over A.
@@ -320,9 +395,10 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
                     if (k + 1 < ps.shares.dominant.size())
                         std::snprintf(share, sizeof share, ", %.1f %% of the foliage",
                                       100.0 * ps.shares.dominant[k + 1]);
-                    CANOPY_TRY(write(
-                        n.image, "regions_fig9_mask_" + std::string(1, char(id - 'A' + 'a')), "9",
-                        std::string("Fig. 9: mask ") + id + " (" + paper->layers[k].name + share + ")"));
+                    CANOPY_TRY(
+                        write(n.image, "regions_fig9_mask_" + std::string(1, char(id - 'A' + 'a')), "9",
+                              std::string("Fig. 9: mask ") + id + " (" + paper->layers[k].name + share + ")",
+                              passes_of("broadleaf", n.name)));
                 }
         }
         on_canvas(f->image);
@@ -337,7 +413,9 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
         CANOPY_TRY(write(std::move(f->image), "regions_fig9_synthesis", "9",
                          "Fig. 9: the synthesis, layers B-I over A Ground Color (each colour's share of the "
                          "foliage: " +
-                             shares + ")"));
+                             shares + ")",
+                         "canopy render --preset broadleaf --style regions --regions-preset paper --size " +
+                             size + canvas + " -o regions_fig9_synthesis.png"));
     }
 
     // Fig. 7: one region's edge, hard (oil) and soft (watercolour).
@@ -352,7 +430,13 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
         o.layers = {l};
         CANOPY_TRY(shot(o, front, soft ? "regions_fig7_soft" : "regions_fig7_hard", "7",
                         soft ? "Fig. 7: soft contrast (points 0.38, 0.72)"
-                             : "Fig. 7: hard contrast (points 0.55, 0.56)"));
+                             : "Fig. 7: hard contrast (points 0.55, 0.56)",
+                        "canopy render --preset broadleaf --style regions --regions-preset paper --size " +
+                            size + " --regions-clear-layers --base-color " + hex(o.base_color) +
+                            " --regions-layer 'Light "
+                            "Side:color=b2e1d4;spherical=0.7,0.4,0.15,0;age=0.25,0,0,0;contrast=" +
+                            (soft ? "0.38,0.72" : "0.55,0.56") + "'" + canvas + " -o " +
+                            (soft ? "regions_fig7_soft" : "regions_fig7_hard") + ".png"));
     }
 
     // Fig. 10 and 11: Fig. 1's left and right trees from the left, the back
@@ -371,10 +455,20 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
             auto f = npr::regions::render_regions(*f1.model, o, view_of(*f1.model, f1.direction, turn), pool);
             if (!f) return f.error();
             on_canvas(f->image);
-            CANOPY_TRY(write(std::move(f->image), "regions_fig" + std::to_string(fig) + "_" + side,
-                             std::to_string(fig),
-                             "Fig. " + std::to_string(fig) + ": Fig. 1's " + (fig == 10 ? "left" : "right") +
-                                 " tree from the " + side + ", the light fixed in the world"));
+            // Printed to read back exactly (%.17g).
+            double az = 0.0, el = 0.0;
+            scene::angles_of(f1.direction, az, el);
+            char longitude[40], azimuth[40];
+            std::snprintf(longitude, sizeof longitude, "%.17g", o.light_longitude);
+            std::snprintf(azimuth, sizeof azimuth, "%.17g", az + turn);
+            CANOPY_TRY(write(
+                std::move(f->image), "regions_fig" + std::to_string(fig) + "_" + side, std::to_string(fig),
+                "Fig. " + std::to_string(fig) + ": Fig. 1's " + (fig == 10 ? "left" : "right") +
+                    " tree from the " + side + ", the light fixed in the world",
+                "canopy render --preset " + std::string(f1.preset) + " --style regions --regions-preset " +
+                    f1.style_flag + " --facing-rate " + f1.rate_text + " --size " + size + " --azimuth " +
+                    azimuth + " --world-light --light-longitude " + longitude + canvas + " -o regions_fig" +
+                    std::to_string(fig) + "_" + side + ".png"));
         }
     }
 #undef CANOPY_TRY

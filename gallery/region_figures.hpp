@@ -4,8 +4,12 @@
 // (gallery/landscape.hpp), so a reader can hold Canopy's output against the
 // paper's. The style itself is npr/regions; its flags are cli/style_regions.cpp.
 //
-// Promises: the figures come to the sink one at a time in paper order, each
-// named regions_fig<N>..., with the same pixels on every machine and at any
+// Each figure is framed as `canopy render` frames the tree and carries the
+// command line that draws its pixels (Figure::command; the few made here
+// alone say how), with the paintings that command reads (Figure::inputs).
+//
+// Promises: the figures come to the sink one at a time, each named
+// regions_fig<N>..., with the same pixels on every machine and at any
 // thread count; no file is read or written. An error (from drawing or from
 // the sink) stops the run and is returned; nothing is thrown. Thread
 // safety: no global state; `pool` serves this call alone while it runs, and

@@ -55,7 +55,10 @@ case $result in
   *" broken 0"*) ;;
   *) exit 1 ;;
 esac
-# Every image the gallery wrote is on the page, and the page shows some.
+# Every figure the gallery wrote is on the page (the paintings its commands
+# read, landscape*.png, are inputs, not figures), and the page shows some.
 count=${result#RESULT images }
 count=${count%% *}
-[ "$count" -ge 60 ] || { echo "test-gallery-page: only $count images on the page" >&2; exit 1; }
+figures=$(find "$dir" -name '*.png' ! -name 'landscape*' | wc -l)
+[ "$count" -eq "$figures" ] && [ "$count" -ge 50 ] ||
+  { echo "test-gallery-page: $count images on the page for $figures figure files" >&2; exit 1; }

@@ -1,8 +1,8 @@
 // gallery: the figure makers hand finished figures to a sink, in page order,
 // with the pixels `canopy gallery` writes (the hashes are `canopy hash` of
-// main's gallery files, before the figures moved out of cli/, and of the
-// `canopy animate` line a movie names), and an error from the sink stops the
-// run and comes back as its result.
+// what the `canopy render` or `canopy animate` line a figure names draws;
+// commands_test.cpp runs every still's), and an error from the sink stops
+// the run and comes back as its result.
 #include <catch2/catch.hpp>
 
 #include <stdexcept>
@@ -61,15 +61,17 @@ TEST_CASE("the blob stills come in page order with main's pixels, and the sink's
     CHECK(s.error().to_string().find("disk full") != std::string::npos);
     CHECK(c.calls == 3); // the third figure was refused and nothing came after it
     REQUIRE(c.seen.size() == 2);
-    CHECK(c.seen[0].name == "blobs_fig3_edges_off");
-    CHECK(c.seen[1].name == "blobs_fig3_edges_on");
+    CHECK(c.seen[0].name == "blobs_fig3");
+    CHECK(c.seen[1].name == "blobs_fig4_frame");
+    CHECK(c.seen[0].number == "3");
+    CHECK(c.seen[1].number == "4");
     for (const Seen& f : c.seen) {
         CHECK(f.kind == gallery::FigureKind::Still);
-        CHECK(f.number == "3");
         REQUIRE(f.hashes.size() == 1);
     }
-    CHECK(c.seen[0].hashes[0] == "9ca0c7fc6b29b365");
-    CHECK(c.seen[1].hashes[0] == "8e5638e4570a7502");
+    // Fig. 3's three panels; Fig. 4's frame is `canopy render --style blobs --size 512x512`'s.
+    CHECK(c.seen[0].hashes[0] == "021b8d8a71f6d0b4");
+    CHECK(c.seen[1].hashes[0] == "309e9a5a1d0ff988");
 }
 
 TEST_CASE("the first colour-region still is Fig. 1's left tree over its painted landscape") {
@@ -83,7 +85,7 @@ TEST_CASE("the first colour-region still is Fig. 1's left tree over its painted 
     CHECK(c.seen[0].name == "regions_fig1_left");
     CHECK(c.seen[0].number == "1");
     REQUIRE(c.seen[0].hashes.size() == 1);
-    CHECK(c.seen[0].hashes[0] == "d487d015b4ede3df");
+    CHECK(c.seen[0].hashes[0] == "ae8fc42eb936ec88"); // as its command draws it (commands_test.cpp)
 }
 
 TEST_CASE("a movie figure is the frames of the canopy animate line it names") {
