@@ -1,0 +1,133 @@
+// npr/blobs/blob_work: the seam between a blob frame (render_blobs.cpp: the
+// structure, the groups in parallel, the composite) and one blob's passes
+// (render_blob.cpp: group render, shrink-wrap, spline, height field, wash,
+// mask, detail, billboard), and what each worker keeps between blobs and
+// frames (blob_scratch.cpp). Private to npr/blobs, not installed: the API is
+// render_blobs.hpp.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "npr/blobs/attach.hpp"
+#include "npr/blobs/billboard.hpp"
+#include "npr/blobs/blend_mask.hpp"
+#include "npr/blobs/blob_shape.hpp"
+#include "npr/blobs/bspline.hpp"
+#include "npr/blobs/height_field.hpp"
+#include "npr/blobs/outline.hpp"
+#include "npr/blobs/outline_fit.hpp"
+#include "npr/blobs/render_blobs.hpp"
+#include "npr/blobs/shrink_wrap.hpp"
+#include "npr/common/polygon.hpp"
+
+namespace canopy::npr::blobs::work {
+
+using Clock = std::chrono::steady_clock;
+inline double since(Clock::time_point& t) {
+    const auto now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+}
+
+inline void reshape(raster::ImageRGBA8& im, int w, int h) {
+    im.width = w;
+    im.height = h;
+    im.pixels.resize(size_t(w) * size_t(h) * 4);
+}
+
+// Everything one blob needs besides its own buffers.
+struct Shared {
+    const BlobScene& scene;
+    const BlobOptions& opt;
+    const raster::Camera& camera;
+    const raster::ClipMesh& tree;
+    const raster::LightSet& blend;
+    OutlineStyle outline;
+    glm::vec3 ink_colour;
+    raster::WorkBudget* budget = nullptr;
+    int pad = 0; // room around a group's box for its outline (the regions' pad)
+};
+
+// One group's part of a frame, kept from frame to frame (its vectors keep
+// their storage).
+struct BlobOut {
+    bool visible = false;
+    Billboard billboard;
+    BlobInfo info;
+    Status status;
+    // The group's own branches up to its outline (attach.hpp): copies of the
+    // scene's segments, and which segment each is.
+    std::vector<plant::Segment> pieces;
+    std::vector<uint32_t> piece_source;
+};
+
+// A group drawn alone into `region` and shrink-wrapped, in region pixels.
+struct Wrap {
+    bool on_screen = false;
+    float depth = 1.0f;
+    glm::vec2 centre{0.0f};
+    float radius = 0.0f;
+    ShrinkWrap sw;
+    size_t outside = 0; // covered pixels outside the fitted outline (OutlineFit::Leaves)
+};
+
+// One worker's buffers, reused from blob to blob and from frame to frame
+// (they grow to the largest region the worker meets; equalize makes every
+// worker's as large as the largest), so a blob allocates nothing.
+struct Scratch {
+    raster::GBuffer group, blob;
+    CoverageMask cov;
+    std::vector<uint8_t> inside, need;
+    std::vector<uint32_t> prim;
+    std::vector<float> ink;
+    std::vector<int> span_begin, span_end;
+    std::vector<uint32_t> blob_tris;
+    raster::ImageRGBA8 abstract, mask, detail; // the mix is made over the detail
+    Wrap wrap;
+    std::vector<float> shrink;          // shrink_wrap's coordinates
+    std::vector<glm::vec2> poly, grown; // the outline; the one room_for_outline measures
+    BsplineScratch spline;
+    PolygonScratch fill;
+    FitScratch fit;
+    HeightField hf;
+    raster::Mesh blob_mesh;
+    std::vector<glm::dvec3> blob_vertices;
+    raster::ClipMesh blob_clip;
+    raster::DrawScratch draw;
+    OutlineScratch outline;
+    WashScratch wash;
+    PieceScratch pieces;
+};
+
+// After a frame, every worker's buffers grown to the largest of their kind
+// in any worker (blob_scratch.cpp).
+void equalize(std::vector<Scratch>& all, std::vector<size_t>& most);
+
+// Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap
+// and the fit (BlobOptions::outline_fit); with `shade` the render keeps what
+// the detail pass needs (barycentrics). A fitted outline that leaves less
+// than `pad` pixels of the region around it grows the region (charging
+// `budget` the new pixels): the group's pixels are moved into the bigger
+// buffer (the region already held all of them, so the new pixels are empty,
+// as a render there would leave them), the points with them, and the fit
+// checks the moved outline.
+Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
+                  raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc,
+                  Wrap& w, raster::WorkBudget* budget);
+
+// The region of a planned shape: the group's box and the control points'
+// box (interpolated points may leave the group's box), with `pad`.
+raster::Rect planned_region(raster::Rect box, const BlobShape& shape, int pad, int fw, int fh);
+
+// Group k's blob into `r` (its storage reused).
+void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShape* planned, Scratch& sc,
+                 BlobStageTimes& times, BlobGroupPasses* passes, BlobOut& r);
+
+// The outline widths for this frame: BlobOptions::outline_reference.
+std::pair<float, float> frame_outline_widths(const BlobOptions& o, const raster::Camera& camera);
+
+} // namespace canopy::npr::blobs::work

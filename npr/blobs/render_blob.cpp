@@ -1,0 +1,531 @@
+// One blob's passes (Dudley & Grimm §4.2, Fig. 4 a-h) for render_blobs.cpp:
+// the group drawn alone and shrink-wrapped, its outline, blob mesh, wash,
+// mask and detail, mixed and clipped into its billboard
+// (npr/blobs/blob_work.hpp).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "npr/blobs/attach.hpp"
+#include "npr/blobs/blob_work.hpp"
+#include "npr/blobs/detail.hpp"
+#include "npr/blobs/limits.hpp"
+#include "npr/common/draw.hpp"
+#include "raster/limits.hpp"
+#include "raster/shade.hpp"
+
+namespace canopy::npr::blobs::work {
+namespace {
+
+// The smallest of n depths, as a one-by-one std::min fold gives it. The
+// rasterizer never stores a NaN depth (empty pixels hold +inf), so the fold
+// is a minimum in float order, found here on integer keys (which order like
+// the floats and vectorise); only -0 and +0, equal as floats, tell the fold's
+// order apart: it keeps the first zero, so a zero result is looked up.
+float min_depth(const float* d, size_t n) {
+    int32_t m = std::numeric_limits<int32_t>::max();
+    for (size_t i = 0; i < n; ++i) {
+        int32_t b;
+        std::memcpy(&b, d + i, 4);
+        const int32_t key = b ^ ((b >> 31) & 0x7fffffff);
+        m = key < m ? key : m;
+    }
+    if (n == 0) return std::numeric_limits<float>::infinity();
+    const int32_t bits = m ^ ((m >> 31) & 0x7fffffff);
+    float r;
+    std::memcpy(&r, &bits, 4);
+    if (r == 0.0f)
+        for (size_t i = 0; i < n; ++i)
+            if (d[i] == 0.0f) return d[i];
+    return r;
+}
+
+// 0 .. triangle count - 1 of the mesh, in `buf`.
+const std::vector<uint32_t>& blob_triangles(const raster::Mesh& m, std::vector<uint32_t>& buf) {
+    buf.resize(m.triangle_count());
+    for (size_t t = 0; t < buf.size(); ++t) buf[t] = uint32_t(t);
+    return buf;
+}
+
+void side_view(const raster::Mesh& blob, const raster::Camera& cam, int w, int h, raster::ImageRGBA8& out) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const glm::vec3& p : blob.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::vec3 c = (lo + hi) * 0.5f;
+    const float r = glm::length(hi - lo) * 0.5f + 1e-6f;
+    const glm::mat3 rot = glm::transpose(glm::mat3(cam.view));
+    const glm::vec3 right = rot[0], up = rot[1];
+    raster::Camera side = raster::look_at_ortho(c + right * (3.0f * r), c, up, r * 1.1f, w, h, r, 5.0f * r);
+    raster::ThreadPool one(1);
+    raster::Mesh m = blob;
+    m.materials[0].diffuse = glm::vec3(0.75f);
+    raster::ClipMesh cm = raster::transform(m, side, one);
+    raster::GBuffer g;
+    if (!raster::rasterize(cm, {}, g, one)) return;
+    raster::ShadeOptions so;
+    so.background = glm::vec4(1.0f);
+    raster::LightSet ls;
+    ls.ambient = glm::vec3(0.25f);
+    raster::Light l;
+    l.vector = right + up * 0.5f;
+    l.diffuse = 0.75f;
+    l.specular = 0.0f;
+    ls.lights.push_back(l);
+    raster::shade_phong(cm, g, ls, so, out, one);
+}
+
+// The region grown to hold the outline through `points` (region pixels)
+// with `pad` pixels of room, clamped to the frame.
+raster::Rect room_for_outline(raster::Rect region, const std::vector<glm::vec2>& points,
+                              const BlobOptions& opt, int pad, int fw, int fh, Scratch& sc) {
+    std::vector<glm::vec2>& poly = sc.grown;
+    bspline_closed(points, opt.spline_samples, true, opt.outline_curve, poly, sc.spline);
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (const glm::vec2& p : poly) {
+        x0 = std::min(x0, p.x);
+        y0 = std::min(y0, p.y);
+        x1 = std::max(x1, p.x);
+        y1 = std::max(y1, p.y);
+    }
+    if (!(x1 >= x0 && y1 >= y0)) return region;
+    const float lim = 1e6f;
+    const int bx0 = std::max(0, std::min(region.x, region.x + int(std::floor(std::max(x0, -lim))) - pad));
+    const int by0 = std::max(0, std::min(region.y, region.y + int(std::floor(std::max(y0, -lim))) - pad));
+    const int bx1 = std::min(
+        fw, std::max(region.x + region.width, region.x + int(std::ceil(std::min(x1, lim))) + pad + 1));
+    const int by1 = std::min(
+        fh, std::max(region.y + region.height, region.y + int(std::ceil(std::min(y1, lim))) + pad + 1));
+    return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
+}
+
+// One plane of a G-buffer over `from` grown in place to `to` (which holds
+// it): each pixel moves to its place in the bigger rows, the new pixels take
+// `empty`, as a G-buffer resized to `to` and copied into would hold. The
+// rows move last to first, so none is overwritten before it has moved.
+template <class T>
+void grow_plane(std::vector<T>& v, raster::Rect from, raster::Rect to, T empty) {
+    const size_t W = size_t(from.width), GW = size_t(to.width);
+    const size_t dx = size_t(from.x - to.x), dy = size_t(from.y - to.y);
+    v.resize(GW * size_t(to.height), empty);
+    for (size_t y = size_t(from.height); y-- > 0;) {
+        const size_t a = y * W, b = (y + dy) * GW + dx;
+        if (a != b)
+            std::copy_backward(v.begin() + ptrdiff_t(a), v.begin() + ptrdiff_t(a + W),
+                               v.begin() + ptrdiff_t(b + W));
+    }
+    for (size_t y = 0; y < size_t(to.height); ++y) {
+        T* row = v.data() + y * GW;
+        if (y < dy || y >= dy + size_t(from.height)) {
+            std::fill(row, row + GW, empty);
+        } else {
+            std::fill(row, row + dx, empty);
+            std::fill(row + dx + W, row + GW, empty);
+        }
+    }
+}
+
+} // namespace
+
+// Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap
+// and the fit (BlobOptions::outline_fit); with `shade` the render keeps what
+// the detail pass needs (barycentrics). A fitted outline that leaves less
+// than `pad` pixels of the region around it grows the region (charging
+// `budget` the new pixels): the group's pixels are moved into the bigger
+// buffer (the region already held all of them, so the new pixels are empty,
+// as a render there would leave them), the points with them, and the fit
+// checks the moved outline.
+Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
+                  raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc,
+                  Wrap& w, raster::WorkBudget* budget) {
+    raster::ThreadPool one(1);
+    w.on_screen = false;
+    w.centre = glm::vec2(0.0f);
+    w.radius = 0.0f;
+    w.outside = 0;
+    w.sw.centre = glm::vec2(0.0f);
+    w.sw.radius = 0.0f;
+    raster::GBuffer& g = sc.group;
+    if (Status s = group_render(tree, tris, region, g, one, budget, closed, shade, &sc.draw); !s) return s;
+    CoverageMask& cov = sc.cov;
+    auto coverage = [&] {
+        const size_t npix = size_t(region.width) * size_t(region.height);
+        cov.width = region.width;
+        cov.height = region.height;
+        cov.covered.resize(npix);
+        const uint32_t* id = g.id.data();
+        uint8_t* covered = cov.covered.data();
+        for (size_t i = 0; i < npix; ++i) covered[i] = id[i] != 0;
+    };
+    coverage();
+    w.depth = min_depth(g.depth.data(), size_t(region.width) * size_t(region.height));
+    w.on_screen = std::isfinite(w.depth);
+    if (!w.on_screen || !shrink) return {};
+    w.centre = coverage_centroid(cov);
+    w.radius = enclosing_radius(cov, w.centre);
+    shrink_wrap(cov, w.centre, w.radius, opt.control_points, opt.shrink_step, opt.scalar_reference, w.sw,
+                sc.shrink);
+    if (opt.outline_fit != OutlineFit::Leaves) return {};
+    outermost_points(cov, w.sw);
+    w.outside = fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference,
+                              sc.inside, sc.fit);
+    const raster::Rect grown =
+        room_for_outline(region, w.sw.points, opt, pad, tree.camera.width, tree.camera.height, sc);
+    if (grown.x == region.x && grown.y == region.y && grown.width == region.width &&
+        grown.height == region.height)
+        return {};
+    const int64_t more =
+        int64_t(grown.width) * int64_t(grown.height) - int64_t(region.width) * int64_t(region.height);
+    if (Status s = raster::charge(budget, uint64_t(std::max<int64_t>(more, 0))); !s) return s;
+    const int dx = region.x - grown.x, dy = region.y - grown.y;
+    grow_plane(g.depth, region, grown, std::numeric_limits<float>::infinity());
+    grow_plane(g.id, region, grown, 0u);
+    grow_plane(g.prim, region, grown, 0u);
+    grow_plane(g.b1, region, grown, 0.0f);
+    grow_plane(g.b2, region, grown, 0.0f);
+    g.width = grown.width;
+    g.height = grown.height;
+    g.origin_x = grown.x;
+    g.origin_y = grown.y;
+    region = grown;
+    coverage();
+    const glm::vec2 shift = glm::vec2(float(dx), float(dy));
+    w.centre += shift;
+    w.sw.centre = w.centre;
+    for (glm::vec2& p : w.sw.points) p += shift;
+    w.outside = fit_to_leaves(cov, w.sw, opt.spline_samples, opt.outline_curve, opt.scalar_reference,
+                              sc.inside, sc.fit);
+    return {};
+}
+
+// The region of a planned shape: the group's box and the control points'
+// box (interpolated points may leave the group's box), with `pad`.
+raster::Rect planned_region(raster::Rect box, const BlobShape& shape, int pad, int fw, int fh) {
+    float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+    for (const glm::vec2& p : shape.points) {
+        x0 = std::min(x0, p.x);
+        y0 = std::min(y0, p.y);
+        x1 = std::max(x1, p.x);
+        y1 = std::max(y1, p.y);
+    }
+    if (!(x1 >= x0)) return box;
+    int bx0 = std::max(0, int(std::floor(std::max(x0, -1e6f))) - pad);
+    int by0 = std::max(0, int(std::floor(std::max(y0, -1e6f))) - pad);
+    int bx1 = std::min(fw, int(std::ceil(std::min(x1, 1e6f))) + pad + 1);
+    int by1 = std::min(fh, int(std::ceil(std::min(y1, 1e6f))) + pad + 1);
+    if (box.width > 0) {
+        bx0 = std::min(bx0, box.x);
+        by0 = std::min(by0, box.y);
+        bx1 = std::max(bx1, box.x + box.width);
+        by1 = std::max(by1, box.y + box.height);
+    }
+    if (bx1 <= bx0 || by1 <= by0) return raster::Rect{};
+    return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
+}
+
+// Group k's blob into `r` (its storage reused).
+void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShape* planned, Scratch& sc,
+                 BlobStageTimes& times, BlobGroupPasses* passes, BlobOut& r) {
+    r.visible = false;
+    r.status = {};
+    r.billboard.fade_under.clear();
+    r.info.control_points.clear();
+    r.info.missed_points = 0;
+    r.info.outside_pixels = 0;
+    r.pieces.clear();
+    r.piece_source.clear();
+    raster::ThreadPool one(1);
+    auto t = Clock::now();
+    const plant::LeafGroup& group = sh.scene.grouping.groups[sh.scene.leafy[k]];
+    const std::vector<uint32_t>& tris = sh.scene.triangles[k];
+    if (planned && !planned->visible) return;
+    if (region.width <= 0) return;
+    raster::GBuffer& g = sc.group;
+    Wrap& w = sc.wrap;
+    if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.pad, sh.opt, !planned,
+                              true, sc, w, sh.budget);
+        !s) {
+        r.status = s;
+        return;
+    }
+    const int W = region.width, H = region.height;
+    const size_t npix = size_t(W) * size_t(H);
+    CoverageMask& cov = sc.cov;
+    const glm::vec2 origin(float(region.x), float(region.y));
+    float depth = w.depth;
+    if (planned) {
+        // The shape comes from the keyframes; the pixels (the detail) are this frame's.
+        depth = planned->depth;
+        w.centre = planned->centre - origin;
+        w.sw.points.resize(planned->points.size());
+        for (size_t i = 0; i < planned->points.size(); ++i) w.sw.points[i] = planned->points[i] - origin;
+        w.sw.landed.assign(planned->points.size(), 1);
+        w.sw.steps.assign(planned->points.size(), 0);
+        float rr = 0.0f;
+        for (const glm::vec2& p : w.sw.points) rr = std::max(rr, glm::length(p - w.centre));
+        w.radius = rr;
+    }
+    times.group_render += since(t);
+    if (!planned && !w.on_screen) return; // nothing on screen
+
+    // Shrink-wrap and outline.
+    const glm::vec2 centre = w.centre;
+    const float radius = w.radius;
+    const ShrinkWrap& sw = w.sw;
+    times.shrink_wrap += since(t);
+    std::vector<glm::vec2>& poly = sc.poly;
+    bspline_closed(sw.points, sh.opt.spline_samples, sh.opt.scalar_reference, sh.opt.outline_curve, poly,
+                   sc.spline);
+    std::vector<uint8_t>& inside = sc.inside;
+    fill_polygon(poly, W, H, inside, sc.fill);
+    times.spline += since(t);
+
+    // Blob geometry: peaks, height field, mesh at the group's depth.
+    std::array<glm::vec2, 3> peaks;
+    if (planned)
+        for (size_t i = 0; i < 3; ++i) peaks[i] = planned->peaks[i] - origin;
+    else
+        peaks = peak_centres(sw.points, centre);
+    double mean_r = 0.0;
+    for (const glm::vec2& p : sw.points) mean_r += double(glm::length(p - centre));
+    mean_r /= double(std::max<size_t>(sw.points.size(), 1));
+    const float sigma = std::max(1.0f, sh.opt.gaussian_width * float(mean_r));
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (const glm::vec2& p : poly) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    lo = glm::max(lo - 2.0f, glm::vec2(0.0f)) + origin;
+    hi = glm::min(hi + 2.0f, glm::vec2(float(W), float(H))) + origin;
+    std::array<glm::vec2, 3> fpeaks{peaks[0] + origin, peaks[1] + origin, peaks[2] + origin};
+    HeightField& hf = sc.hf;
+    height_field(lo, hi, fpeaks, sigma, limits::kHeightFieldCells, hf);
+    float vz = view_depth(sh.camera, glm::vec3(group.centre));
+    if (!(vz < 0.0f)) vz = -1e-3f;
+    raster::Mesh& blob = sc.blob_mesh;
+    blob_mesh(hf, sh.camera, vz, sh.opt.blob_height, sh.scene.leaf_colour, blob, sc.blob_vertices);
+    raster::ClipMesh& bcm = sc.blob_clip;
+    raster::transform(blob, sh.camera, one, bcm);
+    raster::GBuffer& bg = sc.blob;
+    // The blob mesh lies over the outline's box: drawn only there (a
+    // sub-rectangle gives the pixels a whole-frame draw gives), the rest of
+    // the region is empty.
+    raster::DrawOptions bd;
+    bd.scratch = &sc.draw;
+    {
+        raster::Rect box = screen_rect(bcm, blob_triangles(blob, sc.blob_tris), 1);
+        const int x0 = std::max(box.x, region.x), y0 = std::max(box.y, region.y);
+        const int x1 = std::min(box.x + box.width, region.x + region.width);
+        const int y1 = std::min(box.y + box.height, region.y + region.height);
+        bd.region = x1 > x0 && y1 > y0 ? raster::Rect{x0, y0, x1 - x0, y1 - y0} : region;
+    }
+    // With passes to keep, the blob's G-buffer, wash and mask are kept
+    // whole; otherwise they are made tile by tile, mixed at once (below).
+    const bool all = passes != nullptr;
+    if (all) {
+        if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
+            r.status = s;
+            return;
+        }
+    }
+    times.geometry += since(t);
+
+    // The outline's ink first: where it is 1 the billboard is the ink alone.
+    std::vector<float>& ink = sc.ink;
+    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference, &sc.outline);
+    std::vector<uint8_t>& need = sc.need;
+    need.resize(npix);
+    for (size_t i = 0; i < npix; ++i) need[i] = uint8_t(inside[i] & uint8_t(ink[i] != 1.0f));
+    times.outline += since(t);
+
+    // Wash, mask, detail. The billboard shows the mix only inside the
+    // outline and not under full ink (clip_to_outline: there the mix is
+    // multiplied by 1 - ink = 0), so without passes to keep, the wash, the
+    // mask and the detail are shaded only where `need`; the other pixels of
+    // these images take their empty values and never reach the billboard.
+    raster::ShadeOptions so;
+    so.scalar_reference = sh.opt.scalar_reference;
+    so.background = glm::vec4(0.0f);
+    raster::ImageRGBA8 &abstract = sc.abstract, &mask = sc.mask, &detail = sc.detail;
+    WashOptions wo;
+    wo.only = all ? nullptr : need.data();
+    wo.out = region;
+    wo.scalar_reference = sh.opt.scalar_reference;
+    wo.scratch = &sc.wash;
+    if (all)
+        shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask,
+                            wo);
+    reshape(detail, W, H);
+    if (all) {
+        raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+    } else {
+        // The group's triangles outside the outline are dropped for the
+        // Phong pass (nothing reads g.prim after it but the silhouettes,
+        // which must still see every leaf's neighbours: they get a copy).
+        if (sh.opt.silhouettes) {
+            sc.prim.resize(npix);
+            for (size_t i = 0; i < npix; ++i) sc.prim[i] = need[i] ? g.prim[i] : 0u;
+            std::swap(sc.prim, g.prim);
+        } else {
+            uint32_t* prim = g.prim.data();
+            const uint8_t* in = need.data();
+            for (size_t i = 0; i < npix; ++i) prim[i] = in[i] ? prim[i] : 0u;
+        }
+        raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
+        if (sh.opt.silhouettes) std::swap(sc.prim, g.prim);
+    }
+    if (sh.opt.silhouettes)
+        draw_silhouettes(g, sh.scene.mesh.triangle_element,
+                         silhouette_colour(sh.scene.leaf_colour, sh.opt.silhouette_tone), detail);
+    if (passes) {
+        passes->detail = detail;
+        flatten(passes->detail, {255, 255, 255, 255});
+    }
+    // Empty detail pixels take the wash. The mix is per byte, so it is made
+    // only over each row's span of inside pixels, the only ones
+    // clip_to_outline reads (the rest of `combined` is left as it was).
+    raster::ImageRGBA8& detail_filled = detail;
+    std::vector<int>&x0s = sc.span_begin, &x1s = sc.span_end;
+    x0s.assign(size_t(H), 0);
+    x1s.assign(size_t(H), 0);
+    for (int y = 0; y < H; ++y) {
+        const uint8_t* in = inside.data() + size_t(y) * size_t(W);
+        int x0 = 0, x1 = W;
+        while (x0 < W && !in[x0]) ++x0;
+        while (x1 > x0 && !in[x1 - 1]) --x1;
+        x0s[size_t(y)] = x0;
+        x1s[size_t(y)] = x1;
+        if (!all) continue;
+        for (size_t i = size_t(y) * size_t(W) + size_t(x0), end = size_t(y) * size_t(W) + size_t(x1); i < end;
+             ++i)
+            if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
+    }
+    times.shading += since(t);
+
+    // In place over the detail: the mix reads each byte before it writes it,
+    // and nothing reads the detail after (a fifth less memory per worker).
+    raster::ImageRGBA8& combined = detail_filled;
+    if (!all) {
+        // The wash and the mask tile by tile, each pixel mixed at once (the
+        // same bytes as the whole images, the fill and the mix below).
+        WashMix wm;
+        wm.colour = sh.scene.leaf_colour;
+        wm.scene = &sh.opt.scene_lights;
+        wm.blend = &sh.blend;
+        wm.out = region;
+        wm.need = need.data();
+        wm.covered = cov.covered.data();
+        wm.amount = sh.opt.detail;
+        wm.detail = &detail;
+        wm.scalar_reference = sh.opt.scalar_reference;
+        wm.scratch = &sc.wash;
+        if (Status s = wash_and_mix(bcm, blob, bd, wm, one); !s) {
+            r.status = s;
+            return;
+        }
+        for (int y = 0; y < H; ++y) mix_unshaded(wm, y, x0s[size_t(y)], x1s[size_t(y)]);
+    }
+    for (int y = 0; all && y < H; ++y) {
+        const size_t at = (size_t(y) * size_t(W) + size_t(x0s[size_t(y)])) * 4;
+        const size_t bytes = size_t(x1s[size_t(y)] - x0s[size_t(y)]) * 4;
+        if (sh.opt.scalar_reference)
+            combine_scalar(&abstract.pixels[at], &mask.pixels[at], &detail_filled.pixels[at], sh.opt.detail,
+                           &combined.pixels[at], bytes);
+        else
+            combine_simd(&abstract.pixels[at], &mask.pixels[at], &detail_filled.pixels[at], sh.opt.detail,
+                         &combined.pixels[at], bytes);
+    }
+    times.combine += since(t);
+
+    r.billboard.id = group.id;
+    r.billboard.depth = depth;
+    {
+        const glm::vec4 c = sh.camera.view_proj() * glm::vec4(glm::vec3(group.centre), 1.0f);
+        r.billboard.centre_depth = c.w > 0.0f ? c.z / c.w * 0.5f + 0.5f : depth;
+    }
+    // Kept to the drawn pixels' box until the composite (the passes show
+    // the whole region).
+    raster::Rect crop;
+    clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image, &r.billboard.span_begin,
+                    &r.billboard.span_end, all ? nullptr : &crop);
+    r.billboard.region =
+        all ? region : raster::Rect{region.x + crop.x, region.y + crop.y, crop.width, crop.height};
+    if (planned && planned->alpha < 1.0f) // fading in or out
+        for (size_t i = 3; i < r.billboard.image.pixels.size(); i += 4)
+            r.billboard.image.pixels[i] =
+                raster::to_u8(float(r.billboard.image.pixels[i]) / 255.0f * planned->alpha);
+    times.outline += since(t);
+
+    r.visible = true;
+    r.info.id = group.id;
+    r.info.region = region;
+    r.info.depth = depth;
+    r.info.outside_pixels = planned ? 0 : w.outside;
+    for (size_t i = 0; i < sw.points.size(); ++i) {
+        r.info.control_points.push_back(sw.points[i] + origin);
+        if (!sw.landed[i]) ++r.info.missed_points;
+    }
+    if (sh.opt.attach_branches && !sh.scene.segments.empty()) {
+        attached_pieces(sh.scene, k, sh.opt.structure_level, sh.camera, region, inside, r.pieces,
+                        r.piece_source, &sc.pieces);
+        times.attach += since(t);
+    }
+
+    if (passes) {
+        passes->id = group.id;
+        passes->region = region;
+        raster::ShadeOptions white;
+        white.background = glm::vec4(1.0f);
+        raster::shade_ids(g, white, passes->group);
+        passes->shrink = raster::ImageRGBA8(W, H);
+        raster::shade_flat(g, glm::vec4(0.55f, 0.6f, 0.55f, 1.0f), white, passes->shrink);
+        for (int i = 0; i < int(sw.points.size()); ++i) {
+            const glm::vec2 s0 = start_point(centre, radius, i, int(sw.points.size()));
+            draw_line(passes->shrink, s0, sw.points[size_t(i)], {200, 200, 200, 255});
+        }
+        for (size_t i = 0; i < poly.size(); ++i)
+            draw_line(passes->shrink, poly[i], poly[(i + 1) % poly.size()], {30, 60, 220, 255});
+        for (size_t i = 0; i < sw.points.size(); ++i)
+            draw_dot(passes->shrink, sw.points[i], 2,
+                     sw.landed[i] ? Rgba8{220, 30, 30, 255} : Rgba8{240, 160, 0, 255});
+        draw_dot(passes->shrink, centre, 2, {0, 0, 0, 255});
+        passes->peaks = raster::ImageRGBA8(W, H);
+        fill_image(passes->peaks, {255, 255, 255, 255});
+        for (size_t i = 0; i < inside.size(); ++i)
+            if (inside[i]) std::copy_n(&mask.pixels[i * 4], 4, &passes->peaks.pixels[i * 4]);
+        const int n = hf.cells + 1;
+        auto gp = [&](int i, int j) {
+            return glm::vec2(hf.lo.x + (hf.hi.x - hf.lo.x) * float(i) / float(hf.cells),
+                             hf.lo.y + (hf.hi.y - hf.lo.y) * float(j) / float(hf.cells)) -
+                   origin;
+        };
+        for (int j = 0; j < n; ++j) draw_line(passes->peaks, gp(0, j), gp(hf.cells, j), {170, 170, 200, 255});
+        for (int i = 0; i < n; ++i) draw_line(passes->peaks, gp(i, 0), gp(i, hf.cells), {170, 170, 200, 255});
+        for (size_t i = 0; i < poly.size(); ++i)
+            draw_line(passes->peaks, poly[i], poly[(i + 1) % poly.size()], {30, 60, 220, 255});
+        const Rgba8 pc[3] = {{220, 30, 30, 255}, {30, 160, 30, 255}, {30, 30, 220, 255}};
+        for (size_t i = 0; i < sw.points.size(); ++i)
+            draw_dot(passes->peaks, sw.points[i], 1, pc[(3 * i) / sw.points.size()]);
+        for (int i = 0; i < 3; ++i) draw_dot(passes->peaks, peaks[size_t(i)], 3, pc[i]);
+        side_view(blob, sh.camera, W, H, passes->side);
+        passes->abstract = abstract;
+        passes->mask = mask;
+        passes->billboard = r.billboard.image;
+        flatten(passes->billboard, {255, 255, 255, 255});
+    }
+}
+
+// The outline widths for this frame: BlobOptions::outline_reference.
+std::pair<float, float> frame_outline_widths(const BlobOptions& o, const raster::Camera& camera) {
+    const float scale = o.outline_reference > 0.0f
+                            ? float(std::min(camera.width, camera.height)) / o.outline_reference
+                            : 1.0f;
+    return {std::min(o.outline_width * scale, limits::kMaxOutlineWidth),
+            std::min(o.outline_wide_width * scale, limits::kMaxOutlineWidth)};
+}
+
+} // namespace canopy::npr::blobs::work
