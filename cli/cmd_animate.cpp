@@ -390,7 +390,7 @@ Runner add_animate(CLI::App& app) {
     sub->add_option("--manifest", a->manifest,
                     "This shard's manifest (default: manifest_I_of_N.toml beside the frames)")
         ->group(g);
-    sub->add_flag("--quiet", a->quiet, "No progress line on stderr")->group(g);
+    sub->add_flag("--quiet,-q", a->quiet, "No progress line on stderr")->group(g);
     sub->add_option("--video", a->video,
                     "Also a movie, .mp4, .webm or .gif, through ffmpeg (must be installed)")
         ->group(g);

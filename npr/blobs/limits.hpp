@@ -22,4 +22,11 @@ inline constexpr int kHeightFieldCells = 10;
 // Outline widths in pixels.
 inline constexpr float kMaxOutlineWidth = 64.0f;
 
+// A blob's outline is at most this share of its mean radius (the control
+// points' mean distance from its centre) wide. A group of one or two leaves
+// (a leaf on a limb thicker than the division diameter) makes a blob a few
+// pixels across, which the frame's outline widths would ink solid black; a
+// blob of the paper's size (tens of pixels) never meets the bound.
+inline constexpr float kOutlineShareOfRadius = 0.25f;
+
 } // namespace canopy::npr::blobs::limits

@@ -336,7 +336,11 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
 
     // The outline's ink first: where it is 1 the billboard is the ink alone.
     std::vector<float>& ink = sc.ink;
-    outline_ink(poly, inside, W, H, sh.outline, ink, sh.opt.scalar_reference, &sc.outline);
+    OutlineStyle outline = sh.outline;
+    const float widest = float(mean_r) * limits::kOutlineShareOfRadius;
+    outline.thin = std::min(outline.thin, widest);
+    outline.wide = std::min(outline.wide, widest);
+    outline_ink(poly, inside, W, H, outline, ink, sh.opt.scalar_reference, &sc.outline);
     std::vector<uint8_t>& need = sc.need;
     need.resize(npix);
     for (size_t i = 0; i < npix; ++i) need[i] = uint8_t(inside[i] & uint8_t(ink[i] != 1.0f));

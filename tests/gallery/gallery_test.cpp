@@ -71,7 +71,7 @@ TEST_CASE("the blob stills come in page order with main's pixels, and the sink's
     }
     // Fig. 3's three panels; Fig. 4's frame is `canopy render --style blobs --size 512x512`'s.
     CHECK(c.seen[0].hashes[0] == "021b8d8a71f6d0b4");
-    CHECK(c.seen[1].hashes[0] == "309e9a5a1d0ff988");
+    CHECK(c.seen[1].hashes[0] == "9802ae6b1c131491");
 }
 
 TEST_CASE("the first colour-region still is Fig. 1's left tree over its painted landscape") {
@@ -115,8 +115,8 @@ TEST_CASE("a movie figure is the frames of the canopy animate line it names") {
     CHECK(has_flicker);
     REQUIRE(m.hashes.size() == 96);
     // `canopy hash` of that command's f_000.png and f_095.png.
-    CHECK(m.hashes.front() == "37b9ca85b98968ef");
-    CHECK(m.hashes.back() == "4bca35f237a7e3fe");
+    CHECK(m.hashes.front() == "a699ae2642a1048a");
+    CHECK(m.hashes.back() == "838ae68ec35886df");
 }
 
 TEST_CASE("a wind movie is the frames of the canopy animate line it names, with its stability") {

@@ -242,7 +242,9 @@ TEST_CASE("outline fit: the holes inside the crown mostly close", "[blobs][fit]"
 
 TEST_CASE("outline fit: paper gives the paper's bytes", "[blobs][fit]") {
     // The blob goldens as they were before the fit (tests/golden/HASHES at
-    // 7a157f3): the paper's shrink-wrap is still there, bit for bit.
+    // 7a157f3): the paper's shrink-wrap is still there, bit for bit. Moved
+    // once since, with the goldens, when small blobs' outlines were capped
+    // at a quarter of their radius (limits::kOutlineShareOfRadius).
     const auto& t = test::grown("broadleaf");
     const raster::Camera cam = test::preset_camera("broadleaf", 256, 256);
     raster::ThreadPool p1(1), p2(2);
@@ -251,7 +253,7 @@ TEST_CASE("outline fit: paper gives the paper's bytes", "[blobs][fit]") {
     auto a = render_blobs(t.model, o, cam, p1);
     REQUIRE(a.ok());
     CHECK(test::sha256(a->image.pixels) ==
-          "a3a5b28e4eef58c4e9f22ef1bcce988a9094544f3b4b9230b6cdd3a8c7cd3a73");
+          "7f430b971e45fd6940acda944059bb240def4a43238e36552c109b0ec3a9ebfc");
     o.silhouettes = true;
     o.silhouette_tone = 1.0f;
     o.outline_color = glm::vec3(1.0f);
@@ -259,7 +261,7 @@ TEST_CASE("outline fit: paper gives the paper's bytes", "[blobs][fit]") {
     auto b = render_blobs(t.model, o, cam, p2);
     REQUIRE(b.ok());
     CHECK(test::sha256(b->image.pixels) ==
-          "efd7dcac9b4a82c259e7d403b9bb814d05ea34d13d177245fb3bc009dabc7d98");
+          "c5f47e0290f54674070ce676a29e30a4ea51024de729972caba33f0f330ee584");
 }
 
 TEST_CASE("outline fit: binned crossings find what every segment finds", "[blobs][fit]") {
