@@ -238,6 +238,7 @@ struct FigureWriter {
 struct GalleryArgs {
     std::string dir = "gallery";
     int threads = 0;
+    bool quiet = false;
 };
 
 int run_gallery(const GalleryArgs& a) {
@@ -263,6 +264,7 @@ int run_gallery(const GalleryArgs& a) {
     if (Status s = gallery::wind_movies(pool, wind_sink); !s) return report(s.error());
     if (Status s = io::write_file_atomic(a.dir + "/index.html", index_html(writer.kept, wind.kept)); !s)
         return report(s.error());
+    if (a.quiet) return kExitOk;
     std::printf("wrote %d images, %zu movies and %s/index.html\n", writer.stills, writer.movies + wind.movies,
                 a.dir.c_str());
     std::printf("movies: %d frames rendered in %.1f s (%.1f frames/s, encoding apart)\n", writer.movie_frames,
@@ -279,7 +281,8 @@ int run_gallery(const GalleryArgs& a) {
 Runner add_gallery(CLI::App& app) {
     auto a = std::make_shared<GalleryArgs>();
     CLI::App* sub = app.add_subcommand("gallery", "Render the papers' figures into DIR with an index.html");
-    sub->add_option("dir", a->dir, "Output folder (created if missing)")->capture_default_str();
+    sub->add_option("dir,-o,--output", a->dir, "Output folder (created if missing)")->capture_default_str();
+    sub->add_flag("--quiet,-q", a->quiet, "No summary lines on standard output");
     sub->add_option("--threads", a->threads, "Worker threads; 0 = one per core")
         ->check(CLI::Range(0, raster::limits::kMaxThreads))
         ->capture_default_str();
