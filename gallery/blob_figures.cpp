@@ -202,41 +202,13 @@ Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
                 passes.groups[best].region.width * passes.groups[best].region.height)
                 best = i;
         const auto& g = passes.groups[best];
-        // a) the group rendered (Phong under the scene lights, in flat
-        // material colours), not its id silhouette; g) is the same leaves
-        // photoreal.
-        raster::ImageRGBA8 rendered;
-        {
-            npr::blobs::BlobOptions o = tree.scene.blobs.options;
-            o.division_diameter = frame->loaded->draw().division_diameter;
-            auto bs = npr::blobs::build_blob_scene(frame->loaded->tree(), o);
-            if (!bs) return bs.error();
-            size_t k = 0;
-            while (k < bs->leafy.size() && bs->grouping.groups[bs->leafy[k]].id != g.id) ++k;
-            if (k == bs->leafy.size())
-                return make_error(ErrorKind::Internal, "gallery: Fig. 4's group is gone");
-            raster::Mesh plain = bs->mesh.mesh;
-            // Each material in its texture's mean colour (the scene's leaf and bark colours).
-            for (size_t mi = 0; mi < plain.materials.size(); ++mi) {
-                plain.materials[mi].texture = -1;
-                if (mi == plant::kLeafMaterial) plain.materials[mi].diffuse = bs->leaf_colour;
-                if (mi == plant::kBarkMaterial) plain.materials[mi].diffuse = bs->bark_colour;
-            }
-            const raster::ClipMesh cm = raster::transform(plain, frame->loaded->camera, pool);
-            raster::GBuffer gb;
-            if (Status st = npr::blobs::group_render(cm, bs->triangles[k], g.region, gb, pool); !st)
-                return st;
-            raster::ShadeOptions so;
-            so.background = glm::vec4(1.0f, 1.0f, 1.0f, 0.0f);
-            raster::shade_phong(cm, gb, o.scene_lights, so, rendered, pool);
-        }
         char id[16];
         std::snprintf(id, sizeof id, "blob%03u", g.id);
         const struct {
             const char* caption;
             const raster::ImageRGBA8* image;
             const char* file; // in the passes folder
-        } st[] = {{"a) render leaf group", &rendered, nullptr},
+        } st[] = {{"a) render leaf group", &g.group, "a_group"},
                   {"b) shrink-wrap in the image plane", &g.shrink, "b_shrink_wrap"},
                   {"c) regional centres, screen-aligned mesh", &g.peaks, "c_peaks"},
                   {"d) blob mesh from the side", &g.side, "d_side"},
@@ -245,10 +217,7 @@ Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
                   {"g) the leaves, photoreal", &g.detail, "g_detail"},
                   {"h) final blob billboard", &g.billboard, "h_billboard"}};
         for (int i = 0; i < 8; ++i) {
-            const std::string how =
-                st[i].file ? std::string("passes/") + id + "_" + st[i].file + ".png"
-                           : std::string("the group of passes/") + id +
-                                 "_a_group.png drawn alone under the scene lights in its materials' colours";
+            const std::string how = std::string("passes/") + id + "_" + st[i].file + ".png";
             if (Status s =
                     still(sink, std::string("blobs_fig4") + char('a' + i), "4",
                           std::string("Fig. 4") + st[i].caption, passes_command(tree, how), *st[i].image);

@@ -50,6 +50,9 @@ struct Shared {
     glm::vec3 ink_colour;
     raster::WorkBudget* budget = nullptr;
     int pad = 0; // room around a group's box for its outline (the regions' pad)
+    // With passes: the tree's mesh in its materials' mean colours, untextured
+    // (Fig. 4a shades the group with it); nullptr otherwise.
+    const raster::ClipMesh* plain = nullptr;
 };
 
 // One group's part of a frame, kept from frame to frame (its vectors keep

@@ -484,7 +484,12 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         passes->region = region;
         raster::ShadeOptions white;
         white.background = glm::vec4(1.0f);
-        raster::shade_ids(g, white, passes->group);
+        // a) the group rendered: Phong under the scene lights in its
+        // materials' mean colours (the paper's Fig. 4a), not its ids.
+        if (sh.plain)
+            raster::shade_phong(*sh.plain, g, sh.opt.scene_lights, white, passes->group, one);
+        else
+            raster::shade_ids(g, white, passes->group);
         passes->shrink = raster::ImageRGBA8(W, H);
         raster::shade_flat(g, glm::vec4(0.55f, 0.6f, 0.55f, 1.0f), white, passes->shrink);
         for (int i = 0; i < int(sw.points.size()); ++i) {

@@ -160,6 +160,21 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
 
     blend_lights(options.blend_light, camera, ws.blend);
     Shared sh{scene, options, camera, tree, ws.blend, {}, {}, budget};
+    // Fig. 4a's mesh: the same triangles, each material in its texture's
+    // mean colour (the scene's leaf and bark colours), untextured.
+    std::optional<raster::Mesh> plain;
+    raster::ClipMesh plain_clip;
+    if (how.passes) {
+        plain = scene.mesh.mesh;
+        for (size_t m = 0; m < plain->materials.size(); ++m) {
+            plain->materials[m].texture = -1;
+            if (m == plant::kLeafMaterial) plain->materials[m].diffuse = scene.leaf_colour;
+            if (m == plant::kBarkMaterial) plain->materials[m].diffuse = scene.bark_colour;
+        }
+        plain_clip.mesh = &*plain; // shading reads the mesh and the camera alone
+        plain_clip.camera = tree.camera;
+        sh.plain = &plain_clip;
+    }
     std::tie(sh.outline.thin, sh.outline.wide) = frame_outline_widths(options, camera);
     glm::vec2 dir(options.outline_direction.x, -options.outline_direction.y);
     const float dl = glm::length(dir);

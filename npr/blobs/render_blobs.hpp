@@ -34,7 +34,7 @@ namespace canopy::npr::blobs {
 struct BlobGroupPasses {
     uint32_t id = 0;
     raster::Rect region;
-    raster::ImageRGBA8 group;     // a: the group alone (ids)
+    raster::ImageRGBA8 group;     // a: the group alone, Phong-shaded in its materials' mean colours
     raster::ImageRGBA8 shrink;    // b: start circle, control points, spline
     raster::ImageRGBA8 peaks;     // c: outline, peak centres, height field grid
     raster::ImageRGBA8 side;      // d: the blob mesh seen from the side

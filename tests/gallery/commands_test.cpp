@@ -102,9 +102,9 @@ TEST_CASE("every gallery still's command makes its pixels", "[gallery][commands]
         CHECK(io::pixel_hash(whole) == k.hash);
         ++checked;
     }
-    // 38 stills proven by their commands; 8 made by the gallery alone, each
-    // saying how: Fig. 3 (its textures panel) and 4a, Fig. 1's centre tree
-    // (a grammar edited here) and its paints, and Fig. 5's four sphere views.
-    CHECK(checked == 38);
-    CHECK(described == 8);
+    // 39 stills proven by their commands; 7 made by the gallery alone, each
+    // saying how: Fig. 3 (its textures panel), Fig. 1's centre tree (a
+    // grammar edited here) and its paints, and Fig. 5's four sphere views.
+    CHECK(checked == 39);
+    CHECK(described == 7);
 }
