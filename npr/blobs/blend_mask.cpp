@@ -282,43 +282,45 @@ struct MixTiles final : raster::TileConsumer {
         const uint8_t* px = m.detail->pixels.data();
         RunBuffers r;
         const detail::WashRow row = r.row();
-        for (int yy = 0; yy < t.height; ++yy) {
-            const int oy = region.y + t.y + yy - m.out.y;
-            const int ox0 = region.x + t.x - m.out.x;
-            if (oy < 0 || oy >= m.out.height) continue;
-            const size_t base = size_t(oy) * size_t(W);
-            int n = 0;
-            Corners corners;
-            for (int xx = 0; xx < t.width; ++xx) {
-                const int ox = ox0 + xx;
-                if (ox < 0 || ox >= W) continue;
-                const size_t k = size_t(yy) * t.stride + size_t(xx);
-                const uint32_t prim = t.prim[k];
-                const uint32_t tri = (prim & ~raster::kBackFaceBit) - 1u;
-                if (prim == 0 || tri >= tris || m.need[base + size_t(ox)] != 1) continue;
-                gather(*blob, prim, t.b1[k], t.b2[k], points, corners, row, n);
-                r.where[n++] = ox;
+        // Each row in runs of at most kRun pixels (a tile's width).
+        for (int yy = 0; yy < t.height; ++yy)
+            for (int x0 = 0; x0 < t.width; x0 += kRun) {
+                const int oy = region.y + t.y + yy - m.out.y;
+                const int ox0 = region.x + t.x - m.out.x;
+                if (oy < 0 || oy >= m.out.height) continue;
+                const size_t base = size_t(oy) * size_t(W);
+                int n = 0;
+                Corners corners;
+                for (int xx = x0, x1 = std::min(t.width, x0 + kRun); xx < x1; ++xx) {
+                    const int ox = ox0 + xx;
+                    if (ox < 0 || ox >= W) continue;
+                    const size_t k = size_t(yy) * t.stride + size_t(xx);
+                    const uint32_t prim = t.prim[k];
+                    const uint32_t tri = (prim & ~raster::kBackFaceBit) - 1u;
+                    if (prim == 0 || tri >= tris || m.need[base + size_t(ox)] != 1) continue;
+                    gather(*blob, prim, t.b1[k], t.b2[k], points, corners, row, n);
+                    r.where[n++] = ox;
+                }
+                if (n == 0) continue;
+                pad(row, n);
+                if (m.scalar_reference)
+                    detail::wash_row_scalar(*scene, *blend, m.colour, row, n);
+                else
+                    detail::wash_row_simd(*scene, *blend, m.colour, row, n);
+                for (int k = 0; k < n; ++k) {
+                    const size_t i = base + size_t(r.where[k]);
+                    uint8_t *A = r.A + k * 4, *M = r.M + k * 4, *D = r.D + k * 4;
+                    A[0] = row.r[k];
+                    A[1] = row.g[k];
+                    A[2] = row.b[k];
+                    A[3] = 255;
+                    M[0] = M[1] = M[2] = row.a[k];
+                    M[3] = 255;
+                    std::memcpy(D, m.covered[i] ? px + i * 4 : A, 4);
+                    m.need[i] = 2;
+                }
+                mix_run(m, r, base, n);
             }
-            if (n == 0) continue;
-            pad(row, n);
-            if (m.scalar_reference)
-                detail::wash_row_scalar(*scene, *blend, m.colour, row, n);
-            else
-                detail::wash_row_simd(*scene, *blend, m.colour, row, n);
-            for (int k = 0; k < n; ++k) {
-                const size_t i = base + size_t(r.where[k]);
-                uint8_t *A = r.A + k * 4, *M = r.M + k * 4, *D = r.D + k * 4;
-                A[0] = row.r[k];
-                A[1] = row.g[k];
-                A[2] = row.b[k];
-                A[3] = 255;
-                M[0] = M[1] = M[2] = row.a[k];
-                M[3] = 255;
-                std::memcpy(D, m.covered[i] ? px + i * 4 : A, 4);
-                m.need[i] = 2;
-            }
-            mix_run(m, r, base, n);
-        }
     }
 };
 
