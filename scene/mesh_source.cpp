@@ -39,6 +39,10 @@ Result<LoadedMesh> load_mesh(const MeshSpec& a) {
     auto tree = io::mesh_to_tree(out.scene, mo);
     if (!tree) return tree.error();
     out.tree = std::move(*tree);
+    // The tree's mesh holds the decoded textures now; the OBJ's copy of
+    // them would be a second one (a 1024x832 texture is 3.4 MB).
+    std::vector<raster::Texture>().swap(out.scene.mesh.textures);
+    for (raster::Material& m : out.scene.mesh.materials) m.texture = -1;
     return out;
 }
 
