@@ -308,14 +308,17 @@ Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
             s.scene.blobs.options.silhouette_tone = tones[i].first;
             s.flags += std::string(" --silhouette-tone ") + tones[i].second;
             if (i == 2) {
+                // White ink on a white page would not show: a blue-grey page.
                 s.scene.blobs.options.outline_color = glm::vec3(1.0f);
-                s.flags += " --outline-color white";
+                s.scene.background =
+                    glm::vec4(float(0x9f) / 255.0f, float(0xb4) / 255.0f, float(0xc8) / 255.0f, 1.0f);
+                s.flags += " --outline-color white --background '#9fb4c8'";
             }
             shots.push_back(std::move(s));
         }
         if (Status s = panels(pool, sink, "blobs_fig10", "10",
                               "Fig. 10: the silhouette style: edges in (a) black, (b) the leaf average, both "
-                              "with black outlines, (c) white with a white outline",
+                              "with black outlines, (c) white with a white outline, on a blue-grey page",
                               shots);
             !s)
             return s;
