@@ -30,7 +30,7 @@ struct MeshSpec {
 };
 
 struct LoadedMesh {
-    io::ObjScene scene; // as read; its mesh keeps no texture pixels (tree.mesh has them)
+    io::ObjScene scene;                     // as read; its mesh keeps no texture pixels (tree.mesh has them)
     std::vector<io::BoundTexture> textures; // per scene material
     io::MeshTree tree;
     std::vector<Error> warnings; // texture warnings (the OBJ's own are in scene.warnings)
