@@ -23,6 +23,7 @@ set(CANOPY_PRIVATE_HEADERS
     plant/presets/preset_sources.hpp # the preset texts (plant/presets.hpp is the API)
     npr/regions/lookup.hpp        # the region style's per-pixel SIMD kernel
     npr/blobs/blob_work.hpp       # one blob's passes and the frame's loop: their shared parts
+    npr/blobs/grow_plane.hpp      # a G-buffer plane grown in place, for two of the blob passes
     io/toml_values.hpp            # toml++ helpers shared by io's style readers
     gallery/no_throw.hpp          # the figure makers' exception guard
 )

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <optional>
 
+#include "npr/blobs/grow_plane.hpp"
 #include "plant/mesher.hpp"
 #include "raster/limits.hpp"
 #include "raster/shade.hpp"
@@ -242,21 +243,29 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
         x1 = std::max(x1, structure.origin_x + structure.width);
         y1 = std::max(y1, structure.origin_y + structure.height);
     }
-    raster::GBuffer& both = sc.both;
-    both.width = x1 - x0;
-    both.height = y1 - y0;
-    both.origin_x = x0;
-    both.origin_y = y0;
+    // The structure's depth grown in place to hold the pieces' box too (its
+    // pixels keep their frame places; the new ones are empty), so the
+    // pieces are z-buffered against it with no second buffer.
+    const raster::Rect to{x0, y0, x1 - x0, y1 - y0};
     constexpr float kInf = std::numeric_limits<float>::infinity();
-    both.depth.assign(size_t(both.width) * size_t(both.height), kInf);
     if (had)
-        for (int y = 0; y < structure.height; ++y)
-            std::copy_n(&structure.depth[structure.index(0, y)], size_t(structure.width),
-                        &both.depth[both.index(structure.origin_x - x0, structure.origin_y - y0 + y)]);
+        grow_plane(structure.depth,
+                   raster::Rect{structure.origin_x, structure.origin_y, structure.width, structure.height},
+                   to, kInf);
+    else
+        structure.depth.assign(size_t(to.width) * size_t(to.height), kInf);
+    structure.width = to.width;
+    structure.height = to.height;
+    structure.origin_x = to.x;
+    structure.origin_y = to.y;
+    structure.id.clear();
+    structure.prim.clear();
+    structure.b1.clear();
+    structure.b2.clear();
     // The pieces drawn and shaded tile by tile, each pixel merged by depth
     // while the tile is in cache: no G-buffer or image of their region.
     struct Merge final : raster::ShadedTileConsumer {
-        raster::GBuffer* both;
+        raster::GBuffer* depth;
         raster::ImageRGBA8* frame;
         const std::vector<float>* push_depth;
         raster::Rect region;
@@ -269,7 +278,7 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
                     if (t.g.prim[i] == 0) continue;
                     const float da = t.g.depth[i];
                     const int fx = region.x + t.g.x + x, fy = region.y + t.g.y + y;
-                    float& dd = both->depth[both->index(fx - x0, fy - y0)];
+                    float& dd = depth->depth[depth->index(fx - x0, fy - y0)];
                     if (!(da < dd)) continue; // the structure is in front
                     std::copy_n(t.rgba + size_t(y) * t.rgba_stride + size_t(x) * 4, 4, frame->at(fx, fy));
                     const uint32_t id = t.g.id[i];
@@ -279,7 +288,7 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
                 }
         }
     } merge;
-    merge.both = &both;
+    merge.depth = &structure;
     merge.frame = &frame;
     merge.push_depth = &push_depth;
     merge.region = region;
@@ -304,21 +313,6 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
         whole.rgba_stride = size_t(region.width) * 4;
         merge.consume(whole);
     }
-    // `structure` becomes the depth alone (its other arrays emptied, their
-    // storage kept for the next frame's structure); `both` takes the old
-    // depth's storage, grown to this size for the next frame (emptied
-    // first, so growing copies nothing and touches no page of it).
-    std::swap(structure.depth, both.depth);
-    both.depth.clear();
-    both.depth.reserve(structure.depth.size());
-    structure.width = both.width;
-    structure.height = both.height;
-    structure.origin_x = both.origin_x;
-    structure.origin_y = both.origin_y;
-    structure.id.clear();
-    structure.prim.clear();
-    structure.b1.clear();
-    structure.b2.clear();
     return {};
 }
 

@@ -76,7 +76,7 @@ struct AttachScratch {
     std::vector<int32_t> at;
     std::vector<uint32_t> triangles;
     raster::ClipMesh clip;
-    raster::GBuffer g, both;
+    raster::GBuffer g;
     raster::ImageRGBA8 part;
     raster::DrawScratch draw;
 };

@@ -12,6 +12,7 @@
 #include "npr/blobs/attach.hpp"
 #include "npr/blobs/blob_work.hpp"
 #include "npr/blobs/detail.hpp"
+#include "npr/blobs/grow_plane.hpp"
 #include "npr/blobs/limits.hpp"
 #include "npr/common/draw.hpp"
 #include "raster/limits.hpp"
@@ -101,32 +102,6 @@ raster::Rect room_for_outline(raster::Rect region, const std::vector<glm::vec2>&
     const int by1 = std::min(
         fh, std::max(region.y + region.height, region.y + int(std::ceil(std::min(y1, lim))) + pad + 1));
     return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
-}
-
-// One plane of a G-buffer over `from` grown in place to `to` (which holds
-// it): each pixel moves to its place in the bigger rows, the new pixels take
-// `empty`, as a G-buffer resized to `to` and copied into would hold. The
-// rows move last to first, so none is overwritten before it has moved.
-template <class T>
-void grow_plane(std::vector<T>& v, raster::Rect from, raster::Rect to, T empty) {
-    const size_t W = size_t(from.width), GW = size_t(to.width);
-    const size_t dx = size_t(from.x - to.x), dy = size_t(from.y - to.y);
-    v.resize(GW * size_t(to.height), empty);
-    for (size_t y = size_t(from.height); y-- > 0;) {
-        const size_t a = y * W, b = (y + dy) * GW + dx;
-        if (a != b)
-            std::copy_backward(v.begin() + ptrdiff_t(a), v.begin() + ptrdiff_t(a + W),
-                               v.begin() + ptrdiff_t(b + W));
-    }
-    for (size_t y = 0; y < size_t(to.height); ++y) {
-        T* row = v.data() + y * GW;
-        if (y < dy || y >= dy + size_t(from.height)) {
-            std::fill(row, row + GW, empty);
-        } else {
-            std::fill(row, row + dx, empty);
-            std::fill(row + dx + W, row + GW, empty);
-        }
-    }
 }
 
 } // namespace
