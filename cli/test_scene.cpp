@@ -22,7 +22,7 @@ raster::Mesh test_scene_mesh() {
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) {
             bool dark = ((x / 8) + (y / 8)) % 2 == 0;
-            uint8_t* p = &checker.rgba[size_t(y * 64 + x) * 4];
+            uint8_t* p = checker.rgba.mutable_data() + size_t(y * 64 + x) * 4;
             p[0] = dark ? 70 : 200;
             p[1] = dark ? 90 : 210;
             p[2] = dark ? 80 : 190;

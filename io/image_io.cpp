@@ -85,7 +85,7 @@ Result<raster::ImageRGBA8> read_image(const std::string& path) {
     raster::ImageRGBA8 img;
     img.width = tex->width;
     img.height = tex->height;
-    img.pixels = std::move(tex->rgba);
+    img.pixels = tex->rgba.take();
     return img;
 }
 

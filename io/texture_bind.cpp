@@ -436,7 +436,8 @@ Result<std::vector<BoundTexture>> bind_textures(ObjScene& scene, const TextureOp
                                           std::to_string(a->height) + " but map_Kd is " +
                                           std::to_string(tex->width) + "x" + std::to_string(tex->height),
                                       b.alpha);
-                for (size_t p = 0; p < tex->rgba.size(); p += 4) tex->rgba[p + 3] = a->rgba[p]; // red = alpha
+                uint8_t* px = tex->rgba.mutable_data();
+                for (size_t p = 0; p < tex->rgba.size(); p += 4) px[p + 3] = a->rgba[p]; // red = alpha
             }
             index = int(mesh.textures.size());
             mesh.textures.push_back(std::move(*tex));

@@ -57,6 +57,7 @@ Result<raster::Texture> make_bark_texture(int size, uint64_t seed) {
     raster::Texture t;
     t.width = t.height = size;
     t.rgba.resize(static_cast<size_t>(size) * size * 4);
+    uint8_t* px = t.rgba.mutable_data();
     uint32_t s32 = static_cast<uint32_t>(seed ^ (seed >> 32));
     const float inv = 1.0f / static_cast<float>(size);
     for (int y = 0; y < size; ++y) {
@@ -69,10 +70,10 @@ Result<raster::Texture> make_bark_texture(int size, uint64_t seed) {
             float grain = noise(u * 32.0f, v * 32.0f, 32, s32 + 2);
             float l = 0.30f + 0.35f * ridge - 0.45f * furrow + 0.08f * (grain - 0.5f);
             size_t o = (static_cast<size_t>(y) * size + x) * 4;
-            t.rgba[o + 0] = to_byte(l * 1.00f + 0.05f);
-            t.rgba[o + 1] = to_byte(l * 0.82f + 0.03f);
-            t.rgba[o + 2] = to_byte(l * 0.66f + 0.02f);
-            t.rgba[o + 3] = 255;
+            px[o + 0] = to_byte(l * 1.00f + 0.05f);
+            px[o + 1] = to_byte(l * 0.82f + 0.03f);
+            px[o + 2] = to_byte(l * 0.66f + 0.02f);
+            px[o + 3] = 255;
         }
     }
     return t;
@@ -84,6 +85,7 @@ Result<raster::Texture> make_leaf_texture(int size, uint64_t seed) {
     t.width = t.height = size;
     t.wrap = raster::Wrap::Clamp;
     t.rgba.resize(static_cast<size_t>(size) * size * 4);
+    uint8_t* px = t.rgba.mutable_data();
     uint32_t s32 = static_cast<uint32_t>(seed ^ (seed >> 32)) + 17u;
     const float inv = 1.0f / static_cast<float>(size);
     for (int y = 0; y < size; ++y) {
@@ -103,10 +105,10 @@ Result<raster::Texture> make_leaf_texture(int size, uint64_t seed) {
             float edge = a * 2.0f; // 0 at the midrib, 1 at the edge
             float g = 0.42f + 0.10f * edge + 0.10f * (mottle - 0.5f) + 0.18f * midrib + 0.10f * vein;
             size_t o = (static_cast<size_t>(y) * size + x) * 4;
-            t.rgba[o + 0] = to_byte(g * 0.45f + 0.02f);
-            t.rgba[o + 1] = to_byte(g * 1.05f + 0.05f);
-            t.rgba[o + 2] = to_byte(g * 0.35f);
-            t.rgba[o + 3] = 255;
+            px[o + 0] = to_byte(g * 0.45f + 0.02f);
+            px[o + 1] = to_byte(g * 1.05f + 0.05f);
+            px[o + 2] = to_byte(g * 0.35f);
+            px[o + 3] = 255;
         }
     }
     return t;

@@ -32,10 +32,11 @@ Texel sample_bilinear(const Texture& tex, float u, float v) {
     const int xb = in_x ? int(x0) + 1 : wrap_index(x0 + 1, tex.width, tex.wrap);
     const int ya = in_y ? int(y0) : wrap_index(y0, tex.height, tex.wrap);
     const int yb = in_y ? int(y0) + 1 : wrap_index(y0 + 1, tex.height, tex.wrap);
-    const uint8_t* p00 = &tex.rgba[(size_t(ya) * size_t(tex.width) + size_t(xa)) * 4];
-    const uint8_t* p10 = &tex.rgba[(size_t(ya) * size_t(tex.width) + size_t(xb)) * 4];
-    const uint8_t* p01 = &tex.rgba[(size_t(yb) * size_t(tex.width) + size_t(xa)) * 4];
-    const uint8_t* p11 = &tex.rgba[(size_t(yb) * size_t(tex.width) + size_t(xb)) * 4];
+    const uint8_t* px = tex.rgba.data();
+    const uint8_t* p00 = px + (size_t(ya) * size_t(tex.width) + size_t(xa)) * 4;
+    const uint8_t* p10 = px + (size_t(ya) * size_t(tex.width) + size_t(xb)) * 4;
+    const uint8_t* p01 = px + (size_t(yb) * size_t(tex.width) + size_t(xa)) * 4;
+    const uint8_t* p11 = px + (size_t(yb) * size_t(tex.width) + size_t(xb)) * 4;
     float c[4];
     for (int k = 0; k < 4; ++k) {
         float top = float(p00[k]) * (1.0f - fx) + float(p10[k]) * fx;

@@ -44,7 +44,7 @@ inline Scene cutout_quad(int size) {
         for (int x = 0; x < 32; ++x) {
             float dx = float(x) - 15.5f, dy = float(y) - 15.5f;
             bool in = dx * dx + dy * dy * 2.0f < 15.0f * 15.0f;
-            uint8_t* p = &t.rgba[size_t(y * 32 + x) * 4];
+            uint8_t* p = t.rgba.mutable_data() + size_t(y * 32 + x) * 4;
             p[0] = uint8_t(40 + x * 4);
             p[1] = uint8_t(120 + y * 3);
             p[2] = 50;
