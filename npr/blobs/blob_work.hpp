@@ -82,7 +82,7 @@ struct Wrap {
 // (they grow to the largest region the worker meets; equalize makes every
 // worker's as large as the largest), so a blob allocates nothing.
 struct Scratch {
-    raster::GBuffer group, blob;
+    raster::GBuffer group, blob; // group: only when GroupKeep::gbuffer
     CoverageMask cov;
     std::vector<uint8_t> inside, need;
     std::vector<uint32_t> prim;
@@ -110,17 +110,34 @@ struct Scratch {
 // in any worker (blob_scratch.cpp).
 void equalize(std::vector<Scratch>& all, std::vector<size_t>& most);
 
-// Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap
-// and the fit (BlobOptions::outline_fit); with `shade` the render keeps what
-// the detail pass needs (barycentrics). A fitted outline that leaves less
-// than `pad` pixels of the region around it grows the region (charging
-// `budget` the new pixels): the group's pixels are moved into the bigger
-// buffer (the region already held all of them, so the new pixels are empty,
-// as a render there would leave them), the points with them, and the fit
-// checks the moved outline.
+// What a group render keeps besides sc.cov and the smallest depth.
+//  - gbuffer: the whole G-buffer in sc.group (with `barycentrics` for a
+//    later shading): for the passes' pictures, and for a group of more
+//    triangles than one batch of tiles (raster::limits::kBatchTriangles).
+//  - otherwise the render goes tile by tile and keeps no G-buffer (20 bytes
+//    a region pixel less, which is most of a blob's memory when one group
+//    fills the frame); with `lights` each tile is Phong-shaded at once with
+//    `so` into sc.detail (shade_phong's bytes over the G-buffer, so.background
+//    must be 0: every covered pixel shaded, 0 elsewhere), and with `prim` the
+//    tiles' prims go to sc.prim (the silhouettes need them).
+struct GroupKeep {
+    bool gbuffer = false;
+    bool barycentrics = true;
+    const raster::LightSet* lights = nullptr;
+    raster::ShadeOptions so;
+    bool prim = false;
+};
+
+// Group render (into sc.cov and what `keep` says) and, with `shrink`, the
+// shrink-wrap and the fit (BlobOptions::outline_fit). A fitted outline that
+// leaves less than `pad` pixels of the region around it grows the region
+// (charging `budget` the new pixels): the group's pixels are moved into the
+// bigger buffers (the region already held all of them, so the new pixels
+// are empty, as a render there would leave them), the points with them, and
+// the fit checks the moved outline.
 Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
-                  raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc,
-                  Wrap& w, raster::WorkBudget* budget);
+                  raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, const GroupKeep& keep,
+                  Scratch& sc, Wrap& w, raster::WorkBudget* budget);
 
 // The region of a planned shape: the group's box and the control points'
 // box (interpolated points may leave the group's box), with `pad`.

@@ -20,5 +20,10 @@ glm::vec3 silhouette_colour(glm::vec3 leaf_average, float tone);
 
 void draw_silhouettes(const raster::GBuffer& g, const std::vector<plant::MeshElement>& elements,
                       glm::vec3 colour, raster::ImageRGBA8& image);
+// The same from a plane of prims alone (width x height, rows packed), as a
+// render that keeps no G-buffer has them; `image` has that size.
+void draw_silhouettes(const uint32_t* prim, int width, int height,
+                      const std::vector<plant::MeshElement>& elements, glm::vec3 colour,
+                      raster::ImageRGBA8& image);
 
 } // namespace canopy::npr::blobs

@@ -16,11 +16,12 @@ namespace canopy::npr::blobs {
 // One plane of a G-buffer over `from` grown in place to `to` (which holds
 // it): each pixel moves to its place in the bigger rows, the new pixels take
 // `empty`, as a G-buffer resized to `to` and copied into would hold. The
-// rows move last to first, so none is overwritten before it has moved.
+// rows move last to first, so none is overwritten before it has moved. A
+// pixel is `per` elements (4 for an RGBA8 image's bytes).
 template <class T>
-void grow_plane(std::vector<T>& v, raster::Rect from, raster::Rect to, T empty) {
-    const size_t W = size_t(from.width), GW = size_t(to.width);
-    const size_t dx = size_t(from.x - to.x), dy = size_t(from.y - to.y);
+void grow_plane(std::vector<T>& v, raster::Rect from, raster::Rect to, T empty, size_t per = 1) {
+    const size_t W = size_t(from.width) * per, GW = size_t(to.width) * per;
+    const size_t dx = size_t(from.x - to.x) * per, dy = size_t(from.y - to.y);
     v.resize(GW * size_t(to.height), empty);
     for (size_t y = size_t(from.height); y-- > 0;) {
         const size_t a = y * W, b = (y + dy) * GW + dx;

@@ -104,19 +104,124 @@ raster::Rect room_for_outline(raster::Rect region, const std::vector<glm::vec2>&
     return raster::Rect{bx0, by0, bx1 - bx0, by1 - by0};
 }
 
+// A group render kept tile by tile without a G-buffer (GroupKeep): the
+// coverage (id != 0, as from the G-buffer), the smallest depth as min_depth
+// over the G-buffer gives it, and with `detail`/`prim` the tiles' colours and
+// prims. The draw runs on one thread, so the tiles come one at a time.
+struct KeptTiles {
+    size_t width = 0; // the region's
+    uint8_t* covered = nullptr;
+    uint8_t* detail = nullptr;
+    uint32_t* prim = nullptr;
+    // The smallest depth key (min_depth's) and the first zero depth in row
+    // order, which min_depth returns when the smallest depth is zero.
+    mutable int32_t key = std::numeric_limits<int32_t>::max();
+    mutable size_t zero_at = std::numeric_limits<size_t>::max();
+    mutable float zero = 0.0f;
+
+    void take(const raster::TileView& t, const uint8_t* rgba, size_t rgba_stride) const {
+        for (int y = 0; y < t.height; ++y) {
+            const size_t at = size_t(t.y + y) * width + size_t(t.x);
+            if (!t.prim) {
+                std::memset(covered + at, 0, size_t(t.width));
+                if (detail) std::memset(detail + at * 4, 0, size_t(t.width) * 4);
+                if (prim) std::fill_n(prim + at, size_t(t.width), 0u);
+                continue;
+            }
+            const size_t row = size_t(y) * t.stride;
+            const uint32_t* p = t.prim + row;
+            const uint32_t* id = t.id + row;
+            const float* d = t.depth + row;
+            uint8_t* c = covered + at;
+            int32_t m = std::numeric_limits<int32_t>::max();
+            for (int x = 0; x < t.width; ++x) {
+                // id and depth mean something only where prim != 0.
+                c[x] = uint8_t(uint8_t(p[x] != 0) & uint8_t(id[x] != 0));
+                int32_t b;
+                std::memcpy(&b, d + x, 4);
+                const int32_t k =
+                    p[x] != 0 ? b ^ ((b >> 31) & 0x7fffffff) : std::numeric_limits<int32_t>::max();
+                m = k < m ? k : m;
+            }
+            key = m < key ? m : key;
+            if (m <= 0 && m >= -1) // a zero of either sign in this row
+                for (int x = 0; x < t.width; ++x)
+                    if (p[x] != 0 && d[x] == 0.0f && at + size_t(x) < zero_at) {
+                        zero_at = at + size_t(x);
+                        zero = d[x];
+                    }
+            if (detail && rgba)
+                std::memcpy(detail + at * 4, rgba + size_t(y) * rgba_stride, size_t(t.width) * 4);
+            if (prim) std::copy_n(p, size_t(t.width), prim + at);
+        }
+    }
+    float depth() const {
+        if (key == std::numeric_limits<int32_t>::max()) return std::numeric_limits<float>::infinity();
+        const int32_t bits = key ^ ((key >> 31) & 0x7fffffff);
+        float r;
+        std::memcpy(&r, &bits, 4);
+        return r == 0.0f ? zero : r;
+    }
+};
+
+struct KeptShaded final : raster::ShadedTileConsumer {
+    const KeptTiles* kept;
+    void consume(const raster::ShadedTile& t) const override { kept->take(t.g, t.rgba, t.rgba_stride); }
+};
+struct KeptPlain final : raster::TileConsumer {
+    const KeptTiles* kept;
+    void consume(const raster::TileView& t) const override { kept->take(t, nullptr, 0); }
+};
+
+// The group drawn tile by tile into sc.cov (and sc.detail, sc.prim) with
+// group_render's draw options; the smallest depth into `depth`.
+Status render_kept(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
+                   raster::Rect region, const GroupKeep& keep, Scratch& sc, float& depth,
+                   raster::WorkBudget* budget) {
+    raster::ThreadPool one(1);
+    const size_t npix = size_t(region.width) * size_t(region.height);
+    sc.cov.width = region.width;
+    sc.cov.height = region.height;
+    sc.cov.covered.resize(npix);
+    KeptTiles kept;
+    kept.width = size_t(region.width);
+    kept.covered = sc.cov.covered.data();
+    if (keep.lights) {
+        reshape(sc.detail, region.width, region.height);
+        kept.detail = sc.detail.pixels.data();
+    }
+    if (keep.lights && keep.prim) {
+        sc.prim.resize(npix);
+        kept.prim = sc.prim.data();
+    }
+    raster::DrawOptions d;
+    d.scratch = &sc.draw;
+    d.barycentrics = keep.lights != nullptr;
+    d.cull = closed ? raster::Cull::Back : raster::Cull::None;
+    d.budget = budget;
+    d.region = region;
+    d.triangles = tris;
+    Status s;
+    if (keep.lights) {
+        KeptShaded c;
+        c.kept = &kept;
+        s = raster::render_phong_tiles(tree, d, *keep.lights, keep.so, c, one);
+    } else {
+        KeptPlain c;
+        c.kept = &kept;
+        s = raster::rasterize_tiles(tree, d, c, one);
+    }
+    depth = kept.depth();
+    return s;
+}
+
 } // namespace
 
-// Group render (into sc.group, sc.cov) and, with `shrink`, the shrink-wrap
-// and the fit (BlobOptions::outline_fit); with `shade` the render keeps what
-// the detail pass needs (barycentrics). A fitted outline that leaves less
-// than `pad` pixels of the region around it grows the region (charging
-// `budget` the new pixels): the group's pixels are moved into the bigger
-// buffer (the region already held all of them, so the new pixels are empty,
-// as a render there would leave them), the points with them, and the fit
-// checks the moved outline.
+// Group render (into sc.cov and what `keep` says) and, with `shrink`, the
+// shrink-wrap and the fit (blob_work.hpp).
 Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
-                  raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, bool shade, Scratch& sc,
-                  Wrap& w, raster::WorkBudget* budget) {
+                  raster::Rect& region, int pad, const BlobOptions& opt, bool shrink, const GroupKeep& keep,
+                  Scratch& sc, Wrap& w, raster::WorkBudget* budget) {
     raster::ThreadPool one(1);
     w.on_screen = false;
     w.centre = glm::vec2(0.0f);
@@ -125,7 +230,6 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
     w.sw.centre = glm::vec2(0.0f);
     w.sw.radius = 0.0f;
     raster::GBuffer& g = sc.group;
-    if (Status s = group_render(tree, tris, region, g, one, budget, closed, shade, &sc.draw); !s) return s;
     CoverageMask& cov = sc.cov;
     auto coverage = [&] {
         const size_t npix = size_t(region.width) * size_t(region.height);
@@ -136,8 +240,15 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
         uint8_t* covered = cov.covered.data();
         for (size_t i = 0; i < npix; ++i) covered[i] = id[i] != 0;
     };
-    coverage();
-    w.depth = min_depth(g.depth.data(), size_t(region.width) * size_t(region.height));
+    if (keep.gbuffer) {
+        if (Status s = group_render(tree, tris, region, g, one, budget, closed, keep.barycentrics, &sc.draw);
+            !s)
+            return s;
+        coverage();
+        w.depth = min_depth(g.depth.data(), size_t(region.width) * size_t(region.height));
+    } else if (Status s = render_kept(tree, tris, closed, region, keep, sc, w.depth, budget); !s) {
+        return s;
+    }
     w.on_screen = std::isfinite(w.depth);
     if (!w.on_screen || !shrink) return {};
     w.centre = coverage_centroid(cov);
@@ -157,17 +268,30 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
         int64_t(grown.width) * int64_t(grown.height) - int64_t(region.width) * int64_t(region.height);
     if (Status s = raster::charge(budget, uint64_t(std::max<int64_t>(more, 0))); !s) return s;
     const int dx = region.x - grown.x, dy = region.y - grown.y;
-    grow_plane(g.depth, region, grown, std::numeric_limits<float>::infinity());
-    grow_plane(g.id, region, grown, 0u);
-    grow_plane(g.prim, region, grown, 0u);
-    grow_plane(g.b1, region, grown, 0.0f);
-    grow_plane(g.b2, region, grown, 0.0f);
-    g.width = grown.width;
-    g.height = grown.height;
-    g.origin_x = grown.x;
-    g.origin_y = grown.y;
-    region = grown;
-    coverage();
+    if (keep.gbuffer) {
+        grow_plane(g.depth, region, grown, std::numeric_limits<float>::infinity());
+        grow_plane(g.id, region, grown, 0u);
+        grow_plane(g.prim, region, grown, 0u);
+        grow_plane(g.b1, region, grown, 0.0f);
+        grow_plane(g.b2, region, grown, 0.0f);
+        g.width = grown.width;
+        g.height = grown.height;
+        g.origin_x = grown.x;
+        g.origin_y = grown.y;
+        region = grown;
+        coverage();
+    } else {
+        grow_plane(cov.covered, region, grown, uint8_t(0));
+        cov.width = grown.width;
+        cov.height = grown.height;
+        if (keep.lights) {
+            grow_plane(sc.detail.pixels, region, grown, uint8_t(0), 4);
+            sc.detail.width = grown.width;
+            sc.detail.height = grown.height;
+        }
+        if (keep.lights && keep.prim) grow_plane(sc.prim, region, grown, 0u);
+        region = grown;
+    }
     const glm::vec2 shift = glm::vec2(float(dx), float(dy));
     w.centre += shift;
     w.sw.centre = w.centre;
@@ -221,8 +345,24 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     if (region.width <= 0) return;
     raster::GBuffer& g = sc.group;
     Wrap& w = sc.wrap;
+    // With passes to keep, the group's G-buffer, the blob's, the wash and the
+    // mask are kept whole (and for a group of more than one batch of tiles,
+    // the group's); otherwise the detail is shaded as the group is drawn and
+    // the wash and mask are made tile by tile, mixed at once (below).
+    const bool all = passes != nullptr;
+    const bool lean = !all && tris.size() <= raster::limits::kBatchTriangles;
+    raster::ShadeOptions so;
+    so.scalar_reference = sh.opt.scalar_reference;
+    so.background = glm::vec4(0.0f);
+    GroupKeep keep;
+    keep.gbuffer = !lean;
+    if (lean) {
+        keep.lights = &sh.opt.scene_lights;
+        keep.so = so;
+        keep.prim = sh.opt.silhouettes;
+    }
     if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.pad, sh.opt, !planned,
-                              true, sc, w, sh.budget);
+                              keep, sc, w, sh.budget);
         !s) {
         r.status = s;
         return;
@@ -298,9 +438,6 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         const int y1 = std::min(box.y + box.height, region.y + region.height);
         bd.region = x1 > x0 && y1 > y0 ? raster::Rect{x0, y0, x1 - x0, y1 - y0} : region;
     }
-    // With passes to keep, the blob's G-buffer, wash and mask are kept
-    // whole; otherwise they are made tile by tile, mixed at once (below).
-    const bool all = passes != nullptr;
     if (all) {
         if (Status s = raster::rasterize(bcm, bd, bg, one); !s) {
             r.status = s;
@@ -323,12 +460,10 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
 
     // Wash, mask, detail. The billboard shows the mix only inside the
     // outline and not under full ink (clip_to_outline: there the mix is
-    // multiplied by 1 - ink = 0), so without passes to keep, the wash, the
-    // mask and the detail are shaded only where `need`; the other pixels of
-    // these images take their empty values and never reach the billboard.
-    raster::ShadeOptions so;
-    so.scalar_reference = sh.opt.scalar_reference;
-    so.background = glm::vec4(0.0f);
+    // multiplied by 1 - ink = 0), so without passes to keep, the wash and
+    // the mask are shaded only where `need`, and the detail's pixels
+    // elsewhere (shaded by the lean group render, or left empty) never reach
+    // the billboard.
     raster::ImageRGBA8 &abstract = sc.abstract, &mask = sc.mask, &detail = sc.detail;
     WashOptions wo;
     wo.only = all ? nullptr : need.data();
@@ -338,10 +473,11 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     if (all)
         shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask,
                             wo);
-    reshape(detail, W, H);
     if (all) {
+        reshape(detail, W, H);
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
-    } else {
+    } else if (!lean) {
+        reshape(detail, W, H);
         // The group's triangles outside the outline are dropped for the
         // Phong pass (nothing reads g.prim after it but the silhouettes,
         // which must still see every leaf's neighbours: they get a copy).
@@ -358,7 +494,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         if (sh.opt.silhouettes) std::swap(sc.prim, g.prim);
     }
     if (sh.opt.silhouettes)
-        draw_silhouettes(g, sh.scene.mesh.triangle_element,
+        draw_silhouettes(lean ? sc.prim.data() : g.prim.data(), W, H, sh.scene.mesh.triangle_element,
                          silhouette_colour(sh.scene.leaf_colour, sh.opt.silhouette_tone), detail);
     if (passes) {
         passes->detail = detail;

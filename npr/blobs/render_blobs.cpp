@@ -358,8 +358,11 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
         b.id = scene.grouping.groups[scene.leafy[k]].id;
         if (region.width <= 0) return;
         Wrap w;
+        GroupKeep keep; // the shape only: the coverage, tile by tile when the group allows
+        keep.gbuffer = scene.triangles[k].size() > raster::limits::kBatchTriangles;
+        keep.barycentrics = false;
         status[k] = wrap_group(tree, scene.triangles[k], scene.mesh.closed_leaves, region, pad, options, true,
-                               false, scratch[size_t(worker)], w, budget);
+                               keep, scratch[size_t(worker)], w, budget);
         if (!status[k] || !w.on_screen) return;
         const glm::vec2 origin(float(region.x), float(region.y));
         const auto peaks = peak_centres(w.sw.points, w.centre);

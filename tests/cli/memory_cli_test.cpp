@@ -62,4 +62,32 @@ TEST_CASE("cli memory: a 1024x1024 frame of every style peaks at 32 MB or less",
         CHECK(kb <= 32000);
     }
 }
+
+// The inputs that once passed the target: a bush that is one group filling
+// the frame (its blob's buffers are most of the frame's pixels: 43 MB while
+// the group's render kept a G-buffer), and the options that cost most.
+TEST_CASE("cli memory: one blob filling the frame, and the costly options, stay at 32 MB or less",
+          "[cli][memory]") {
+    canopy::test::TmpDir dir("memory_bush");
+    const std::string nature = std::string(CANOPY_TEST_DATA) + "/obj/meshes/quaternius-nature/OBJ/";
+    const std::vector<std::vector<std::string>> runs = {
+        {"--mesh", nature + "Bush_1.obj"},
+        {"--mesh", nature + "BushBerries_1.obj"},
+        {"--mesh", nature + "Bush_1.obj", "--silhouettes"},
+        {"--mesh", nature + "Bush_1.obj", "--outline-fit", "leaves"},
+        {"--silhouettes"},
+        {"--outline-fit", "leaves"},
+    };
+    for (const std::vector<std::string>& extra : runs) {
+        std::vector<std::string> args = {"render", "--style", "blobs", "--size", "1024x1024", "--threads", "1",
+                                         "-q", "-o", dir.path + "/frame.png"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        std::string what;
+        for (const std::string& a : extra) what += " " + a;
+        INFO("blobs" << what);
+        const long kb = peak_kb(args);
+        REQUIRE(kb > 0);
+        CHECK(kb <= 32000);
+    }
+}
 #endif
