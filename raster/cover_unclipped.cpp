@@ -78,7 +78,7 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
     }
     if (cutout) { // the reference path, texture and all
         TriSetup t;
-        if (!setup_unclipped(cm, tri, dc.opt, dc.region, t)) return;
+        if (!setup_unclipped(cm, tri, dc.opt, dc.region, dc.ox, dc.oy, t)) return;
         cover_scalar(t, ctx, tile);
         return;
     }

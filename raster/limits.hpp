@@ -51,6 +51,10 @@ inline constexpr float kMaxFrameCoordinate = 1e18f;
 // collapse onto each other and no view of them can be computed.
 inline constexpr float kMinFrameExtentRatio = 1e-6f;
 
+// Samples a multisampled draw takes per pixel (raster/samples.hpp): each is
+// a tile buffer per worker (about 100 KiB), so 16 cost 1.6 MiB a worker.
+inline constexpr int kMaxSamples = 16;
+
 // Lights a shading pass takes.
 inline constexpr int kMaxLights = 16;
 

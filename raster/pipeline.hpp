@@ -9,6 +9,7 @@
 
 #include "raster/limits.hpp"
 #include "raster/rasterizer.hpp"
+#include "raster/samples.hpp"
 
 namespace canopy::raster::detail {
 
@@ -112,13 +113,16 @@ struct DrawContext {
     PixelBox wbox{};        // the writable pixels (writable_box)
     bool cutouts = false;   // some material has an alpha cutout (else no triangle needs its texture)
 };
-inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt, const Rect& region) {
+// `sample` moves the origin by a sample's offset (raster/samples.hpp): the
+// pixel centres of the moved draw are that sample's points.
+inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt, const Rect& region,
+                                     SampleOffset sample = {0, 0}) {
     DrawContext dc;
     dc.cm = &cm;
     dc.opt = opt;
     dc.region = region;
-    dc.ox = int64_t(region.x) * limits::kSubpixel;
-    dc.oy = int64_t(region.y) * limits::kSubpixel;
+    dc.ox = int64_t(region.x) * limits::kSubpixel + int64_t(sample.x) * (limits::kSubpixel / 16);
+    dc.oy = int64_t(region.y) * limits::kSubpixel + int64_t(sample.y) * (limits::kSubpixel / 16);
     dc.wbox = writable_box(opt, region);
     if (!cm.mesh->uvs.empty())
         for (const Material& m : cm.mesh->materials) dc.cutouts |= m.alpha_cutoff > 0.0f && m.texture >= 0;
@@ -209,8 +213,8 @@ static_assert(1 << kTileShift == limits::kTileSize);
 size_t bin_simd(const DrawContext& dc, const uint32_t* tris, size_t n, BinLanes& out);
 
 // Clips a triangle and appends the set-ups of the pieces.
-void bin_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
-                 std::vector<TriSetup>& clipped);
+void bin_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region, int64_t ox,
+                 int64_t oy, std::vector<TriSetup>& clipped);
 
 // Floor division by the sub-pixel scale (C++20 defines >> on negative values as floor).
 inline int64_t floor_sub(int64_t a) {
@@ -260,7 +264,7 @@ inline Bin bin_triangle(const DrawContext& dc, uint32_t tri, std::vector<TriSetu
         if (all & (kOutNear | kOutFar | kOutLeft | kOutRight | kOutBottom | kOutTop)) return bin;
         if (any & kNeedsClip) {
             bin.first_clipped = uint32_t(clipped.size());
-            bin_clipped(cm, tri, dc.opt, dc.region, clipped);
+            bin_clipped(cm, tri, dc.opt, dc.region, dc.ox, dc.oy, clipped);
             bin.clipped_count = uint32_t(clipped.size()) - bin.first_clipped;
             return bin;
         }
@@ -296,8 +300,8 @@ inline Bin bin_triangle(const DrawContext& dc, uint32_t tri, std::vector<TriSetu
 }
 
 // Sets up a triangle that needs no clipping; false when it covers nothing.
-bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
-                     TriSetup& t);
+bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region, int64_t ox,
+                     int64_t oy, TriSetup& t);
 
 // Where a draw without a G-buffer sends each tile of its region (tile
 // origin and size in region pixels), from the worker that covered it.
@@ -308,6 +312,15 @@ struct TileSink {
     // and b2 not at all without DrawOptions::barycentrics). `worker` is the
     // pool worker covering it.
     virtual void covered(const TileBuffer& tile, int x, int y, int w, int h, int worker) const = 0;
+    // A multisampled draw (DrawOptions::samples > 1): `samples` buffers, one
+    // per sample of the pattern in its order, each what covered() would see
+    // of a one-sample draw at that sample's points. Only the sinks that
+    // resolve samples (render_phong's) override it; the entry points of the
+    // others refuse a multisampled draw before it starts.
+    virtual void covered_samples(const TileBuffer* const* tiles, int samples, int x, int y, int w, int h,
+                                 int worker) const {
+        (void)tiles, (void)samples, (void)x, (void)y, (void)w, (void)h, (void)worker;
+    }
     // No triangle touches the tile: every pixel is empty.
     virtual void empty(int x, int y, int w, int h, int worker) const = 0;
 };

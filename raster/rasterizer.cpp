@@ -301,6 +301,9 @@ static Status check_draw(const ClipMesh& cm, const DrawOptions& opt, Rect& regio
         return make_error(ErrorKind::LimitExceeded, "rasterize: region must be 1 to " +
                                                         std::to_string(limits::kMaxTargetSize) +
                                                         " pixels a side");
+    if (!valid_sample_count(opt.samples))
+        return make_error(ErrorKind::InvalidInput,
+                          "rasterize: samples must be 1, 4, 8 or 16, not " + std::to_string(opt.samples));
     for (uint32_t t : opt.triangles)
         if (t >= cm.mesh->triangle_count())
             return make_error(ErrorKind::InvalidInput,
@@ -369,6 +372,14 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
     const uint64_t total = opt.triangles.empty() ? mesh.triangle_count() : opt.triangles.size();
     if (sink && total > limits::kBatchTriangles)
         return make_error(ErrorKind::Internal, "draw_tiles: more triangles than one batch");
+    // Multisampled: each sample is a draw of its own with the origin moved
+    // by the sample's offset (make_draw_context), binned and covered into
+    // its own tile buffer; the sink gets a tile's samples together.
+    const int S = opt.samples;
+    if (S > 1 && !sink)
+        return make_error(ErrorKind::InvalidInput,
+                          "rasterize: a multisampled draw goes to tiles (render_phong), not a G-buffer");
+    const std::span<const SampleOffset> pattern = sample_pattern(S);
 
     const int tiles_x = (region.width + limits::kTileSize - 1) / limits::kTileSize;
     const int tiles_y = (region.height + limits::kTileSize - 1) / limits::kTileSize;
@@ -376,7 +387,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
     std::optional<DrawScratch> own;
     DrawScratch::Impl& scratch = *(opt.scratch ? opt.scratch : &own.emplace())->impl;
     auto& buffers = scratch.buffers;
-    if (buffers.size() < size_t(pool.size())) buffers.resize(size_t(pool.size()));
+    if (buffers.size() < size_t(pool.size()) * size_t(S)) buffers.resize(size_t(pool.size()) * size_t(S));
     // Every worker's, now: which worker covers a tile varies from draw to
     // draw, so a buffer made on first use would make a kept scratch allocate
     // again in a later frame.
@@ -385,8 +396,13 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
             if (!b) b = std::make_unique<detail::TileBuffer>();
     auto& chunks = scratch.chunks;
     const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
+    std::array<detail::DrawContext, limits::kMaxSamples> dcs;
+    for (int k = 0; k < S; ++k)
+        dcs[size_t(k)] = detail::make_draw_context(cm, opt, region, pattern[size_t(k)]);
     if (opt.budget)
-        if (Status s = charge(opt.budget, estimate_work(cm, opt, dc, total, pool, scratch.part)); !s)
+        if (Status s =
+                charge(opt.budget, estimate_work(cm, opt, dc, total, pool, scratch.part) * uint64_t(S));
+            !s)
             return s;
 
     if (clear && total == 0 && out) {
@@ -398,9 +414,12 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
         const bool first = base == 0;
         const uint64_t count = std::min<uint64_t>(limits::kBatchTriangles, total - base);
         const uint32_t nchunks = uint32_t((count + limits::kChunkTriangles - 1) / limits::kChunkTriangles);
-        if (chunks.size() < nchunks) chunks.resize(nchunks);
-        pool.run(nchunks, [&](uint32_t c, int) {
-            Chunk& ch = chunks[c];
+        if (chunks.size() < size_t(nchunks) * size_t(S)) chunks.resize(size_t(nchunks) * size_t(S));
+        pool.run(nchunks * uint32_t(S), [&](uint32_t task, int) {
+            // Sample task / nchunks's binning of chunk c.
+            const uint32_t c = task % nchunks;
+            const detail::DrawContext& dc = dcs[task / nchunks];
+            Chunk& ch = chunks[task];
             ch.clipped.clear();
             ch.entry.clear();
             ch.range.clear();
@@ -465,7 +484,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
         });
         pool.run(ntiles, [&](uint32_t t, int worker) {
             bool any = false;
-            for (uint32_t c = 0; c < nchunks && !any; ++c)
+            for (uint32_t c = 0; c < nchunks * uint32_t(S) && !any; ++c)
                 any = chunks[c].offset[t + 1] > chunks[c].offset[t];
             // A cleared buffer's untouched tile must still be cleared, once.
             if (!any && !(clear && first)) return;
@@ -480,7 +499,6 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                     clear_gbuffer_tile(*out, tx, ty, w, h, opt.barycentrics);
                 return;
             }
-            auto& buf = buffers[size_t(worker)];
             detail::CoverContext ctx;
             ctx.mesh = &mesh;
             ctx.tile_x = int(t % uint32_t(tiles_x)) * limits::kTileSize;
@@ -488,21 +506,29 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
             ctx.width = std::min(limits::kTileSize, region.width - ctx.tile_x);
             ctx.height = std::min(limits::kTileSize, region.height - ctx.tile_y);
             ctx.bary = opt.barycentrics;
-            if (clear && first)
-                clear_tile(ctx.height, *buf);
-            else
-                load_tile(*out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, ctx.bary, *buf);
-            for (uint32_t c = 0; c < nchunks; ++c) {
-                const Chunk& ch = chunks[c];
-                const uint32_t k0 = ch.offset[t], k1 = ch.offset[t + 1];
-                if (k1 > k0)
-                    detail::cover_items(dc, ch.items.data() + k0, k1 - k0, ch.clipped.data(), ctx, *buf,
-                                        opt.scalar_reference);
+            std::array<const detail::TileBuffer*, limits::kMaxSamples> bufs{};
+            for (int k = 0; k < S; ++k) {
+                detail::TileBuffer& buf = *buffers[size_t(worker) * size_t(S) + size_t(k)];
+                bufs[size_t(k)] = &buf;
+                if (clear && first)
+                    clear_tile(ctx.height, buf);
+                else
+                    load_tile(*out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, ctx.bary, buf);
+                for (uint32_t c = 0; c < nchunks; ++c) {
+                    const Chunk& ch = chunks[size_t(k) * nchunks + c];
+                    const uint32_t k0 = ch.offset[t], k1 = ch.offset[t + 1];
+                    if (k1 > k0)
+                        detail::cover_items(dcs[size_t(k)], ch.items.data() + k0, k1 - k0, ch.clipped.data(),
+                                            ctx, buf, opt.scalar_reference);
+                }
             }
-            if (sink)
-                sink->covered(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, worker);
+            const detail::TileBuffer& buf0 = *bufs[0];
+            if (sink && S > 1)
+                sink->covered_samples(bufs.data(), S, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, worker);
+            else if (sink)
+                sink->covered(buf0, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, worker);
             else
-                store_tile(*buf, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, ctx.bary,
+                store_tile(buf0, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, clear && first, ctx.bary,
                            *out);
         });
     }
@@ -568,6 +594,8 @@ Status rasterize_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileCon
                        ThreadPool& pool) {
     const uint64_t total =
         opt.triangles.empty() && cm.mesh ? cm.mesh->triangle_count() : opt.triangles.size();
+    if (opt.samples != 1)
+        return make_error(ErrorKind::InvalidInput, "rasterize_tiles: one sample per pixel only");
     if (total > limits::kBatchTriangles)
         return make_error(ErrorKind::LimitExceeded, "rasterize_tiles: " + std::to_string(total) +
                                                         " triangles, more than one batch (" +

@@ -102,6 +102,10 @@ struct DrawOptions {
     bool barycentrics = true;
     // Where the draw keeps its bins and tile buffers; nullptr = its own, freed after.
     DrawScratch* scratch = nullptr;
+    // Samples per pixel: 1, 4, 8 or 16 (raster/samples.hpp). More than one
+    // only for the draws that resolve as they go (render_phong); rasterize
+    // into a G-buffer refuses them.
+    int samples = 1;
 };
 
 // Clears `out` to the region's size and draws into it.

@@ -1,6 +1,7 @@
 // rasterize + shade_phong fused tile by tile (see shade.hpp).
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 #include "raster/pipeline.hpp"
 #include "raster/shade.hpp"
@@ -18,6 +19,59 @@ struct PhongSink final : detail::TileSink {
     void covered(const detail::TileBuffer& t, int x, int y, int w, int h, int) const override {
         detail::shade_rows(*pass, t.prim, t.b1, t.b2, detail::kTileStride, w, h, out->at(x, y),
                            size_t(out->width) * 4);
+    }
+    // Multisampled: per row, each pixel's distinct triangles among its
+    // samples (in sample order) are shaded once, at the barycentrics of the
+    // first sample that holds each, and the resolve averages the samples'
+    // colours (empty samples count the background) in integers, rounded.
+    void covered_samples(const detail::TileBuffer* const* t, int samples, int x, int y, int w, int h,
+                         int) const override {
+        constexpr int kMax = limits::kTileSize * limits::kMaxSamples;
+        uint32_t prim[kMax];
+        float b1[kMax], b2[kMax];
+        uint32_t count[kMax];
+        alignas(64) uint8_t rgba[kMax * 4];
+        int first[limits::kTileSize + 1];
+        uint8_t bg[4];
+        std::memcpy(bg, &pass->background, 4);
+        const uint32_t half = uint32_t(samples) / 2;
+        for (int r = 0; r < h; ++r) {
+            int n = 0;
+            for (int px = 0; px < w; ++px) {
+                first[px] = n;
+                const size_t i = size_t(r) * detail::kTileStride + size_t(px);
+                for (int k = 0; k < samples; ++k) {
+                    const uint32_t p = t[k]->prim[i];
+                    if (p == 0) continue;
+                    int e = first[px];
+                    while (e < n && prim[e] != p) ++e;
+                    if (e < n) {
+                        ++count[e];
+                        continue;
+                    }
+                    prim[n] = p;
+                    b1[n] = t[k]->b1[i];
+                    b2[n] = t[k]->b2[i];
+                    count[n] = 1;
+                    ++n;
+                }
+            }
+            first[w] = n;
+            if (n > 0) detail::shade_rows(*pass, prim, b1, b2, size_t(n), n, 1, rgba, size_t(n) * 4);
+            uint8_t* dst = out->at(x, y + r);
+            for (int px = 0; px < w; ++px) {
+                uint32_t covered = 0, sum[4] = {0, 0, 0, 0};
+                for (int e = first[px]; e < first[px + 1]; ++e) {
+                    covered += count[e];
+                    for (int c = 0; c < 4; ++c)
+                        sum[c] += uint32_t(rgba[size_t(e) * 4 + size_t(c)]) * count[e];
+                }
+                const uint32_t rest = uint32_t(samples) - covered;
+                for (int c = 0; c < 4; ++c)
+                    dst[size_t(px) * 4 + size_t(c)] =
+                        uint8_t((sum[c] + uint32_t(bg[c]) * rest + half) / uint32_t(samples));
+            }
+        }
     }
     void empty(int x, int y, int w, int h, int) const override {
         uint8_t row[limits::kTileSize * 4];
@@ -70,6 +124,8 @@ Status render_phong_tiles(const ClipMesh& cm, const DrawOptions& draw, const Lig
         draw.triangles.empty() && cm.mesh ? cm.mesh->triangle_count() : draw.triangles.size();
     if (total > limits::kBatchTriangles)
         return make_error(ErrorKind::LimitExceeded, "render_phong_tiles: more triangles than one batch");
+    if (draw.samples != 1)
+        return make_error(ErrorKind::InvalidInput, "render_phong_tiles: one sample per pixel only");
     if (!cm.status.ok()) return cm.status;
     if (cm.mesh == nullptr) return make_error(ErrorKind::Internal, "render_phong_tiles: no mesh");
     DrawOptions d = draw;
@@ -88,6 +144,11 @@ Status render_phong(const ClipMesh& cm, const DrawOptions& draw, const LightSet&
     DrawOptions d = draw;
     d.barycentrics = true; // shading interpolates with them
     if (total > limits::kBatchTriangles || !cm.status.ok() || cm.mesh == nullptr) {
+        if (draw.samples != 1 && total > limits::kBatchTriangles)
+            return make_error(ErrorKind::LimitExceeded, "render_phong: multisampling takes at most " +
+                                                            std::to_string(limits::kBatchTriangles) +
+                                                            " triangles (one batch), not " +
+                                                            std::to_string(total));
         GBuffer g;
         if (Status s = rasterize(cm, d, g, pool); !s) return s;
         shade_phong(cm, g, lights, opt, out, pool);

@@ -148,10 +148,9 @@ SetupVertex unclipped_vertex(const ClipMesh::Screen& s, int i, int64_t ox, int64
 // Clips the triangle (Sutherland-Hodgman against the planes some vertex is
 // outside of) and appends the setups of the resulting fan.
 [[gnu::noinline]] void setup_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt,
-                                     const Rect& region, std::vector<TriSetup>& out) {
+                                     const Rect& region, int64_t ox, int64_t oy, std::vector<TriSetup>& out) {
     const Mesh& mesh = *cm.mesh;
     const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
-    const int64_t ox = int64_t(region.x) * limits::kSubpixel, oy = int64_t(region.y) * limits::kSubpixel;
     ClipVertex poly[2][12];
     int n = 3;
     for (int i = 0; i < 3; ++i) {
@@ -196,18 +195,17 @@ SetupVertex unclipped_vertex(const ClipMesh::Screen& s, int i, int64_t ox, int64
 
 } // namespace
 
-bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
-                     TriSetup& t) {
+bool setup_unclipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region, int64_t ox,
+                     int64_t oy, TriSetup& t) {
     const uint32_t* idx = &cm.mesh->indices[size_t(tri) * 3];
-    const int64_t ox = int64_t(region.x) * limits::kSubpixel, oy = int64_t(region.y) * limits::kSubpixel;
     SetupVertex v[3];
     for (int i = 0; i < 3; ++i) v[i] = unclipped_vertex(cm.screen[idx[i]], i, ox, oy);
     return emit(v, tri, *cm.mesh, opt, region, t);
 }
 
-void bin_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region,
-                 std::vector<TriSetup>& clipped) {
-    setup_clipped(cm, tri, opt, region, clipped);
+void bin_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region, int64_t ox,
+                 int64_t oy, std::vector<TriSetup>& clipped) {
+    setup_clipped(cm, tri, opt, region, ox, oy, clipped);
 }
 
 } // namespace canopy::raster::detail
