@@ -18,7 +18,7 @@ bool llvmpipe_built() {
 }
 
 Result<PeerRun> llvmpipe_draw(const raster::Mesh&, const raster::Camera&, PeerShading, const PhongRig&, int,
-                              std::vector<uint8_t>*) {
+                              std::vector<uint8_t>*, int) {
     return make_error(ErrorKind::Unsupported,
                       "built without OSMesa (install libosmesa6-dev and reconfigure)");
 }
@@ -123,7 +123,7 @@ struct Context {
 } // namespace
 
 Result<PeerRun> llvmpipe_draw(const raster::Mesh& mesh, const raster::Camera& camera, PeerShading shading,
-                              const PhongRig& rig, int frames, std::vector<uint8_t>* rgba) {
+                              const PhongRig& rig, int frames, std::vector<uint8_t>* rgba, int samples) {
     const int w = camera.width, h = camera.height;
     if (w <= 0 || h <= 0) return gl_error("empty frame");
     if (shading == PeerShading::Phong && mesh.normals.size() != mesh.positions.size())
@@ -196,6 +196,44 @@ Result<PeerRun> llvmpipe_draw(const raster::Mesh& mesh, const raster::Camera& ca
                               reinterpret_cast<const void*>(3 * sizeof(float)));
     }
 
+    // MSAA: a multisampled colour + depth framebuffer, resolved by a blit.
+    GLuint fbo = 0, rbo[2] = {0, 0};
+    if (samples > 1) {
+        auto gen_fb = reinterpret_cast<PFNGLGENFRAMEBUFFERSPROC>(OSMesaGetProcAddress("glGenFramebuffers"));
+        auto bind_fb = reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(OSMesaGetProcAddress("glBindFramebuffer"));
+        auto gen_rb = reinterpret_cast<PFNGLGENRENDERBUFFERSPROC>(OSMesaGetProcAddress("glGenRenderbuffers"));
+        auto bind_rb =
+            reinterpret_cast<PFNGLBINDRENDERBUFFERPROC>(OSMesaGetProcAddress("glBindRenderbuffer"));
+        auto storage = reinterpret_cast<PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC>(
+            OSMesaGetProcAddress("glRenderbufferStorageMultisample"));
+        auto attach = reinterpret_cast<PFNGLFRAMEBUFFERRENDERBUFFERPROC>(
+            OSMesaGetProcAddress("glFramebufferRenderbuffer"));
+        auto status = reinterpret_cast<PFNGLCHECKFRAMEBUFFERSTATUSPROC>(
+            OSMesaGetProcAddress("glCheckFramebufferStatus"));
+        if (!gen_fb || !bind_fb || !gen_rb || !bind_rb || !storage || !attach || !status)
+            return gl_error("no framebuffer objects (GL 3.0 entry points missing)");
+        GLint max_samples = 0;
+        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+        if (max_samples < samples)
+            return gl_error(std::to_string(samples) + " samples asked, the context offers " +
+                            std::to_string(max_samples));
+        gen_fb(1, &fbo);
+        bind_fb(GL_FRAMEBUFFER, fbo);
+        gen_rb(2, rbo);
+        bind_rb(GL_RENDERBUFFER, rbo[0]);
+        storage(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+        attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rbo[0]);
+        bind_rb(GL_RENDERBUFFER, rbo[1]);
+        storage(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+        attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rbo[1]);
+        if (status(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            return gl_error("multisampled framebuffer incomplete");
+        glEnable(GL_MULTISAMPLE);
+    }
+    auto blit = reinterpret_cast<PFNGLBLITFRAMEBUFFERPROC>(OSMesaGetProcAddress("glBlitFramebuffer"));
+    auto bind_fb = reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(OSMesaGetProcAddress("glBindFramebuffer"));
+    if (samples > 1 && (!blit || !bind_fb)) return gl_error("no glBlitFramebuffer");
+
     glViewport(0, 0, w, h);
     glDisable(GL_CULL_FACE);
     glEnable(GL_DEPTH_TEST);
@@ -208,8 +246,14 @@ Result<PeerRun> llvmpipe_draw(const raster::Mesh& mesh, const raster::Camera& ca
     for (int f = -1; f < frames; ++f) { // frame -1: the untimed warm-up (shader JIT, buffer setup)
         double c0 = process_cpu_ms();
         auto t0 = Clock::now();
+        if (samples > 1) bind_fb(GL_FRAMEBUFFER, fbo);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+        if (samples > 1) { // the resolve, into the OSMesa buffer
+            bind_fb(GL_READ_FRAMEBUFFER, fbo);
+            bind_fb(GL_DRAW_FRAMEBUFFER, 0);
+            blit(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
         glFinish();
         auto t1 = Clock::now();
         double c1 = process_cpu_ms();

@@ -48,8 +48,12 @@ bool llvmpipe_built();
 // Draws one untimed warm-up frame, then `frames` timed ones (clear, draw,
 // glFinish), at the camera's width x height. If `rgba` is given it receives
 // the last frame, top row first (as raster::ImageRGBA8). Call it at most once
-// per process.
+// per process. With `samples` > 1 the frame is drawn into a multisampled
+// framebuffer object of that many samples and resolved into the OSMesa
+// buffer by glBlitFramebuffer inside the timed frame (MSAA as an
+// application does it).
 Result<PeerRun> llvmpipe_draw(const raster::Mesh& mesh, const raster::Camera& camera, PeerShading shading,
-                              const PhongRig& rig, int frames, std::vector<uint8_t>* rgba = nullptr);
+                              const PhongRig& rig, int frames, std::vector<uint8_t>* rgba = nullptr,
+                              int samples = 1);
 
 } // namespace canopy::bench

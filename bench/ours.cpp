@@ -10,12 +10,13 @@
 namespace canopy::bench {
 
 Result<OursRun> ours_draw(const raster::Mesh& mesh, const raster::Camera& camera, bool shade, int threads,
-                          int frames, std::vector<uint8_t>* rgba) {
+                          int frames, std::vector<uint8_t>* rgba, int samples) {
     raster::ThreadPool pool(threads);
     raster::GBuffer g;
     raster::ImageRGBA8 image(camera.width, camera.height);
     const raster::LightSet lights = raster::default_lights();
-    const raster::DrawOptions draw;
+    raster::DrawOptions draw;
+    draw.samples = shade ? samples : 1;
     const raster::ShadeOptions shading;
     raster::ClipMesh clip; // kept between frames, as the G-buffer
     OursRun run;

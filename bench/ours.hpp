@@ -24,8 +24,9 @@ struct OursRun {
 
 // One untimed warm-up frame, then `frames` timed ones. With `shade` false a
 // frame rasterizes only (the fill-rate test). If `rgba` is given it
-// receives the last shaded frame, top row first.
+// receives the last shaded frame, top row first. `samples` per pixel
+// (raster/samples.hpp; shaded frames only): the resolve is in the frame.
 Result<OursRun> ours_draw(const raster::Mesh& mesh, const raster::Camera& camera, bool shade, int threads,
-                          int frames, std::vector<uint8_t>* rgba = nullptr);
+                          int frames, std::vector<uint8_t>* rgba = nullptr, int samples = 1);
 
 } // namespace canopy::bench

@@ -26,6 +26,7 @@
 #include "bench/sphere.hpp"
 #include "bench/timing.hpp"
 #include "raster/camera.hpp"
+#include "raster/samples.hpp"
 
 using namespace canopy;
 using namespace canopy::bench;
@@ -38,8 +39,9 @@ struct Options {
     bool hash = false;
     std::vector<uint64_t> sizes = {10000, 100000, 1000000};
     std::vector<int> threads = {1, 2};
-    int frames = 0; // 0 = by size
-    int rounds = 0; // ours and llvmpipe alternate this many times; 0 = 3, or 1 with --quick
+    std::vector<int> samples = {1}; // per pixel, sphere table (raster/samples.hpp)
+    int frames = 0;                 // 0 = by size
+    int rounds = 0;                 // ours and llvmpipe alternate this many times; 0 = 3, or 1 with --quick
     int width = 1024, height = 1024;
     uint32_t fill_triangles = 100000;
     double fill_min_area = 10.0, fill_max_area = 500.0; // pixels
@@ -51,6 +53,8 @@ const char* kUsage = R"(usage: canopy_bench [options]
   --quick            few frames and a small fill test (a smoke test, not a measurement)
   --sizes LIST       sphere sizes in triangles, e.g. 10k,100k,1M (default)
   --threads LIST     thread counts, e.g. 1,2 (default)
+  --samples LIST     samples per pixel of the sphere frames, e.g. 1,4 (default 1): ours resolve as
+                     they shade, llvmpipe draws into a multisampled FBO and blits it
   --frames N         timed frames per round (default 5; 3 from 500k triangles; fill test 3)
   --rounds N         ours and llvmpipe take turns N times, medians over all (default 3)
   --resolution WxH   frame size (default 1024x1024)
@@ -118,6 +122,9 @@ bool parse_args(int argc, char** argv, Options* o) {
         } else if (a == "--threads") {
             ok = value(&v) && parse_list(v, &o->threads);
             for (int t : o->threads) ok = ok && t >= 1 && t <= 256;
+        } else if (a == "--samples") {
+            ok = value(&v) && parse_list(v, &o->samples);
+            for (int k : o->samples) ok = ok && raster::valid_sample_count(k);
         } else if (a == "--frames") {
             ok = value(&v) && parse_count(v, &n) && n <= 10000;
             o->frames = int(n);
@@ -172,7 +179,8 @@ double expected_sphere_pixels(const raster::Camera& cam) {
     return 3.14159265358979323846 * r * r;
 }
 
-// The child: `--peer-child sphere N W H FRAMES [PPM]` or `--peer-child fill N W H FRAMES SEED MIN MAX`.
+// The child: `--peer-child sphere N W H FRAMES SAMPLES [PPM]` or `--peer-child fill N W H FRAMES SEED MIN
+// MAX`.
 int peer_child_main(int argc, char** argv) {
     if (argc < 7)
         return write_peer_report(make_error(ErrorKind::InvalidInput, "bad child arguments"), stdout);
@@ -182,11 +190,14 @@ int peer_child_main(int argc, char** argv) {
     if (kind == "sphere") {
         raster::Mesh mesh = make_uv_sphere(n);
         std::vector<uint8_t> rgba;
-        bool dump = argc > 7;
+        if (argc < 8)
+            return write_peer_report(make_error(ErrorKind::InvalidInput, "bad child arguments"), stdout);
+        const int samples = std::atoi(argv[7]);
+        bool dump = argc > 8;
         auto run = llvmpipe_draw(mesh, sphere_camera(w, h), PeerShading::Phong, PhongRig{}, frames,
-                                 dump ? &rgba : nullptr);
-        if (run && dump && !write_ppm(argv[7], w, h, rgba))
-            std::fprintf(stderr, "canopy_bench: cannot write %s\n", argv[7]);
+                                 dump ? &rgba : nullptr, samples);
+        if (run && dump && !write_ppm(argv[8], w, h, rgba))
+            std::fprintf(stderr, "canopy_bench: cannot write %s\n", argv[8]);
         return write_peer_report(run, stdout);
     }
     if (kind == "fill" && argc > 9) {
@@ -282,69 +293,73 @@ Pair measure_pair(const Options& o, int threads, OursFn ours_round, ArgsFn peer_
 
 void sphere_table(const Options& o, Failures* fail, std::string* renderer) {
     std::printf("\n== Phong-lit UV sphere, %dx%d, per frame (medians) ==\n", o.width, o.height);
-    std::printf("%9s %3s %6s | %8s %8s %6s | %8s %8s %6s | %7s %7s | %8s %8s %6s\n", "triangles", "thr",
-                "frames", "ours ms", "llvmp ms", "ratio", "ours cpu", "llvm cpu", "ratio", "xform", "draw",
-                "cov ours", "cov llvm", "diff%");
+    std::printf("%9s %3s %3s %6s | %8s %8s %6s | %8s %8s %6s | %7s %7s | %8s %8s %6s\n", "triangles", "spp",
+                "thr", "frames", "ours ms", "llvmp ms", "ratio", "ours cpu", "llvm cpu", "ratio", "xform",
+                "draw", "cov ours", "cov llvm", "diff%");
     std::vector<std::string> image_notes;
     for (uint64_t size : o.sizes) {
         raster::Mesh mesh = make_uv_sphere(size);
         raster::Camera cam = sphere_camera(o.width, o.height);
         uint64_t tris = mesh.triangle_count();
         int frames = frames_for(o, tris);
-        for (int t : o.threads) {
-            bool dump = !o.dump.empty() && t == o.threads.front();
-            std::string base = o.dump + "/sphere_" + std::to_string(tris);
-            std::vector<uint8_t> rgba;
-            Pair p = measure_pair(
-                o, t,
-                [&](int r) {
-                    return ours_draw(mesh, cam, true, t, frames, dump && r == 0 ? &rgba : nullptr);
-                },
-                [&](int r) {
-                    std::vector<std::string> args = {"--peer-child",           "sphere",
-                                                     std::to_string(size),     std::to_string(o.width),
-                                                     std::to_string(o.height), std::to_string(frames)};
-                    if (dump && r == 0) args.push_back(base + "_llvmpipe.ppm");
-                    return args;
-                });
-            const Result<OursRun>& ours = p.ours;
-            const Result<PeerRun>& peer = p.peer;
-            if (ours && dump && !write_ppm(base + "_ours.ppm", o.width, o.height, rgba))
-                fail->note("canopy_bench: cannot write %s\n", base + "_ours.ppm");
-            if (!ours) fail->note("canopy_bench: ours: %s\n", ours.error().to_string());
-            if (!peer && o.peer) fail->note("canopy_bench: llvmpipe: %s\n", peer.error().to_string());
-            char c_ours[16] = "-", c_peer[16] = "-", c_ratio[16] = "-", cpu_o[16] = "-", cpu_p[16] = "-",
-                 cpu_r[16] = "-", c_x[16] = "-", c_r[16] = "-", cov_o[16] = "-", cov_p[16] = "-",
-                 c_diff[16] = "-";
-            if (ours) {
-                std::snprintf(c_ours, 16, "%.2f", median(ours->total_ms));
-                std::snprintf(cpu_o, 16, "%.2f", median(ours->cpu_ms));
-                std::snprintf(c_x, 16, "%.2f", median(ours->transform_ms));
-                std::snprintf(c_r, 16, "%.2f", median(ours->draw_ms));
-                std::snprintf(cov_o, 16, "%llu", static_cast<unsigned long long>(ours->covered));
+        for (int spp : o.samples)
+            for (int t : o.threads) {
+                bool dump = !o.dump.empty() && t == o.threads.front();
+                std::string base = o.dump + "/sphere_" + std::to_string(tris) +
+                                   (spp > 1 ? "_" + std::to_string(spp) + "x" : "");
+                std::vector<uint8_t> rgba;
+                Pair p = measure_pair(
+                    o, t,
+                    [&](int r) {
+                        return ours_draw(mesh, cam, true, t, frames, dump && r == 0 ? &rgba : nullptr, spp);
+                    },
+                    [&](int r) {
+                        std::vector<std::string> args = {"--peer-child",           "sphere",
+                                                         std::to_string(size),     std::to_string(o.width),
+                                                         std::to_string(o.height), std::to_string(frames),
+                                                         std::to_string(spp)};
+                        if (dump && r == 0) args.push_back(base + "_llvmpipe.ppm");
+                        return args;
+                    });
+                const Result<OursRun>& ours = p.ours;
+                const Result<PeerRun>& peer = p.peer;
+                if (ours && dump && !write_ppm(base + "_ours.ppm", o.width, o.height, rgba))
+                    fail->note("canopy_bench: cannot write %s\n", base + "_ours.ppm");
+                if (!ours) fail->note("canopy_bench: ours: %s\n", ours.error().to_string());
+                if (!peer && o.peer) fail->note("canopy_bench: llvmpipe: %s\n", peer.error().to_string());
+                char c_ours[16] = "-", c_peer[16] = "-", c_ratio[16] = "-", cpu_o[16] = "-", cpu_p[16] = "-",
+                     cpu_r[16] = "-", c_x[16] = "-", c_r[16] = "-", cov_o[16] = "-", cov_p[16] = "-",
+                     c_diff[16] = "-";
+                if (ours) {
+                    std::snprintf(c_ours, 16, "%.2f", median(ours->total_ms));
+                    std::snprintf(cpu_o, 16, "%.2f", median(ours->cpu_ms));
+                    std::snprintf(c_x, 16, "%.2f", median(ours->transform_ms));
+                    std::snprintf(c_r, 16, "%.2f", median(ours->draw_ms));
+                    std::snprintf(cov_o, 16, "%llu", static_cast<unsigned long long>(ours->covered));
+                }
+                if (peer) {
+                    *renderer = peer->renderer;
+                    std::snprintf(c_peer, 16, "%.2f", median(peer->frame_ms));
+                    std::snprintf(cpu_p, 16, "%.2f", median(peer->cpu_ms));
+                    std::snprintf(cov_p, 16, "%llu", static_cast<unsigned long long>(peer->covered));
+                    if (peer->covered == 0)
+                        fail->note("canopy_bench: llvmpipe drew nothing at %s triangles\n", human(tris));
+                }
+                if (ours && peer) {
+                    std::snprintf(c_ratio, 16, "%.2f", median(peer->frame_ms) / median(ours->total_ms));
+                    std::snprintf(cpu_r, 16, "%.2f", median(peer->cpu_ms) / median(ours->cpu_ms));
+                    double diff =
+                        100.0 * (double(ours->covered) - double(peer->covered)) / double(peer->covered);
+                    std::snprintf(c_diff, 16, "%+.2f", diff);
+                    if (std::fabs(diff) > 1.0) fail->note("canopy_bench: coverage differs by %s%%\n", c_diff);
+                }
+                if (ours && peer && dump)
+                    image_notes.push_back(compare_frames(base + "_llvmpipe.ppm", o.width, o.height, rgba));
+                std::printf("%9s %3d %3d %6d | %8s %8s %6s | %8s %8s %6s | %7s %7s | %8s %8s %6s\n",
+                            human(tris).c_str(), spp, t, frames * o.rounds, c_ours, c_peer, c_ratio, cpu_o,
+                            cpu_p, cpu_r, c_x, c_r, cov_o, cov_p, c_diff);
+                std::fflush(stdout);
             }
-            if (peer) {
-                *renderer = peer->renderer;
-                std::snprintf(c_peer, 16, "%.2f", median(peer->frame_ms));
-                std::snprintf(cpu_p, 16, "%.2f", median(peer->cpu_ms));
-                std::snprintf(cov_p, 16, "%llu", static_cast<unsigned long long>(peer->covered));
-                if (peer->covered == 0)
-                    fail->note("canopy_bench: llvmpipe drew nothing at %s triangles\n", human(tris));
-            }
-            if (ours && peer) {
-                std::snprintf(c_ratio, 16, "%.2f", median(peer->frame_ms) / median(ours->total_ms));
-                std::snprintf(cpu_r, 16, "%.2f", median(peer->cpu_ms) / median(ours->cpu_ms));
-                double diff = 100.0 * (double(ours->covered) - double(peer->covered)) / double(peer->covered);
-                std::snprintf(c_diff, 16, "%+.2f", diff);
-                if (std::fabs(diff) > 1.0) fail->note("canopy_bench: coverage differs by %s%%\n", c_diff);
-            }
-            if (ours && peer && dump)
-                image_notes.push_back(compare_frames(base + "_llvmpipe.ppm", o.width, o.height, rgba));
-            std::printf("%9s %3d %6d | %8s %8s %6s | %8s %8s %6s | %7s %7s | %8s %8s %6s\n",
-                        human(tris).c_str(), t, frames * o.rounds, c_ours, c_peer, c_ratio, cpu_o, cpu_p,
-                        cpu_r, c_x, c_r, cov_o, cov_p, c_diff);
-            std::fflush(stdout);
-        }
     }
     std::printf("(wall-clock ms, then process CPU ms (all threads) per frame; ratio = llvmpipe / ours;\n"
                 " xform, draw: our frame call by call, draw = render_phong (rasterize + shade per tile);\n"

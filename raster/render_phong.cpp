@@ -40,6 +40,19 @@ struct PhongSink final : detail::TileSink {
             for (int px = 0; px < w; ++px) {
                 first[px] = n;
                 const size_t i = size_t(r) * detail::kTileStride + size_t(px);
+                // Most pixels lie inside one triangle: every sample agrees.
+                const uint32_t p0 = t[0]->prim[i];
+                uint32_t differ = 0;
+                for (int k = 1; k < samples; ++k) differ |= t[k]->prim[i] ^ p0;
+                if (differ == 0) {
+                    if (p0 == 0) continue;
+                    prim[n] = p0;
+                    b1[n] = t[0]->b1[i];
+                    b2[n] = t[0]->b2[i];
+                    count[n] = uint32_t(samples);
+                    ++n;
+                    continue;
+                }
                 for (int k = 0; k < samples; ++k) {
                     const uint32_t p = t[k]->prim[i];
                     if (p == 0) continue;
@@ -60,6 +73,15 @@ struct PhongSink final : detail::TileSink {
             if (n > 0) detail::shade_rows(*pass, prim, b1, b2, size_t(n), n, 1, rgba, size_t(n) * 4);
             uint8_t* dst = out->at(x, y + r);
             for (int px = 0; px < w; ++px) {
+                const int e0 = first[px], e1 = first[px + 1];
+                if (e1 == e0) { // no sample covered
+                    std::memcpy(dst + size_t(px) * 4, bg, 4);
+                    continue;
+                }
+                if (e1 == e0 + 1 && count[e0] == uint32_t(samples)) { // (c * S + S / 2) / S = c
+                    std::memcpy(dst + size_t(px) * 4, rgba + size_t(e0) * 4, 4);
+                    continue;
+                }
                 uint32_t covered = 0, sum[4] = {0, 0, 0, 0};
                 for (int e = first[px]; e < first[px + 1]; ++e) {
                     covered += count[e];
