@@ -177,6 +177,7 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
     sc.camera.fov = a.fov;
     sc.camera.margin = a.margin;
     sc.max_work = a.max_work;
+    sc.samples = a.samples;
     if (!a.background.empty()) {
         auto bg = parse_color(a.background);
         if (!bg)
@@ -304,6 +305,13 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
                       "stdout instead of rendering, to pin a render")
             ->group(g);
     }
+    sub->add_option("--samples", args->samples,
+                    "Samples per pixel of the final image: 1, 4, 8 or 16 (multisampling: coverage and depth "
+                    "per sample, each triangle shaded once per pixel, an integer resolve; photo style only "
+                    "so far)")
+        ->check(CLI::IsMember({1, 4, 8, 16}))
+        ->capture_default_str()
+        ->group(kGroupRender);
     sub->add_option("--max-work", args->max_work,
                     set.stills
                         ? "Work budget: pixel visits allowed, as a multiple of the image's pixels (0 = "

@@ -191,6 +191,7 @@ Result<FrameRenderer> set_up(const Scene& scene, const LoadedScene& loaded, cons
     st->framing = shot_framing(spec.shot, loaded);
     st->ctx = loaded.draw();
     st->ctx.background = scene.background;
+    st->ctx.samples = scene.samples;
     st->ctx.warn = options.warn;
     if (options.pool) {
         st->ctx.pool = options.pool;

@@ -71,6 +71,7 @@ struct DrawContext {
     raster::Camera camera;          // width/height are the output size
     raster::ThreadPool* pool = nullptr;
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
+    int samples = 1;                              // per pixel of the final image (Scene::samples)
     raster::WorkBudget* budget = nullptr;         // every draw and per-pixel pass charges it
     WarnFn warn;                                  // empty = warnings dropped
     DrawCache* cache = nullptr;                   // kept across frames of one scene; nullptr = none

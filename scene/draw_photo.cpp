@@ -50,6 +50,7 @@ Status draw_photo_into(const PhotoOptions& options, const DrawContext& ctx, rast
     so.background = ctx.background;
     raster::DrawOptions draw;
     draw.budget = ctx.budget;
+    draw.samples = ctx.samples;
     if (ctx.cache) draw.scratch = &ctx.cache->draw;
     return raster::render_phong(cm, draw, options.lights, so, out, *ctx.pool);
 }

@@ -38,6 +38,7 @@ Status draw(Renderer::State& st, const RenderOptions& options, raster::ThreadPoo
     DrawContext ctx = loaded.draw();
     ctx.pool = &pool;
     ctx.background = scene.background;
+    ctx.samples = scene.samples;
     // A reference, not a copy: copying the caller's callable may allocate.
     if (options.warn) ctx.warn = std::ref(options.warn);
     st.budget.used.store(0, std::memory_order_relaxed);

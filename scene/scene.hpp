@@ -92,6 +92,10 @@ struct Scene {
     Style style = Style::Photo;
     int width = 1024, height = 1024;
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
+    // Samples per pixel of the final image (raster/samples.hpp): 1, 4, 8 or
+    // 16. Multisampling is the photo style's so far; the blob and region
+    // styles take 1 and refuse more (validate_scene).
+    int samples = 1;
     // Pixel visits a render may make, as a multiple of its pixels (0 = no
     // bound; scene/work_limits.hpp).
     double max_work = kDefaultMaxWork;
