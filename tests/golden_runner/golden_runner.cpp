@@ -196,6 +196,19 @@ bool animate_scene(int frame, Image& out) {
     return ok;
 }
 
+// The scene drawn by render_phong at `samples` per pixel (raster/samples.hpp).
+bool msaa_scene(const test::Scene& s, int samples, Image& out) {
+    raster::ThreadPool pool(1);
+    const raster::ClipMesh cm = raster::transform(s.mesh, s.camera, pool);
+    raster::DrawOptions d;
+    d.samples = samples;
+    if (Status st = raster::render_phong(cm, d, s.lights, {}, out, pool); !st) {
+        g_error = st.error().to_string();
+        return false;
+    }
+    return true;
+}
+
 std::string mesh_args(const char* tree, bool bark) {
     std::string a = g_data + "/obj/meshes/quaternius-trees/OBJ/" + tree + ".obj --textures-dir " + g_data +
                     "/meshes/quaternius-trees/Textures --size 128x128 --threads 1";
@@ -213,6 +226,9 @@ std::vector<Scene> scenes() {
                  [](Image& o) { return raster_scene(test::interpenetrating(128), false, o); }});
     s.push_back({"raster_interpenetrating_ids",
                  [](Image& o) { return raster_scene(test::interpenetrating(128), true, o); }});
+    s.push_back({"raster_lit_sphere_4x", [](Image& o) { return msaa_scene(test::lit_sphere(128), 4, o); }});
+    s.push_back(
+        {"raster_cutout_quad_16x", [](Image& o) { return msaa_scene(test::cutout_quad(128), 16, o); }});
     s.push_back({"blobs_broadleaf_256", [](Image& o) { return blobs_scene(false, o); }});
     s.push_back({"blobs_broadleaf_256_edges", [](Image& o) { return blobs_scene(true, o); }});
     for (const char* p : {"paper", "oil", "watercolor"})
@@ -223,6 +239,8 @@ std::vector<Scene> scenes() {
         s.push_back({std::string("mesh_photo_") + t + "_128",
                      [t, bark](Image& o) { return cli_scene(mesh_args(t, bark), o); }});
     }
+    s.push_back({"mesh_photo_Tree_1_128_8x",
+                 [](Image& o) { return cli_scene(mesh_args("Tree_1", true) + " --samples 8", o); }});
     for (const char* t : {"Tree_1", "Birch_3"})
         for (const char* style : {"regions", "blobs"}) {
             const bool bark = std::strcmp(t, "Birch_3") != 0;

@@ -4,6 +4,8 @@
 // styles run on the tree inferred from each.
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
 #include <string>
 
 #include "io/image_io.hpp"
@@ -55,6 +57,41 @@ TEST_CASE("the Quaternius trees render photoreal with their textures", "[mesh][c
         CHECK(p->pixels != img->pixels);
         std::remove(out.c_str());
         std::remove(plain.c_str());
+    }
+}
+
+TEST_CASE("a Quaternius tree renders photoreal at 8 samples per pixel", "[mesh][cli][msaa]") {
+    const Tree& t = kTrees[0];
+    REQUIRE(std::string(t.name) == "Tree_1");
+    const std::string out = tmp("Tree_1-8x.png");
+    std::string err;
+    REQUIRE(run_canopy(args(t, out) + " --samples 8", &err) == 0);
+    CHECK(canopy::test::without_wrote(err).empty());
+    auto img = canopy::io::read_image(out);
+    REQUIRE(img.ok());
+    CHECK(canopy::test::check_golden("mesh_photo_Tree_1_128_8x", *img) == "");
+    // The one-sample picture differs (its edges), in a minority of pixels.
+    const std::string single = tmp("Tree_1-1x.png");
+    REQUIRE(run_canopy(args(t, single)) == 0);
+    auto one = canopy::io::read_image(single);
+    REQUIRE(one.ok());
+    size_t differ = 0;
+    for (size_t i = 0; i < one->pixels.size(); i += 4)
+        differ += std::memcmp(&one->pixels[i], &img->pixels[i], 4) != 0;
+    CHECK(differ > 100);
+    CHECK(differ < one->pixels.size() / 4 / 4);
+    std::remove(out.c_str());
+    std::remove(single.c_str());
+}
+
+TEST_CASE("the painterly styles refuse more than one sample per pixel", "[mesh][cli][msaa]") {
+    for (const char* style : {"blobs", "regions"}) {
+        std::string err;
+        CHECK(run_canopy(std::string("render --style ") + style + " --samples 4 --size 64x64 -o " +
+                             tmp("refused.png"),
+                         &err) == 3);
+        CHECK(err == std::string("canopy: scene: samples 4: the ") + (style[0] == 'b' ? "blob" : "region") +
+                         " style draws one sample per pixel (multisampling is the photo style's so far)\n");
     }
 }
 

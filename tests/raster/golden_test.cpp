@@ -26,6 +26,22 @@ TEST_CASE("golden: interpenetrating triangles", "[raster][golden]") {
     CHECK(check_golden("raster_interpenetrating_ids", ids) == "");
 }
 
+// Multisampled (raster/samples.hpp): render_phong at 4 and 16 samples.
+raster::ImageRGBA8 multisampled(const Scene& s, int samples) {
+    raster::ThreadPool pool(1);
+    const raster::ClipMesh cm = raster::transform(s.mesh, s.camera, pool);
+    raster::DrawOptions d;
+    d.samples = samples;
+    raster::ImageRGBA8 img;
+    REQUIRE(raster::render_phong(cm, d, s.lights, {}, img, pool));
+    return img;
+}
+
+TEST_CASE("golden: lit sphere at 4 samples, textured cutout quad at 16", "[raster][golden][msaa]") {
+    CHECK(check_golden("raster_lit_sphere_4x", multisampled(lit_sphere(128), 4)) == "");
+    CHECK(check_golden("raster_cutout_quad_16x", multisampled(cutout_quad(128), 16)) == "");
+}
+
 TEST_CASE("a sub-rectangle draw gives exactly the whole-frame pixels there", "[raster][region]") {
     Scene s = lit_sphere(128);
     raster::ThreadPool pool(1);
