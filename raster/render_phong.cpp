@@ -23,7 +23,8 @@ struct PhongSink final : detail::TileSink {
     // Multisampled: per row, each pixel's distinct triangles among its
     // samples (in sample order) are shaded once, at the barycentrics of the
     // first sample that holds each, and the resolve averages the samples'
-    // colours (empty samples count the background) in integers, rounded.
+    // colours (empty samples count the background) in integers, rounded
+    // (raster::SampleSum: alpha-weighted, so transparent backgrounds work).
     void covered_samples(const detail::TileBuffer* const* t, int samples, int x, int y, int w, int h,
                          int) const override {
         constexpr int kMax = limits::kTileSize * limits::kMaxSamples;
@@ -34,7 +35,6 @@ struct PhongSink final : detail::TileSink {
         int first[limits::kTileSize + 1];
         uint8_t bg[4];
         std::memcpy(bg, &pass->background, 4);
-        const uint32_t half = uint32_t(samples) / 2;
         for (int r = 0; r < h; ++r) {
             int n = 0;
             for (int px = 0; px < w; ++px) {
@@ -82,16 +82,14 @@ struct PhongSink final : detail::TileSink {
                     std::memcpy(dst + size_t(px) * 4, rgba + size_t(e0) * 4, 4);
                     continue;
                 }
-                uint32_t covered = 0, sum[4] = {0, 0, 0, 0};
-                for (int e = first[px]; e < first[px + 1]; ++e) {
+                raster::SampleSum sum;
+                uint32_t covered = 0;
+                for (int e = e0; e < e1; ++e) {
                     covered += count[e];
-                    for (int c = 0; c < 4; ++c)
-                        sum[c] += uint32_t(rgba[size_t(e) * 4 + size_t(c)]) * count[e];
+                    sum.add(rgba + size_t(e) * 4, count[e]);
                 }
-                const uint32_t rest = uint32_t(samples) - covered;
-                for (int c = 0; c < 4; ++c)
-                    dst[size_t(px) * 4 + size_t(c)] =
-                        uint8_t((sum[c] + uint32_t(bg[c]) * rest + half) / uint32_t(samples));
+                sum.add(bg, uint32_t(samples) - covered);
+                sum.resolve(uint32_t(samples), dst + size_t(px) * 4);
             }
         }
     }

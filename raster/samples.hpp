@@ -13,6 +13,7 @@
 // every machine.
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 namespace canopy::raster {
@@ -29,5 +30,27 @@ std::span<const SampleOffset> sample_pattern(int samples);
 inline bool valid_sample_count(int samples) {
     return samples == 1 || samples == 4 || samples == 8 || samples == 16;
 }
+
+// The resolve of one pixel's samples, in integers. Colours are straight
+// (not premultiplied) RGBA8, as images are: the resolved alpha is the
+// samples' mean alpha and the colour their alpha-weighted mean, both
+// rounded, so an edge over a transparent background keeps the triangle's
+// colour with a fractional alpha, and over an opaque one (every alpha 255)
+// the colour is the plain mean (sum + S/2) / S. Add each distinct colour with
+// the number of samples that hold it; every sample of the pixel must be added
+// (an empty one as the background's colour).
+struct SampleSum {
+    uint32_t alpha = 0;
+    uint32_t weighted[3] = {0, 0, 0};
+    void add(const uint8_t* rgba, uint32_t count) {
+        const uint32_t w = uint32_t(rgba[3]) * count;
+        alpha += w;
+        for (int c = 0; c < 3; ++c) weighted[c] += uint32_t(rgba[c]) * w;
+    }
+    void resolve(uint32_t samples, uint8_t* out) const {
+        out[3] = uint8_t((alpha + samples / 2) / samples);
+        for (int c = 0; c < 3; ++c) out[c] = alpha ? uint8_t((weighted[c] + alpha / 2) / alpha) : 0;
+    }
+};
 
 } // namespace canopy::raster
