@@ -146,6 +146,9 @@ TEST_CASE("msaa: a shared edge covers every sample once, and edge pixels count t
             INFO("row " << y);
             CHECK(int(img.at(49, y)[3]) == 255); // every sample once: the diagonal is watertight
             CHECK(int(img.at(50, y)[3]) == expect50);
+            // Over a transparent background an edge keeps the triangle's colour.
+            if (samples > 1)
+                for (int c = 0; c < 3; ++c) CHECK(img.at(50, y)[c] == img.at(49, y)[c]);
             CHECK(int(img.at(51, y)[3]) == 0);
         }
         for (int x = 0; x < 49; ++x) CHECK(int(img.at(x, 37)[3]) == 255);
