@@ -577,6 +577,27 @@ struct ConsumerSink final : detail::TileSink {
         v.worker = worker;
         consumer->consume(v);
     }
+    void covered_samples(const detail::TileBuffer* const* t, int samples, int x, int y, int w, int h,
+                         int worker) const override {
+        std::array<TileView, limits::kMaxSamples> views;
+        for (int k = 0; k < samples; ++k) {
+            TileView& v = views[size_t(k)];
+            v.x = x;
+            v.y = y;
+            v.width = w;
+            v.height = h;
+            v.stride = detail::kTileStride;
+            v.depth = t[k]->depth;
+            v.id = t[k]->id;
+            v.prim = t[k]->prim;
+            if (bary) {
+                v.b1 = t[k]->b1;
+                v.b2 = t[k]->b2;
+            }
+            v.worker = worker;
+        }
+        consumer->consume_samples(std::span<const TileView>(views.data(), size_t(samples)));
+    }
     void empty(int x, int y, int w, int h, int worker) const override {
         TileView v;
         v.x = x;
@@ -594,8 +615,10 @@ Status rasterize_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileCon
                        ThreadPool& pool) {
     const uint64_t total =
         opt.triangles.empty() && cm.mesh ? cm.mesh->triangle_count() : opt.triangles.size();
-    if (opt.samples != 1)
-        return make_error(ErrorKind::InvalidInput, "rasterize_tiles: one sample per pixel only");
+    if (opt.samples != 1 && !consumer.takes_samples())
+        return make_error(ErrorKind::InvalidInput,
+                          "rasterize_tiles: this consumer takes one sample per pixel, not " +
+                              std::to_string(opt.samples));
     if (total > limits::kBatchTriangles)
         return make_error(ErrorKind::LimitExceeded, "rasterize_tiles: " + std::to_string(total) +
                                                         " triangles, more than one batch (" +

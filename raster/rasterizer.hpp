@@ -134,7 +134,15 @@ struct TileView {
 struct TileConsumer {
     virtual ~TileConsumer() = default;
     // Called once per tile of the region, concurrently for different tiles.
+    // In a multisampled draw, only for a tile no triangle touched.
     virtual void consume(const TileView& tile) const = 0;
+    // A consumer that resolves samples itself says so; rasterize_tiles
+    // refuses a multisampled draw (DrawOptions::samples > 1) to any other.
+    virtual bool takes_samples() const { return false; }
+    // A multisampled draw's covered tile: one view per sample of the pattern
+    // (raster/samples.hpp), in its order, each what consume() would see of a
+    // one-sample draw at that sample's points.
+    virtual void consume_samples(std::span<const TileView> samples) const { (void)samples; }
 };
 // A cleared draw whose tiles go to `consumer` while they are in cache,
 // instead of into a G-buffer that a second pass then reads back: the same

@@ -87,6 +87,7 @@ Result<npr::regions::RegionFrame> draw_regions(const RegionsSpec& spec, const Dr
     npr::regions::SourceMesh source{ctx.mesh, ctx.mesh_triangle_leaf};
     npr::regions::RegionRenderOptions ro;
     ro.budget = ctx.budget;
+    ro.samples = ctx.samples;
     ro.shading_tree = extras.shading_tree;
     ro.gbuffer = extras.gbuffer;
     ro.shading = extras.shading;
@@ -122,9 +123,19 @@ Result<npr::regions::RegionFrame> draw_regions(const RegionsSpec& spec, const Dr
         const uint8_t bg[4] = {raster::to_u8(ctx.background.r), raster::to_u8(ctx.background.g),
                                raster::to_u8(ctx.background.b), 255};
         auto& px = (extras.image ? *extras.image : f->image).pixels;
-        for (size_t i = 0; i < px.size(); i += 4)
-            if (px[i + 3] == 0)
+        for (size_t i = 0; i < px.size(); i += 4) {
+            const uint32_t a = px[i + 3];
+            if (a == 255) continue;
+            if (a == 0) {
                 for (int k = 0; k < 4; ++k) px[i + size_t(k)] = bg[k];
+                continue;
+            }
+            // A multisampled edge over the background, in integers.
+            for (int k = 0; k < 3; ++k)
+                px[i + size_t(k)] =
+                    uint8_t((uint32_t(px[i + size_t(k)]) * a + uint32_t(bg[k]) * (255 - a) + 127) / 255);
+            px[i + 3] = 255;
+        }
     }
     return f;
 }

@@ -93,8 +93,8 @@ struct Scene {
     int width = 1024, height = 1024;
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
     // Samples per pixel of the final image (raster/samples.hpp): 1, 4, 8 or
-    // 16. Multisampling is the photo style's so far; the blob and region
-    // styles take 1 and refuse more (validate_scene).
+    // 16. Multisampling is the photo and region styles' so far; the blob
+    // style takes 1 and refuses more (validate_scene).
     int samples = 1;
     // Pixel visits a render may make, as a multiple of its pixels (0 = no
     // bound; scene/work_limits.hpp).

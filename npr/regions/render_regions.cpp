@@ -15,6 +15,7 @@
 #include "raster/gbuffer.hpp"
 #include "raster/limits.hpp"
 #include "raster/rasterizer.hpp"
+#include "raster/samples.hpp"
 #include "raster/shade.hpp"
 
 namespace canopy::npr::regions {
@@ -78,43 +79,81 @@ struct ResolveTiles final : raster::TileConsumer {
     std::vector<std::vector<uint32_t>>* counts = nullptr; // [worker][leaf]
     bool scalar = false;
 
+    // Row r of the tile into `out` (pixels nothing was drawn on left as
+    // they are) and each pixel's id into `ids` (0 where empty).
+    void row(const raster::TileView& v, int r, uint8_t* out, uint32_t* ids) const {
+        // Without palette branches no id is watched (0 never reaches the pass).
+        const uint32_t watch = branches ? branches->id : 0u;
+        const uint32_t* prim = v.prim + size_t(r) * v.stride;
+        const uint32_t* id = v.id + size_t(r) * v.stride;
+        // A tile's id is kept only where a triangle was drawn.
+        const bool branch_row = resolve_tile_row(id, prim, size_t(v.width), table->data(),
+                                                 uint32_t(table->size()), out, ids, watch, scalar);
+        if (!branches || !branch_row) return;
+        const size_t nt = branches->count;
+        for (int j = 0; j < v.width; ++j) {
+            if (ids[j] != branches->id) continue;
+            const size_t t = size_t((prim[j] & ~raster::kBackFaceBit) - 1);
+            if (t >= nt) continue;
+            std::memcpy(out + 4 * size_t(j),
+                        (prim[j] & raster::kBackFaceBit) ? &branches->back[t] : &branches->front[t], 4);
+        }
+    }
+    void count(const uint32_t* ids, int n, int worker) const {
+        if (!counts) return;
+        // By runs: a leaf covers whole spans of a row.
+        const size_t nl = table->size() - 1;
+        std::vector<uint32_t>& c = (*counts)[size_t(worker)];
+        uint32_t cur = ids[0], run = 0;
+        for (int j = 0; j < n; ++j) {
+            if (ids[j] == cur) {
+                ++run;
+                continue;
+            }
+            if (cur >= 1 && cur <= nl) c[cur - 1] += run;
+            cur = ids[j];
+            run = 1;
+        }
+        if (cur >= 1 && cur <= nl) c[cur - 1] += run;
+    }
+
     void consume(const raster::TileView& v) const override {
         if (!v.prim) return;
         uint32_t ids[raster::limits::kTileSize];
-        const size_t nl = table->size() - 1;
-        // Without palette branches no id is watched (0 never reaches the pass).
-        const uint32_t watch = branches ? branches->id : 0u;
         for (int r = 0; r < v.height; ++r) {
-            const uint32_t* prim = v.prim + size_t(r) * v.stride;
-            const uint32_t* id = v.id + size_t(r) * v.stride;
-            uint8_t* out = img->at(v.x, v.y + r);
-            // A tile's id is kept only where a triangle was drawn.
-            const bool branch_row = resolve_tile_row(id, prim, size_t(v.width), table->data(),
-                                                     uint32_t(table->size()), out, ids, watch, scalar);
-            if (branches && branch_row) {
-                const size_t nt = branches->count;
-                for (int j = 0; j < v.width; ++j) {
-                    if (ids[j] != branches->id) continue;
-                    const size_t t = size_t((prim[j] & ~raster::kBackFaceBit) - 1);
-                    if (t >= nt) continue;
-                    std::memcpy(out + 4 * size_t(j),
-                                (prim[j] & raster::kBackFaceBit) ? &branches->back[t] : &branches->front[t],
-                                4);
-                }
+            row(v, r, img->at(v.x, v.y + r), ids);
+            count(ids, v.width, v.worker);
+        }
+    }
+
+    // Multisampled: each sample's row resolved apart (a table lookup is
+    // the whole of a leaf's shading), then each pixel's samples averaged
+    // (raster::SampleSum; empty samples transparent, as the frame starts).
+    // The leaves' pixel counts are the first sample's.
+    bool takes_samples() const override { return true; }
+    void consume_samples(std::span<const raster::TileView> v) const override {
+        constexpr int kT = raster::limits::kTileSize;
+        uint8_t rows[raster::limits::kMaxSamples][kT * 4];
+        uint32_t ids[raster::limits::kMaxSamples][kT];
+        const int S = int(v.size()), w = v[0].width;
+        for (int r = 0; r < v[0].height; ++r) {
+            for (int k = 0; k < S; ++k) {
+                std::memset(rows[k], 0, size_t(w) * 4);
+                row(v[size_t(k)], r, rows[k], ids[k]);
             }
-            if (counts) { // by runs: a leaf covers whole spans of a row
-                std::vector<uint32_t>& c = (*counts)[size_t(v.worker)];
-                uint32_t cur = ids[0], run = 0;
-                for (int j = 0; j < v.width; ++j) {
-                    if (ids[j] == cur) {
-                        ++run;
-                        continue;
-                    }
-                    if (cur >= 1 && cur <= nl) c[cur - 1] += run;
-                    cur = ids[j];
-                    run = 1;
+            count(ids[0], w, v[0].worker);
+            uint8_t* out = img->at(v[0].x, v[0].y + r);
+            for (int j = 0; j < w; ++j) {
+                const uint8_t* c0 = rows[0] + 4 * size_t(j);
+                bool same = true;
+                for (int k = 1; k < S && same; ++k) same = std::memcmp(rows[k] + 4 * size_t(j), c0, 4) == 0;
+                if (same) {
+                    std::memcpy(out + 4 * size_t(j), c0, 4);
+                    continue;
                 }
-                if (cur >= 1 && cur <= nl) c[cur - 1] += run;
+                raster::SampleSum sum;
+                for (int k = 0; k < S; ++k) sum.add(rows[k] + 4 * size_t(j), 1);
+                sum.resolve(uint32_t(S), out + 4 * size_t(j));
             }
         }
     }
@@ -167,7 +206,16 @@ size_t over_background(const raster::ImageRGBA8& tree, const RegionOptions& o, r
                 ++cut;
                 continue;
             }
-            std::memcpy(out.at(bx, by), s, 4); // tree pixels are opaque
+            uint8_t* d = out.at(bx, by);
+            if (s[3] == 255) {
+                std::memcpy(d, s, 4);
+                continue;
+            }
+            // A multisampled edge: its share over the painting, in integers.
+            const uint32_t a = s[3];
+            for (int c = 0; c < 3; ++c)
+                d[c] = uint8_t((uint32_t(s[c]) * a + uint32_t(d[c]) * (255 - a) + 127) / 255);
+            d[3] = uint8_t((a * 255 + uint32_t(d[3]) * (255 - a) + 127) / 255);
         }
     }
     return cut;
@@ -405,6 +453,7 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     dopt.scalar_reference = scalar;
     dopt.budget = render.budget;
     dopt.scratch = &sc.draw;
+    dopt.samples = render.samples;
     // Only the photoreal bark is shaded (and so interpolated).
     dopt.barycentrics = options.branches == BranchStyle::Photoreal;
 
@@ -446,6 +495,16 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
         return frame;
     }
 
+    if (render.samples != 1)
+        return make_error(ErrorKind::InvalidInput,
+                          std::string("regions: ") +
+                              (passes ? "--passes draw"
+                               : options.branches == BranchStyle::Photoreal
+                                   ? "photoreal branches are drawn"
+                                   : "a frame of more than " +
+                                         std::to_string(raster::limits::kBatchTriangles) +
+                                         " triangles is drawn") +
+                              " at one sample per pixel, not " + std::to_string(render.samples));
     raster::GBuffer own;
     raster::GBuffer& g = render.gbuffer ? *render.gbuffer : own;
     if (Status s = raster::rasterize(cm, dopt, g, pool); !s) return s.error();

@@ -95,6 +95,12 @@ struct RegionRenderOptions {
     raster::GBuffer* gbuffer = nullptr;
     // Charged by the frame's draws (raster/work_budget.hpp); nullptr = unbounded.
     raster::WorkBudget* budget = nullptr;
+    // Samples per pixel of the frame (raster/samples.hpp): each sample's
+    // leaf colour looked up and the pixel's samples averaged, so the
+    // regions' edges and thin twigs are antialiased. A frame that needs a
+    // G-buffer (passes, photoreal branches, more than one batch of
+    // triangles) takes one sample and refuses more.
+    int samples = 1;
     // Fill RegionFrame's per-leaf trace (the wind's stability figures).
     bool trace_leaves = false;
     // Wind (plant/wind.hpp): the tree whose leaves the SLFs are evaluated

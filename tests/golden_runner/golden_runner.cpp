@@ -133,7 +133,7 @@ bool blobs_scene(bool edges, Image& out) {
 }
 
 // tests/npr_regions/frame_test.cpp's camera and frame.
-bool regions_scene(const char* preset, Image& out) {
+bool regions_scene(const char* preset, Image& out, int samples = 1) {
     auto o = npr::regions::region_preset(preset);
     if (!o) return g_error = o.error().to_string(), false;
     const plant::Bounds b = plant::bounds_of(broadleaf());
@@ -141,7 +141,9 @@ bool regions_scene(const char* preset, Image& out) {
         glm::vec3(b.min), glm::vec3(b.max), glm::vec3(plant::find_preset("broadleaf")->camera_direction),
         {0, 1, 0}, 35.0f, 160, 160);
     raster::ThreadPool pool(1);
-    auto f = npr::regions::render_regions(broadleaf(), *o, cam, pool);
+    npr::regions::RegionRenderOptions ro;
+    ro.samples = samples;
+    auto f = npr::regions::render_regions(broadleaf(), *o, cam, pool, nullptr, ro);
     if (!f) return g_error = f.error().to_string(), false;
     out = std::move(f->image);
     return true;
@@ -233,6 +235,7 @@ std::vector<Scene> scenes() {
     s.push_back({"blobs_broadleaf_256_edges", [](Image& o) { return blobs_scene(true, o); }});
     for (const char* p : {"paper", "oil", "watercolor"})
         s.push_back({std::string("regions_") + p + "_160", [p](Image& o) { return regions_scene(p, o); }});
+    s.push_back({"regions_oil_160_4x", [](Image& o) { return regions_scene("oil", o, 4); }});
     // tests/io_mesh/render_mesh_test.cpp's trees (Birch_3 binds no Bark).
     for (const char* t : {"Tree_1", "Tree_3", "Pine_1", "Birch_3", "DeadTree_1"}) {
         const bool bark = std::strcmp(t, "Birch_3") != 0;

@@ -84,15 +84,11 @@ TEST_CASE("a Quaternius tree renders photoreal at 8 samples per pixel", "[mesh][
     std::remove(single.c_str());
 }
 
-TEST_CASE("the painterly styles refuse more than one sample per pixel", "[mesh][cli][msaa]") {
-    for (const char* style : {"blobs", "regions"}) {
-        std::string err;
-        CHECK(run_canopy(std::string("render --style ") + style + " --samples 4 --size 64x64 -o " +
-                             tmp("refused.png"),
-                         &err) == 3);
-        CHECK(err == std::string("canopy: scene: samples 4: the ") + (style[0] == 'b' ? "blob" : "region") +
-                         " style draws one sample per pixel (multisampling is the photo style's so far)\n");
-    }
+TEST_CASE("the blob style refuses more than one sample per pixel", "[mesh][cli][msaa]") {
+    std::string err;
+    CHECK(run_canopy("render --style blobs --samples 4 --size 64x64 -o " + tmp("refused.png"), &err) == 3);
+    CHECK(err == "canopy: scene: samples 4: the blob style draws one sample per pixel (multisampling is the "
+                 "photo and region styles' so far)\n");
 }
 
 TEST_CASE("the painterly styles draw a mesh's own triangles", "[mesh][cli]") {

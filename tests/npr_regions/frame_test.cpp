@@ -34,13 +34,14 @@ raster::Camera camera(int size) {
                                 35.0f, size, size);
 }
 
-raster::ImageRGBA8 frame(const std::string& preset, int threads, bool scalar,
-                         RegionPasses* passes = nullptr) {
+raster::ImageRGBA8 frame(const std::string& preset, int threads, bool scalar, RegionPasses* passes = nullptr,
+                         int samples = 1) {
     auto o = region_preset(preset);
     REQUIRE(o);
     raster::ThreadPool pool(threads);
     RegionRenderOptions ro;
     ro.scalar_reference = scalar;
+    ro.samples = samples;
     auto f = render_regions(tree(), *o, camera(160), pool, passes, ro);
     REQUIRE(f);
     return f->image;
@@ -56,6 +57,40 @@ TEST_CASE("region frames match their golden images at 1 and 2 threads", "[region
         CHECK(one.pixels == two.pixels);
         CHECK(test::check_golden("regions_" + preset + "_160", one) == "");
     }
+}
+
+TEST_CASE("multisampled region frames: golden, any thread count, every target, the reference",
+          "[regions][golden][msaa]") {
+    const auto one = frame("oil", 1, false, nullptr, 4);
+    CHECK(test::check_golden("regions_oil_160_4x", one) == "");
+    CHECK(frame("oil", 2, false, nullptr, 4).pixels == one.pixels);
+    CHECK(frame("oil", 1, true, nullptr, 4).pixels == one.pixels);
+    for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        (void)hwy::SupportedTargets();
+        INFO("target " << hwy::TargetName(target));
+        CHECK(frame("oil", 2, false, nullptr, 16).pixels == frame("oil", 1, true, nullptr, 16).pixels);
+    }
+    hwy::SetSupportedTargetsForTest(0);
+    // Pixels inside a leaf keep the one-sample colour; edges are mixed.
+    const auto single = frame("oil", 1, false);
+    size_t same = 0, partial = 0;
+    for (size_t i = 0; i < one.pixels.size(); i += 4) {
+        same += std::memcmp(&one.pixels[i], &single.pixels[i], 4) == 0;
+        partial += one.pixels[i + 3] != 0 && one.pixels[i + 3] != 255;
+    }
+    CHECK(same > one.pixels.size() / 4 / 2);
+    CHECK(partial > 100);
+    // What needs a G-buffer takes one sample and says so.
+    auto o = region_preset("oil");
+    REQUIRE(o);
+    raster::ThreadPool pool(1);
+    RegionRenderOptions ro;
+    ro.samples = 4;
+    RegionPasses passes;
+    auto f = render_regions(tree(), *o, camera(160), pool, &passes, ro);
+    REQUIRE(!f);
+    CHECK(f.error().message == "regions: --passes draw at one sample per pixel, not 4");
 }
 
 TEST_CASE("resolve_ids: every SIMD target gives the scalar bytes", "[regions][simd]") {
