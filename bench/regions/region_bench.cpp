@@ -6,6 +6,7 @@
 //             raster, lookup and branches
 //   reused    prepared, with a G-buffer kept from frame to frame (which a plain
 //             frame no longer draws into: it is resolved tile by tile)
+//   full Nx, prep Nx  the same at N samples per pixel (--samples)
 //   prepare   prepare_region_geometry alone (facing, clusters, meshing)
 //   prepare/s the same with the shot's shading made once (canopy animate's way)
 //   shading   prepare_region_shading alone (clusters, spherical sums, centre, age)
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #include "npr/regions/palette.hpp"
@@ -95,6 +97,27 @@ int main(int argc, char** argv) {
                           return f ? true : fail(f.error());
                       }),
               runs);
+        // Multisampled (raster/samples.hpp), side by side with the above.
+        for (int samples : {4, 16}) {
+            npr::regions::RegionRenderOptions ms;
+            ms.samples = samples;
+            const std::string full = "full " + std::to_string(samples) + "x";
+            const std::string prep = "prep " + std::to_string(samples) + "x";
+            print(full.c_str(), threads,
+                  measure(runs,
+                          [&] {
+                              auto f = npr::regions::render_regions(t->model, *o, cam, pool, nullptr, ms);
+                              return f ? true : fail(f.error());
+                          }),
+                  runs);
+            print(prep.c_str(), threads,
+                  measure(runs,
+                          [&] {
+                              auto f = npr::regions::render_regions(*geo, *o, cam, pool, nullptr, ms);
+                              return f ? true : fail(f.error());
+                          }),
+                  runs);
+        }
         raster::GBuffer scratch;
         npr::regions::RegionRenderOptions reuse;
         reuse.gbuffer = &scratch;
