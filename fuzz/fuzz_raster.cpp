@@ -3,7 +3,9 @@
 // Input: byte 0 = vertex count - 1 (1..256 vertices), byte 1 = options
 // (bits 0-1 cull, bit 2 orthographic camera, bit 3 draw a sub-rectangle,
 // bit 4 draw a triangle subset, bit 5 the scalar reference first, bit 6
-// vertex normals = the positions, so shading interpolates them), then 12
+// vertex normals = the positions, so shading interpolates them; bit 7 also a
+// multisampled render_phong, 4, 8 or 16 samples by byte 0, whose status and
+// bytes must agree across the pools and kernels too), then 12
 // bytes per vertex (three raw floats: NaN, Inf, huge, denormal all arrive as
 // they are), then one byte per index
 // (value mod count+1, so an index can be out of range). The mesh is
@@ -31,9 +33,12 @@ struct Out {
     GBuffer g;
     ImageRGBA8 shaded, fused; // shade_phong of g, render_phong
     bool fused_ok = false;
+    ImageRGBA8 msaa; // render_phong at `samples` (when asked)
+    bool msaa_ok = false;
+    std::string msaa_message;
 };
 
-Out draw(const Mesh& mesh, const Camera& cam, const DrawOptions& opt, int threads) {
+Out draw(const Mesh& mesh, const Camera& cam, const DrawOptions& opt, int threads, int samples) {
     ThreadPool pool(threads);
     ClipMesh clip = transform(mesh, cam, pool);
     Out o;
@@ -44,6 +49,13 @@ Out draw(const Mesh& mesh, const Camera& cam, const DrawOptions& opt, int thread
     so.scalar_reference = opt.scalar_reference;
     if (o.ok) shade_phong(clip, o.g, default_lights(), so, o.shaded, pool);
     o.fused_ok = render_phong(clip, opt, default_lights(), so, o.fused, pool).ok();
+    if (samples > 1) {
+        DrawOptions ms = opt;
+        ms.samples = samples;
+        const canopy::Status m = render_phong(clip, ms, default_lights(), so, o.msaa, pool);
+        o.msaa_ok = m.ok();
+        if (!m.ok()) o.msaa_message = m.error().message;
+    }
     return o;
 }
 
@@ -85,11 +97,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     if (flags & 32) opt.scalar_reference = true;
 
-    Out a = draw(mesh, cam, opt, 1);
-    Out b = draw(mesh, cam, opt, 2);
+    const int samples = (flags & 128) ? 4 << (data[0] % 3) : 1;
+    Out a = draw(mesh, cam, opt, 1, samples);
+    Out b = draw(mesh, cam, opt, 2, samples);
     DrawOptions other = opt;
     other.scalar_reference = !opt.scalar_reference;
-    Out c = draw(mesh, cam, other, 1);
+    Out c = draw(mesh, cam, other, 1, samples);
+    if (samples > 1) {
+        for (const Out* o : {&b, &c})
+            if (o->msaa_ok != a.msaa_ok || o->msaa_message != a.msaa_message ||
+                (a.msaa_ok && !same(o->msaa.pixels, a.msaa.pixels)))
+                std::abort();
+        if (a.msaa_ok != a.ok) std::abort(); // the same mesh, the same verdict
+    }
     if (a.ok != b.ok || a.message != b.message || a.ok != c.ok || a.message != c.message) std::abort();
     if (a.fused_ok != a.ok || b.fused_ok != b.ok || c.fused_ok != c.ok) std::abort();
     if (!a.ok) return 0;
