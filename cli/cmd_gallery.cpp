@@ -141,9 +141,10 @@ std::string wind_html(const std::vector<Figure>& wind) {
     return h + "</section>\n";
 }
 
-// The paper's figure number as a number ("10" after "9"); 0 for none.
+// The paper's figure number as a number ("10" after "9"); a still that is
+// no figure of the paper (no number) after the paper's.
 int figure_order(const Figure& f) {
-    return std::atoi(f.number.c_str());
+    return f.number.empty() ? 1 << 20 : std::atoi(f.number.c_str());
 }
 
 std::string index_html(const std::vector<Figure>& figures, const std::vector<Figure>& wind) {

@@ -26,6 +26,7 @@
 #include "raster/rasterizer.hpp"
 #include "raster/shade.hpp"
 #include "scene/load_scene.hpp"
+#include "scene/render.hpp"
 #include "scene/scene.hpp"
 
 namespace canopy::gallery {
@@ -470,6 +471,38 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
                     azimuth + " --world-light --light-longitude " + longitude + canvas + " -o regions_fig" +
                     std::to_string(fig) + "_" + side + ".png"));
         }
+    }
+    // Not a figure of the paper: why the flat colours want antialiasing.
+    // The default tree as `canopy render --style regions` draws it, at one
+    // sample per pixel and at four (--samples; raster/samples.hpp): the
+    // leaves' edges and the thin twigs, stepped and broken at one sample,
+    // come out smooth and whole.
+    {
+        std::vector<raster::ImageRGBA8> panels;
+        std::string commands;
+        for (int samples : {1, 4}) {
+            scene::Scene sc;
+            sc.style = scene::Style::Regions;
+            sc.width = sc.height = 384;
+            sc.samples = samples;
+            auto loaded = scene::load_scene(sc);
+            if (!loaded) return loaded.error();
+            scene::RenderOptions ro;
+            ro.pool = &pool;
+            auto img = scene::render(sc, **loaded, ro);
+            if (!img) return img.error();
+            panels.push_back(std::move(*img));
+            const char panel = samples == 1 ? 'a' : 'b';
+            commands += std::string(samples == 1 ? "" : "\n") + "(" + panel +
+                        ") canopy render --style regions --size 384x384" +
+                        (samples == 1 ? std::string() : " --samples " + std::to_string(samples)) +
+                        " -o regions_antialiasing_" + panel + ".png";
+        }
+        CANOPY_TRY(write(side_by_side(panels), "regions_antialiasing", "",
+                         "Antialiasing (not a figure of the paper): the flat colours at one sample per pixel "
+                         "(a) and at four (b), each triangle shaded once per pixel, the samples averaged in "
+                         "integers",
+                         commands));
     }
 #undef CANOPY_TRY
     return {};

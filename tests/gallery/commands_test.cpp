@@ -102,9 +102,10 @@ TEST_CASE("every gallery still's command makes its pixels", "[gallery][commands]
         CHECK(io::pixel_hash(whole) == k.hash);
         ++checked;
     }
-    // 39 stills proven by their commands; 7 made by the gallery alone, each
-    // saying how: Fig. 3 (its textures panel), Fig. 1's centre tree (a
-    // grammar edited here) and its paints, and Fig. 5's four sphere views.
-    CHECK(checked == 39);
+    // 40 stills proven by their commands (with the antialiasing panels); 7
+    // made by the gallery alone, each saying how: Fig. 3 (its textures
+    // panel), Fig. 1's centre tree (a grammar edited here) and its paints,
+    // and Fig. 5's four sphere views.
+    CHECK(checked == 40);
     CHECK(described == 7);
 }
