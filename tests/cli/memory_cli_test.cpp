@@ -79,8 +79,8 @@ TEST_CASE("cli memory: one blob filling the frame, and the costly options, stay 
         {"--outline-fit", "leaves"},
     };
     for (const std::vector<std::string>& extra : runs) {
-        std::vector<std::string> args = {"render", "--style", "blobs", "--size", "1024x1024", "--threads", "1",
-                                         "-q", "-o", dir.path + "/frame.png"};
+        std::vector<std::string> args = {"render",    "--style", "blobs", "--size", "1024x1024",
+                                         "--threads", "1",       "-q",    "-o",     dir.path + "/frame.png"};
         args.insert(args.end(), extra.begin(), extra.end());
         std::string what;
         for (const std::string& a : extra) what += " " + a;
