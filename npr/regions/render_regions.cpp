@@ -466,9 +466,38 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     if (options.branches == BranchStyle::Palette)
         paint = branch_paint(geo.mesh, branch_id, options, frame.light, sc.branch_front, sc.branch_back);
 
+    // The passes: SLFs and masks as grey images over one-sample ids, the
+    // frame itself (`composite`, before any painting) and the colour shares.
+    const auto fill_passes = [&](const raster::GBuffer& g, const raster::ImageRGBA8& composite) {
+        // Empty pixels of the grey passes: opaque dark blue, told apart from black (an SLF's 0).
+        const uint32_t empty = pack_rgba(glm::vec3(0.16f, 0.18f, 0.32f));
+        auto grey_pass = [&](const std::string& name, const std::vector<float>& v) {
+            std::vector<uint32_t> t(nl + 1, empty);
+            for (size_t i = 0; i < nl; ++i) t[i + 1] = pack_grey(v[i]);
+            passes->images.push_back({name, resolve(g, t, pool, scalar)});
+        };
+        grey_pass("slf_diffuse", slfs.values[size_t(Slf::Diffuse)][0]);
+        for (Slf s : {Slf::Spherical, Slf::Centre, Slf::Age, Slf::View})
+            for (int gen = 1; gen <= kGenerations; ++gen)
+                grey_pass("slf_" + std::string(slf_name(s)) + "_g" + std::to_string(gen),
+                          slfs.values[size_t(s)][size_t(gen - 1)]);
+        for (size_t k = 0; k < masks.size(); ++k) {
+            std::string name = options.layers[k].name;
+            for (char& c : name)
+                if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'))) c = '_';
+            grey_pass("mask_" + std::to_string(k + 1) + "_" + name, masks[k]);
+        }
+        passes->images.push_back({"composite", composite});
+        std::vector<uint32_t> pixels(nl, 0);
+        for (uint32_t id : g.id)
+            if (id >= 1 && id <= nl) ++pixels[id - 1];
+        passes->shares = paint_shares(masks, pixels);
+    };
+
     // Most frames need nothing of the G-buffer but this one lookup: resolved
-    // tile by tile as the rasterizer finishes each.
-    if (!passes && options.branches != BranchStyle::Photoreal &&
+    // tile by tile as the rasterizer finishes each. A multisampled frame is
+    // always made so (its passes from a one-sample G-buffer beside it).
+    if ((!passes || render.samples > 1) && options.branches != BranchStyle::Photoreal &&
         frame.triangles <= raster::limits::kBatchTriangles) {
         // Drawn straight into the output unless it goes over a painting.
         raster::ImageRGBA8& img = options.background ? sc.tree : out;
@@ -491,6 +520,14 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
             for (const auto& c : counts)
                 for (size_t i = 0; i < nl; ++i) frame.leaf_pixels[i] += c[i];
         }
+        if (passes) {
+            raster::GBuffer own;
+            raster::GBuffer& g = render.gbuffer ? *render.gbuffer : own;
+            raster::DrawOptions one = dopt;
+            one.samples = 1;
+            if (Status s = raster::rasterize(cm, one, g, pool); !s) return s.error();
+            fill_passes(g, img);
+        }
         if (options.background) frame.cut_pixels = over_background(img, options, out);
         return frame;
     }
@@ -498,8 +535,7 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
     if (render.samples != 1)
         return make_error(ErrorKind::InvalidInput,
                           std::string("regions: ") +
-                              (passes ? "--passes draw"
-                               : options.branches == BranchStyle::Photoreal
+                              (options.branches == BranchStyle::Photoreal
                                    ? "photoreal branches are drawn"
                                    : "a frame of more than " +
                                          std::to_string(raster::limits::kBatchTriangles) +
@@ -519,31 +555,7 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
             if (g.id[i] == branch_id) std::memcpy(&img.pixels[4 * i], &bark.pixels[4 * i], 4);
     }
 
-    if (passes) {
-        // Empty pixels of the grey passes: opaque dark blue, told apart from black (an SLF's 0).
-        const uint32_t empty = pack_rgba(glm::vec3(0.16f, 0.18f, 0.32f));
-        auto grey_pass = [&](const std::string& name, const std::vector<float>& v) {
-            std::vector<uint32_t> t(nl + 1, empty);
-            for (size_t i = 0; i < nl; ++i) t[i + 1] = pack_grey(v[i]);
-            passes->images.push_back({name, resolve(g, t, pool, scalar)});
-        };
-        grey_pass("slf_diffuse", slfs.values[size_t(Slf::Diffuse)][0]);
-        for (Slf s : {Slf::Spherical, Slf::Centre, Slf::Age, Slf::View})
-            for (int gen = 1; gen <= kGenerations; ++gen)
-                grey_pass("slf_" + std::string(slf_name(s)) + "_g" + std::to_string(gen),
-                          slfs.values[size_t(s)][size_t(gen - 1)]);
-        for (size_t k = 0; k < masks.size(); ++k) {
-            std::string name = options.layers[k].name;
-            for (char& c : name)
-                if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'))) c = '_';
-            grey_pass("mask_" + std::to_string(k + 1) + "_" + name, masks[k]);
-        }
-        passes->images.push_back({"composite", img});
-        std::vector<uint32_t> pixels(nl, 0);
-        for (uint32_t id : g.id)
-            if (id >= 1 && id <= nl) ++pixels[id - 1];
-        passes->shares = paint_shares(masks, pixels);
-    }
+    if (passes) fill_passes(g, img);
 
     if (render.trace_leaves) {
         frame.leaf_layer = dominant_layers(masks, nl);

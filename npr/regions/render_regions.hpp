@@ -97,9 +97,10 @@ struct RegionRenderOptions {
     raster::WorkBudget* budget = nullptr;
     // Samples per pixel of the frame (raster/samples.hpp): each sample's
     // leaf colour looked up and the pixel's samples averaged, so the
-    // regions' edges and thin twigs are antialiased. A frame that needs a
-    // G-buffer (passes, photoreal branches, more than one batch of
-    // triangles) takes one sample and refuses more.
+    // regions' edges and thin twigs are antialiased. With passes, the grey
+    // passes and shares come from a one-sample G-buffer drawn beside it and
+    // the composite is the multisampled frame. Photoreal branches and more
+    // than one batch of triangles need a G-buffer: one sample, more refused.
     int samples = 1;
     // Fill RegionFrame's per-leaf trace (the wind's stability figures).
     bool trace_leaves = false;

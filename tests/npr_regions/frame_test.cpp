@@ -81,16 +81,25 @@ TEST_CASE("multisampled region frames: golden, any thread count, every target, t
     }
     CHECK(same > one.pixels.size() / 4 / 2);
     CHECK(partial > 100);
-    // What needs a G-buffer takes one sample and says so.
-    auto o = region_preset("oil");
-    REQUIRE(o);
-    raster::ThreadPool pool(1);
-    RegionRenderOptions ro;
-    ro.samples = 4;
-    RegionPasses passes;
-    auto f = render_regions(tree(), *o, camera(160), pool, &passes, ro);
-    REQUIRE(!f);
-    CHECK(f.error().message == "regions: --passes draw at one sample per pixel, not 4");
+    // The passes of a multisampled frame: its grey passes and shares from a
+    // one-sample G-buffer beside it (the same as at one sample), its
+    // composite the multisampled frame itself.
+    RegionPasses p4, p1;
+    const auto with4 = frame("oil", 1, false, &p4, 4);
+    const auto with1 = frame("oil", 1, false, &p1, 1);
+    CHECK(with4.pixels == one.pixels);
+    CHECK(with1.pixels == single.pixels);
+    REQUIRE(p4.images.size() == p1.images.size());
+    for (size_t k = 0; k < p4.images.size(); ++k) {
+        INFO(p4.images[k].name);
+        CHECK(p4.images[k].name == p1.images[k].name);
+        if (p4.images[k].name == "composite")
+            CHECK(p4.images[k].image.pixels == one.pixels);
+        else
+            CHECK(p4.images[k].image.pixels == p1.images[k].image.pixels);
+    }
+    CHECK(p4.shares.covers == p1.shares.covers);
+    CHECK(p4.shares.dominant == p1.shares.dominant);
 }
 
 TEST_CASE("resolve_ids: every SIMD target gives the scalar bytes", "[regions][simd]") {
