@@ -53,4 +53,13 @@ struct SampleSum {
     }
 };
 
+// A resolved pixel `s` (straight alpha) laid over `d`, in integers: each
+// colour (s * a + d * (255 - a) + 127) / 255 and alpha a + d.a * (1 - a)
+// alike, so a fully covered pixel replaces d and an empty one keeps it.
+inline void blend_over(const uint8_t* s, uint8_t* d) {
+    const uint32_t a = s[3];
+    for (int c = 0; c < 3; ++c) d[c] = uint8_t((uint32_t(s[c]) * a + uint32_t(d[c]) * (255 - a) + 127) / 255);
+    d[3] = uint8_t((a * 255 + uint32_t(d[3]) * (255 - a) + 127) / 255);
+}
+
 } // namespace canopy::raster

@@ -3,11 +3,13 @@
 // painting.
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
 
 #include "io/image_io.hpp"
 #include "npr/regions/palette.hpp"
+#include "raster/samples.hpp"
 #include "scene/draw.hpp"
 
 namespace canopy::scene {
@@ -130,11 +132,9 @@ Result<npr::regions::RegionFrame> draw_regions(const RegionsSpec& spec, const Dr
                 for (int k = 0; k < 4; ++k) px[i + size_t(k)] = bg[k];
                 continue;
             }
-            // A multisampled edge over the background, in integers.
-            for (int k = 0; k < 3; ++k)
-                px[i + size_t(k)] =
-                    uint8_t((uint32_t(px[i + size_t(k)]) * a + uint32_t(bg[k]) * (255 - a) + 127) / 255);
-            px[i + 3] = 255;
+            uint8_t over[4] = {bg[0], bg[1], bg[2], bg[3]}; // a multisampled edge over the background
+            raster::blend_over(&px[i], over);
+            std::memcpy(&px[i], over, 4);
         }
     }
     return f;

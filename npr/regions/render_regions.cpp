@@ -211,11 +211,7 @@ size_t over_background(const raster::ImageRGBA8& tree, const RegionOptions& o, r
                 std::memcpy(d, s, 4);
                 continue;
             }
-            // A multisampled edge: its share over the painting, in integers.
-            const uint32_t a = s[3];
-            for (int c = 0; c < 3; ++c)
-                d[c] = uint8_t((uint32_t(s[c]) * a + uint32_t(d[c]) * (255 - a) + 127) / 255);
-            d[3] = uint8_t((a * 255 + uint32_t(d[3]) * (255 - a) + 127) / 255);
+            raster::blend_over(s, d); // a multisampled edge over the painting
         }
     }
     return cut;
