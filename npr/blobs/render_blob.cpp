@@ -26,18 +26,28 @@ namespace {
 // is a minimum in float order, found here on integer keys (which order like
 // the floats and vectorise); only -0 and +0, equal as floats, tell the fold's
 // order apart: it keeps the first zero, so a zero result is looked up.
+// A depth's integer key, ordered as the floats are (-0 just below +0).
+int32_t depth_key(const float* d) {
+    int32_t b;
+    std::memcpy(&b, d, 4);
+    return b ^ ((b >> 31) & 0x7fffffff);
+}
+// The depth of a key (the mapping is its own inverse).
+float key_depth(int32_t key) {
+    const int32_t bits = key ^ ((key >> 31) & 0x7fffffff);
+    float r;
+    std::memcpy(&r, &bits, 4);
+    return r;
+}
+
 float min_depth(const float* d, size_t n) {
     int32_t m = std::numeric_limits<int32_t>::max();
     for (size_t i = 0; i < n; ++i) {
-        int32_t b;
-        std::memcpy(&b, d + i, 4);
-        const int32_t key = b ^ ((b >> 31) & 0x7fffffff);
+        const int32_t key = depth_key(d + i);
         m = key < m ? key : m;
     }
     if (n == 0) return std::numeric_limits<float>::infinity();
-    const int32_t bits = m ^ ((m >> 31) & 0x7fffffff);
-    float r;
-    std::memcpy(&r, &bits, 4);
+    const float r = key_depth(m);
     if (r == 0.0f)
         for (size_t i = 0; i < n; ++i)
             if (d[i] == 0.0f) return d[i];
@@ -137,10 +147,7 @@ struct KeptTiles {
             for (int x = 0; x < t.width; ++x) {
                 // id and depth mean something only where prim != 0.
                 c[x] = uint8_t(uint8_t(p[x] != 0) & uint8_t(id[x] != 0));
-                int32_t b;
-                std::memcpy(&b, d + x, 4);
-                const int32_t k =
-                    p[x] != 0 ? b ^ ((b >> 31) & 0x7fffffff) : std::numeric_limits<int32_t>::max();
+                const int32_t k = p[x] != 0 ? depth_key(d + x) : std::numeric_limits<int32_t>::max();
                 m = k < m ? k : m;
             }
             key = m < key ? m : key;
@@ -157,9 +164,7 @@ struct KeptTiles {
     }
     float depth() const {
         if (key == std::numeric_limits<int32_t>::max()) return std::numeric_limits<float>::infinity();
-        const int32_t bits = key ^ ((key >> 31) & 0x7fffffff);
-        float r;
-        std::memcpy(&r, &bits, 4);
+        const float r = key_depth(key);
         return r == 0.0f ? zero : r;
     }
 };
