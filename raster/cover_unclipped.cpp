@@ -32,26 +32,60 @@ struct Vert {
     float z, inv_w;
 };
 
-HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
-                               bool scalar_reference) {
+// What a triangle's set-up shares between the samples of a multisampled
+// draw: its vertices (in sub-pixels of the frame, not yet of the region),
+// area, winding and material. Nothing here depends on the origin.
+struct Prepared {
+    Vert v[3];
+    int64_t area; // > 0, after the swap
+    bool front;
+    int o1, o2; // original vertex order after the swap (emit's v[]): 0, then 1 and 2 or 2 and 1
+    uint16_t material;
+    bool cutout;
+};
+
+// False when the triangle has no area or is culled: it covers nothing at
+// any origin.
+HWY_INLINE bool Prepare(const DrawContext& dc, uint32_t tri, Prepared& p) {
     const ClipMesh& cm = *dc.cm;
     const Mesh& mesh = *cm.mesh;
     const uint32_t* idx = &mesh.indices[size_t(tri) * 3];
-    Vert v[3];
     for (int i = 0; i < 3; ++i) {
         const ClipMesh::Screen& s = cm.screen[idx[i]];
-        v[i] = {s.x - dc.ox, s.y - dc.oy, s.z, s.inv_w};
+        p.v[i] = {s.x, s.y, s.z, s.inv_w};
     }
+    const Vert* v = p.v;
+    // A difference of differences: the same integer relative to any origin.
     int64_t area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
-    if (area == 0) return;
-    const bool front = area < 0;
-    if ((dc.opt.cull == Cull::Back && !front) || (dc.opt.cull == Cull::Front && front)) return;
-    // Original vertex order after the swap (emit's v[]): 0, then 1 and 2 or 2 and 1.
-    int o1 = 1, o2 = 2;
+    if (area == 0) return false;
+    p.front = area < 0;
+    if ((dc.opt.cull == Cull::Back && !p.front) || (dc.opt.cull == Cull::Front && p.front)) return false;
+    p.o1 = 1;
+    p.o2 = 2;
     if (area < 0) {
-        std::swap(o1, o2);
+        std::swap(p.o1, p.o2);
         area = -area;
     }
+    p.area = area;
+    p.material = mesh.material_of(tri);
+    p.cutout = false;
+    if (dc.cutouts) {
+        const Material& m = mesh.materials[p.material];
+        p.cutout = m.alpha_cutoff > 0.0f && m.texture >= 0;
+    }
+    return true;
+}
+
+// Covers a prepared triangle at dc's origin (a sample's, when multisampled).
+HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, const Prepared& pr,
+                              const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
+    const ClipMesh& cm = *dc.cm;
+    const Mesh& mesh = *cm.mesh;
+    const int o1 = pr.o1, o2 = pr.o2;
+    const int64_t area = pr.area;
+    const bool front = pr.front;
+    Vert v[3];
+    for (int i = 0; i < 3; ++i) v[i] = {pr.v[i].x - dc.ox, pr.v[i].y - dc.oy, pr.v[i].z, pr.v[i].inv_w};
     const Vert& p0 = v[0];
     const Vert& p1 = v[o1];
     const Vert& p2 = v[o2];
@@ -70,13 +104,8 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
               yb = int(std::min<int64_t>(by1, ctx.tile_y + ctx.height - 1));
     if (xa > xb || ya > yb) return;
 
-    bool cutout = false;
-    const uint16_t material = mesh.material_of(tri);
-    if (dc.cutouts) {
-        const Material& m = mesh.materials[material];
-        cutout = m.alpha_cutoff > 0.0f && m.texture >= 0;
-    }
-    if (cutout) { // the reference path, texture and all
+    const uint16_t material = pr.material;
+    if (pr.cutout) { // the reference path, texture and all
         TriSetup t;
         if (!setup_unclipped(cm, tri, dc.opt, dc.region, dc.ox, dc.oy, t)) return;
         cover_scalar(t, ctx, tile);
@@ -199,29 +228,61 @@ HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverC
     }
 }
 
+HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
+                               bool scalar_reference) {
+    Prepared p;
+    if (Prepare(dc, tri, p)) CoverPrepared(dc, tri, p, ctx, tile, scalar_reference);
+}
+
+// Fetches the vertices of the triangles 4 and 8 entries ahead: a tile's
+// triangles are scattered over the mesh.
+HWY_INLINE void PrefetchAhead(const DrawContext& dc, const uint32_t* items, size_t k, size_t n) {
+    const uint32_t* const indices = dc.cm->mesh->indices.data();
+    const ClipMesh::Screen* const screen = dc.cm->screen.data();
+    if (k + 8 < n && !(items[k + 8] & kClippedEntry)) __builtin_prefetch(&indices[size_t(items[k + 8]) * 3]);
+    if (k + 4 < n && !(items[k + 4] & kClippedEntry)) {
+        const uint32_t* ahead = &indices[size_t(items[k + 4]) * 3];
+        __builtin_prefetch(&screen[ahead[0]]);
+        __builtin_prefetch(&screen[ahead[1]]);
+        __builtin_prefetch(&screen[ahead[2]]);
+    }
+}
+
 } // namespace
+
+void CoverItemsSamples(const DrawContext* dcs, int samples, const uint32_t* items, size_t n,
+                       const TriSetup* clipped, const CoverContext& ctx, TileBuffer* const* tiles,
+                       bool scalar_reference) {
+    for (size_t k = 0; k < n; ++k) {
+        const uint32_t e = items[k];
+        PrefetchAhead(dcs[0], items, k, n);
+        if (!(e & kClippedEntry)) {
+            // One fetch and one winding test for all the samples; each
+            // sample's box, edges and kernel at its own origin.
+            Prepared p;
+            if (!Prepare(dcs[0], e, p)) continue;
+            for (int s = 0; s < samples; ++s) CoverPrepared(dcs[s], e, p, ctx, *tiles[s], scalar_reference);
+            continue;
+        }
+        const TriSetup& t = clipped[e & kClippedIndexMask];
+        TileBuffer& tile = *tiles[clipped_sample(e)];
+        if (scalar_reference)
+            cover_scalar(t, ctx, tile);
+        else
+            cover_simd(t, ctx, tile);
+    }
+}
 
 void CoverItems(const DrawContext& dc, const uint32_t* items, size_t n, const TriSetup* clipped,
                 const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
-    const uint32_t* const indices = dc.cm->mesh->indices.data();
-    const ClipMesh::Screen* const screen = dc.cm->screen.data();
     for (size_t k = 0; k < n; ++k) {
         const uint32_t e = items[k];
-        // The tile's triangles are scattered over the mesh: fetch the
-        // indices 8 entries ahead and the vertices 4 ahead.
-        if (k + 8 < n && !(items[k + 8] & kClippedEntry))
-            __builtin_prefetch(&indices[size_t(items[k + 8]) * 3]);
-        if (k + 4 < n && !(items[k + 4] & kClippedEntry)) {
-            const uint32_t* ahead = &indices[size_t(items[k + 4]) * 3];
-            __builtin_prefetch(&screen[ahead[0]]);
-            __builtin_prefetch(&screen[ahead[1]]);
-            __builtin_prefetch(&screen[ahead[2]]);
-        }
+        PrefetchAhead(dc, items, k, n);
         if (!(e & kClippedEntry)) {
             CoverUnclipped(dc, e, ctx, tile, scalar_reference);
             continue;
         }
-        const TriSetup& s = clipped[e & ~kClippedEntry];
+        const TriSetup& s = clipped[e & kClippedIndexMask];
         if (scalar_reference)
             cover_scalar(s, ctx, tile);
         else
@@ -236,6 +297,12 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace canopy::raster::detail {
 HWY_EXPORT(CoverItems);
+HWY_EXPORT(CoverItemsSamples);
+void cover_items_samples(const DrawContext* dcs, int samples, const uint32_t* items, size_t n,
+                         const TriSetup* clipped, const CoverContext& ctx, TileBuffer* const* tiles,
+                         bool scalar_reference) {
+    HWY_DYNAMIC_DISPATCH(CoverItemsSamples)(dcs, samples, items, n, clipped, ctx, tiles, scalar_reference);
+}
 void cover_items(const DrawContext& dc, const uint32_t* items, size_t n, const TriSetup* clipped,
                  const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
     HWY_DYNAMIC_DISPATCH(CoverItems)(dc, items, n, clipped, ctx, tile, scalar_reference);

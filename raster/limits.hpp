@@ -52,9 +52,9 @@ inline constexpr float kMaxFrameCoordinate = 1e18f;
 inline constexpr float kMinFrameExtentRatio = 1e-6f;
 
 // Samples a multisampled draw takes per pixel (raster/samples.hpp): each is
-// a tile buffer per worker (about 100 KiB), so 16 cost 1.6 MiB a worker,
-// and a set of bins (each sample is binned on its own, see kBatchTriangles:
-// a full batch at 16 samples holds about 200 MiB of bins at 1024x1024).
+// a tile buffer per worker (about 100 KiB), so 16 cost 1.6 MiB a worker.
+// The bins are shared: a triangle is binned once over the tiles of every
+// sample's box (a clipped one holds a set-up per sample).
 inline constexpr int kMaxSamples = 16;
 
 // Lights a shading pass takes.

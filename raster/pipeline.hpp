@@ -130,8 +130,19 @@ inline DrawContext make_draw_context(const ClipMesh& cm, const DrawOptions& opt,
 }
 
 // A tile's list entry: a triangle index, or kClippedEntry | an index into
-// the chunk's clipped set-ups.
+// the chunk's clipped set-ups. In a multisampled draw a clipped set-up is
+// one sample's (its origin is in the set-up), so its entry names the sample
+// too: kClippedEntry | sample << kClippedSampleShift | index.
 inline constexpr uint32_t kClippedEntry = 0x80000000u;
+inline constexpr int kClippedSampleShift = 26;
+inline constexpr uint32_t kClippedIndexMask = (1u << kClippedSampleShift) - 1;
+static_assert(limits::kMaxSamples <= 1 << (31 - kClippedSampleShift));
+// A chunk's clipped pieces, for every sample: at most 10 per triangle (a
+// triangle clipped by six planes is a fan of at most 10).
+static_assert(uint64_t(limits::kChunkTriangles) * 10 * limits::kMaxSamples <= kClippedIndexMask);
+inline int clipped_sample(uint32_t entry) {
+    return int((entry & ~kClippedEntry) >> kClippedSampleShift);
+}
 
 // Covers a tile's entries in order. An unclipped triangle is set up there
 // and then, with the same bytes as setup_unclipped followed by cover_scalar:
@@ -141,6 +152,16 @@ inline constexpr uint32_t kClippedEntry = 0x80000000u;
 // with `scalar_reference`).
 void cover_items(const DrawContext& dc, const uint32_t* items, size_t n, const TriSetup* clipped,
                  const CoverContext& ctx, TileBuffer& tile, bool scalar_reference);
+
+// cover_items for a multisampled draw binned once for all its samples
+// (dcs[s] is sample s's context, tiles[s] its buffer): each triangle of the
+// list is covered at every sample's origin, each clipped set-up only into
+// its own sample's buffer. Every buffer gets the bytes cover_items gives it
+// from that sample's own list (a triangle there that covers none of the
+// sample's points writes nothing).
+void cover_items_samples(const DrawContext* dcs, int samples, const uint32_t* items, size_t n,
+                         const TriSetup* clipped, const CoverContext& ctx, TileBuffer* const* tiles,
+                         bool scalar_reference);
 
 // What emit()'s affine planes need of an unclipped triangle, in emit's
 // vertex order (after the swap that makes the area positive).
@@ -328,6 +349,11 @@ struct TileSink {
 // sees every tile of the region once. Needs the triangles to fit one batch
 // (limits::kBatchTriangles): tiles are not kept between batches.
 Status draw_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileSink& sink, ThreadPool& pool);
+// A one-sample draw_tiles with the pixel centres moved to `origin`'s point
+// of each pixel: what sample k of a multisampled draw is defined to be (the
+// tests hold the two together, clipped triangles included).
+Status draw_tiles_at(const ClipMesh& cm, const DrawOptions& opt, SampleOffset origin, const TileSink& sink,
+                     ThreadPool& pool);
 
 // Texture alpha at uv, bilinear, as the shading pass samples it.
 float sample_alpha(const Texture& tex, float u, float v);

@@ -355,11 +355,82 @@ static uint64_t estimate_work(const ClipMesh& cm, const DrawOptions& opt, const 
     return sum;
 }
 
+// Tile boxes (tile_box's packing) joined: the tiles of either.
+uint32_t join_tile_boxes(uint32_t a, uint32_t b) {
+    const auto lo = [](uint32_t p, uint32_t q, int shift) {
+        return std::min(p >> shift & 255u, q >> shift & 255u) << shift;
+    };
+    const auto hi = [](uint32_t p, uint32_t q, int shift) {
+        return std::max(p >> shift & 255u, q >> shift & 255u) << shift;
+    };
+    return lo(a, b, 0) | lo(a, b, 8) | hi(a, b, 16) | hi(a, b, 24);
+}
+
+// A multisampled draw's binning of triangles ids[0, m), once for all its
+// samples: a triangle that sample s would bin directly goes into the list
+// once, over the tiles of every sample's box, and is covered there at every
+// sample's origin (cover_items_samples); a clipped one gets each sample's
+// set-ups, each entry naming its sample. Entries stay in triangle order, so
+// each sample's buffer sees its own list's triangles in its order, plus
+// some that cover none of its points and write nothing.
+static void bin_samples(const detail::DrawContext* dcs, int S, const uint32_t* ids, size_t m,
+                        bool scalar_reference, Chunk& ch) {
+    detail::BinLanes lanes;
+    bool keep[detail::BinLanes::kBlock] = {};
+    uint32_t range[detail::BinLanes::kBlock];
+    size_t done = 0;
+    for (int k = 0; k < S && !scalar_reference; ++k) {
+        const size_t d = detail::bin_simd(dcs[k], ids, m, lanes);
+        if (k > 0 && d != done) { // (a region at the edge of the exact range) all by bin_triangle
+            done = 0;
+            break;
+        }
+        done = d;
+        for (size_t j = 0; j < done; ++j) {
+            if (!lanes.plain[j] || !lanes.keep[j]) continue;
+            range[j] = keep[j] ? join_tile_boxes(range[j], lanes.range[j]) : lanes.range[j];
+            keep[j] = true;
+        }
+    }
+    // Whether a triangle is plain (all outcodes 0) does not depend on the
+    // origin: the last sample's lanes say it for all.
+    for (size_t j = 0; j < m; ++j) {
+        const uint32_t tri = ids[j];
+        if (j < done && lanes.plain[j]) {
+            if (keep[j]) {
+                ch.entry.push_back(tri);
+                ch.range.push_back(range[j]);
+            }
+            continue;
+        }
+        bool direct = false;
+        uint32_t box = 0;
+        for (int k = 0; k < S; ++k) {
+            detail::Bin b = detail::bin_triangle(dcs[k], tri, ch.clipped);
+            if (b.direct) {
+                const uint32_t r = tile_box(b.x0, b.y0, b.x1, b.y1);
+                box = direct ? join_tile_boxes(box, r) : r;
+                direct = true;
+            }
+            for (uint32_t i = b.first_clipped; i < b.first_clipped + b.clipped_count; ++i) {
+                const detail::TriSetup& s = ch.clipped[i];
+                ch.entry.push_back(kClippedEntry | uint32_t(k) << detail::kClippedSampleShift | i);
+                ch.range.push_back(tile_box(s.x0, s.y0, s.x1, s.y1));
+            }
+        }
+        // Direct or clipped is the outcodes' choice, the same for every sample.
+        if (direct) {
+            ch.entry.push_back(tri);
+            ch.range.push_back(box);
+        }
+    }
+}
+
 // Draws into `out` (cleared first if `clear`), or, when `sink` is given, into
 // no G-buffer at all: each tile goes to the sink once covered (a cleared draw
 // of a single batch only).
 static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, ThreadPool& pool, bool clear,
-                   const detail::TileSink* sink) {
+                   const detail::TileSink* sink, SampleOffset shift = {0, 0}) {
     Rect region;
     if (Status s = check_draw(cm, opt, region); !s) return s;
     if (out && (out->width != region.width || out->height != region.height))
@@ -372,9 +443,11 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
     const uint64_t total = opt.triangles.empty() ? mesh.triangle_count() : opt.triangles.size();
     if (sink && total > limits::kBatchTriangles)
         return make_error(ErrorKind::Internal, "draw_tiles: more triangles than one batch");
-    // Multisampled: each sample is a draw of its own with the origin moved
-    // by the sample's offset (make_draw_context), binned and covered into
-    // its own tile buffer; the sink gets a tile's samples together.
+    // Multisampled: each sample is the one-sample draw with the origin moved
+    // by the sample's offset (make_draw_context), covered into its own tile
+    // buffer. The triangles are binned once for all samples (bin_samples)
+    // and covered at every origin from one fetch (cover_items_samples); the
+    // sink gets a tile's samples together.
     const int S = opt.samples;
     if (S > 1 && !sink)
         return make_error(ErrorKind::InvalidInput,
@@ -395,7 +468,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
         for (auto& b : buffers)
             if (!b) b = std::make_unique<detail::TileBuffer>();
     auto& chunks = scratch.chunks;
-    const detail::DrawContext dc = detail::make_draw_context(cm, opt, region);
+    const detail::DrawContext dc = detail::make_draw_context(cm, opt, region, shift);
     std::array<detail::DrawContext, limits::kMaxSamples> dcs;
     for (int k = 0; k < S; ++k)
         dcs[size_t(k)] = detail::make_draw_context(cm, opt, region, pattern[size_t(k)]);
@@ -414,12 +487,9 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
         const bool first = base == 0;
         const uint64_t count = std::min<uint64_t>(limits::kBatchTriangles, total - base);
         const uint32_t nchunks = uint32_t((count + limits::kChunkTriangles - 1) / limits::kChunkTriangles);
-        if (chunks.size() < size_t(nchunks) * size_t(S)) chunks.resize(size_t(nchunks) * size_t(S));
-        pool.run(nchunks * uint32_t(S), [&](uint32_t task, int) {
-            // Sample task / nchunks's binning of chunk c.
-            const uint32_t c = task % nchunks;
-            const detail::DrawContext& dc = dcs[task / nchunks];
-            Chunk& ch = chunks[task];
+        if (chunks.size() < nchunks) chunks.resize(nchunks);
+        pool.run(nchunks, [&](uint32_t c, int) {
+            Chunk& ch = chunks[c];
             ch.clipped.clear();
             ch.entry.clear();
             ch.range.clear();
@@ -431,6 +501,10 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                 const size_t m = size_t(std::min<uint64_t>(detail::BinLanes::kBlock, end - block));
                 for (size_t j = 0; j < m; ++j)
                     ids[j] = opt.triangles.empty() ? uint32_t(block + j) : opt.triangles[block + j];
+                if (S > 1) {
+                    bin_samples(dcs.data(), S, ids, m, opt.scalar_reference, ch);
+                    continue;
+                }
                 // The reference decides alone for the scalar reference and the tail.
                 const size_t done = opt.scalar_reference ? 0 : detail::bin_simd(dc, ids, m, lanes);
                 for (size_t j = 0; j < m; ++j) {
@@ -484,7 +558,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
         });
         pool.run(ntiles, [&](uint32_t t, int worker) {
             bool any = false;
-            for (uint32_t c = 0; c < nchunks * uint32_t(S) && !any; ++c)
+            for (uint32_t c = 0; c < nchunks && !any; ++c)
                 any = chunks[c].offset[t + 1] > chunks[c].offset[t];
             // A cleared buffer's untouched tile must still be cleared, once.
             if (!any && !(clear && first)) return;
@@ -506,7 +580,7 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
             ctx.width = std::min(limits::kTileSize, region.width - ctx.tile_x);
             ctx.height = std::min(limits::kTileSize, region.height - ctx.tile_y);
             ctx.bary = opt.barycentrics;
-            std::array<const detail::TileBuffer*, limits::kMaxSamples> bufs{};
+            std::array<detail::TileBuffer*, limits::kMaxSamples> bufs{};
             for (int k = 0; k < S; ++k) {
                 detail::TileBuffer& buf = *buffers[size_t(worker) * size_t(S) + size_t(k)];
                 bufs[size_t(k)] = &buf;
@@ -514,13 +588,17 @@ static Status draw(const ClipMesh& cm, const DrawOptions& opt, GBuffer* out, Thr
                     clear_tile(ctx.height, buf);
                 else
                     load_tile(*out, ctx.tile_x, ctx.tile_y, ctx.width, ctx.height, ctx.bary, buf);
-                for (uint32_t c = 0; c < nchunks; ++c) {
-                    const Chunk& ch = chunks[size_t(k) * nchunks + c];
-                    const uint32_t k0 = ch.offset[t], k1 = ch.offset[t + 1];
-                    if (k1 > k0)
-                        detail::cover_items(dcs[size_t(k)], ch.items.data() + k0, k1 - k0, ch.clipped.data(),
-                                            ctx, buf, opt.scalar_reference);
-                }
+            }
+            for (uint32_t c = 0; c < nchunks; ++c) {
+                const Chunk& ch = chunks[c];
+                const uint32_t k0 = ch.offset[t], k1 = ch.offset[t + 1];
+                if (k1 == k0) continue;
+                if (S > 1)
+                    detail::cover_items_samples(dcs.data(), S, ch.items.data() + k0, k1 - k0,
+                                                ch.clipped.data(), ctx, bufs.data(), opt.scalar_reference);
+                else
+                    detail::cover_items(dc, ch.items.data() + k0, k1 - k0, ch.clipped.data(), ctx, *bufs[0],
+                                        opt.scalar_reference);
             }
             const detail::TileBuffer& buf0 = *bufs[0];
             if (sink && S > 1)
@@ -550,6 +628,13 @@ namespace detail {
 
 Status draw_tiles(const ClipMesh& cm, const DrawOptions& opt, const TileSink& sink, ThreadPool& pool) {
     return draw(cm, opt, nullptr, pool, true, &sink);
+}
+
+Status draw_tiles_at(const ClipMesh& cm, const DrawOptions& opt, SampleOffset origin, const TileSink& sink,
+                     ThreadPool& pool) {
+    if (opt.samples != 1)
+        return make_error(ErrorKind::InvalidInput, "draw_tiles_at: one sample per pixel only");
+    return draw(cm, opt, nullptr, pool, true, &sink, origin);
 }
 
 } // namespace detail

@@ -36,14 +36,22 @@ struct PhongSink final : detail::TileSink {
         uint8_t bg[4];
         std::memcpy(bg, &pass->background, 4);
         for (int r = 0; r < h; ++r) {
+            const size_t row = size_t(r) * detail::kTileStride;
+            // Most pixels lie inside one triangle: every sample agrees. Found
+            // for the whole row at once (a loop the compiler vectorises).
+            uint32_t differ_row[limits::kTileSize];
+            const uint32_t* p0_row = t[0]->prim + row;
+            std::memset(differ_row, 0, sizeof differ_row);
+            for (int k = 1; k < samples; ++k) {
+                const uint32_t* pk = t[k]->prim + row;
+                for (int px = 0; px < limits::kTileSize; ++px) differ_row[px] |= pk[px] ^ p0_row[px];
+            }
             int n = 0;
             for (int px = 0; px < w; ++px) {
                 first[px] = n;
-                const size_t i = size_t(r) * detail::kTileStride + size_t(px);
-                // Most pixels lie inside one triangle: every sample agrees.
-                const uint32_t p0 = t[0]->prim[i];
-                uint32_t differ = 0;
-                for (int k = 1; k < samples; ++k) differ |= t[k]->prim[i] ^ p0;
+                const size_t i = row + size_t(px);
+                const uint32_t p0 = p0_row[px];
+                const uint32_t differ = differ_row[px];
                 if (differ == 0) {
                     if (p0 == 0) continue;
                     prim[n] = p0;

@@ -48,6 +48,17 @@ struct SampleSum {
         for (int c = 0; c < 3; ++c) weighted[c] += uint32_t(rgba[c]) * w;
     }
     void resolve(uint32_t samples, uint8_t* out) const {
+        if (alpha == 255u * samples && (samples & (samples - 1)) == 0) {
+            // Every sample opaque (the common case): the rule below is the
+            // plain mean (sum + S/2) / S, each weighted sum exactly 255 x
+            // the colour sum, so a shift and a multiply instead of four
+            // divisions. The same bytes.
+            int shift = 0;
+            while ((1u << shift) < samples) ++shift;
+            out[3] = 255;
+            for (int c = 0; c < 3; ++c) out[c] = uint8_t((weighted[c] / 255u + samples / 2) >> shift);
+            return;
+        }
         out[3] = uint8_t((alpha + samples / 2) / samples);
         for (int c = 0; c < 3; ++c) out[c] = alpha ? uint8_t((weighted[c] + alpha / 2) / alpha) : 0;
     }

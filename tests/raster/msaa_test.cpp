@@ -120,6 +120,71 @@ TEST_CASE("msaa: each sample is the one-sample draw moved by its offset", "[rast
     }
 }
 
+TEST_CASE("msaa: clipped triangles: each sample is the one-sample draw at its points", "[raster][msaa]") {
+    // Floors crossing the near plane, quads far past the guard band, and
+    // small triangles beside them: clipped set-ups are one sample's each.
+    raster::Mesh m = soup(400);
+    const float f = 1e6f;
+    const raster::Mesh big = triangles({{-3, -1, 3},
+                                        {3, -1, 3},
+                                        {3, -1, -30},
+                                        {-3, -1, 3},
+                                        {3, -1, -30},
+                                        {-3, -1, -30},
+                                        {-f, -f, -2},
+                                        {f, -f, -2},
+                                        {f, f, -2.5f},
+                                        {0.2f, 0.3f, 0.5f},
+                                        {0.9f, -0.2f, -6},
+                                        {-0.7f, 0.1f, -4}});
+    for (size_t i = 0; i < m.positions.size(); ++i)
+        m.positions[i] = {(m.positions[i].x - 75.0f) / 40.0f, (m.positions[i].y - 65.0f) / 40.0f,
+                          -2.0f - m.positions[i].z * 4.0f};
+    const uint32_t base = uint32_t(m.positions.size());
+    m.positions.insert(m.positions.end(), big.positions.begin(), big.positions.end());
+    for (uint32_t i : big.indices) m.indices.push_back(base + i);
+    m.object_ids.resize(m.triangle_count(), 9);
+    raster::ThreadPool pool(2);
+    const raster::Camera cam =
+        raster::look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f, 150, 130, 0.1f, 100.0f);
+    const raster::ClipMesh cm = raster::transform(m, cam, pool);
+    size_t clipped = 0;
+    for (size_t t = 0; t < m.triangle_count(); ++t) {
+        uint32_t any = 0;
+        for (int k = 0; k < 3; ++k) any |= cm.screen[m.indices[3 * t + size_t(k)]].outcode;
+        clipped += (any & raster::detail::kNeedsClip) ? 1 : 0;
+    }
+    REQUIRE(clipped >= 4);
+    for (int samples : {4, 16}) {
+        const auto pattern = raster::sample_pattern(samples);
+        for (bool scalar : {false, true}) {
+            INFO(samples << " samples, scalar " << scalar);
+            raster::DrawOptions d;
+            d.samples = samples;
+            d.scalar_reference = scalar;
+            d.cull = raster::Cull::None;
+            const std::vector<raster::GBuffer> got = sample_buffers(cm, d, pool);
+            for (int k = 0; k < samples; ++k) {
+                raster::DrawOptions one = d;
+                one.samples = 1;
+                SampleSink sink;
+                sink.g.resize(1);
+                sink.g[0].resize(cam.width, cam.height);
+                REQUIRE(raster::detail::draw_tiles_at(cm, one, pattern[size_t(k)], sink, pool));
+                const raster::GBuffer& ref = sink.g[0];
+                INFO("sample " << k);
+                size_t covered = 0;
+                for (uint32_t p : ref.prim) covered += p != 0;
+                CHECK(covered > 10000);
+                CHECK(sha256(got[size_t(k)].depth) == sha256(ref.depth));
+                CHECK(sha256(got[size_t(k)].prim) == sha256(ref.prim));
+                CHECK(sha256(got[size_t(k)].b1) == sha256(ref.b1));
+                CHECK(sha256(got[size_t(k)].b2) == sha256(ref.b2));
+            }
+        }
+    }
+}
+
 TEST_CASE("msaa: a shared edge covers every sample once, and edge pixels count their samples",
           "[raster][msaa]") {
     raster::ThreadPool pool(1);
