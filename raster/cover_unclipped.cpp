@@ -42,7 +42,21 @@ struct Prepared {
     int o1, o2; // original vertex order after the swap (emit's v[]): 0, then 1 and 2 or 2 and 1
     uint16_t material;
     bool cutout;
+    // Made on first need and kept for the other samples.
+    bool ready = false;
+    Planes planes{};
+    uint32_t object = 0;
 };
+
+// The planes and object of a prepared triangle, made once.
+HWY_INLINE const Planes& PlanesOf(const Mesh& mesh, uint32_t tri, const PlaneInputs& pin, Prepared& p) {
+    if (!p.ready) {
+        p.planes = make_planes(pin);
+        p.object = mesh.object_of(tri);
+        p.ready = true;
+    }
+    return p.planes;
+}
 
 // False when the triangle has no area or is culled: it covers nothing at
 // any origin.
@@ -77,8 +91,8 @@ HWY_INLINE bool Prepare(const DrawContext& dc, uint32_t tri, Prepared& p) {
 }
 
 // Covers a prepared triangle at dc's origin (a sample's, when multisampled).
-HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, const Prepared& pr,
-                              const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
+HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr, const CoverContext& ctx,
+                              TileBuffer& tile, bool scalar_reference) {
     const ClipMesh& cm = *dc.cm;
     const Mesh& mesh = *cm.mesh;
     const int o1 = pr.o1, o2 = pr.o2;
@@ -172,7 +186,7 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, const Prepare
         t.y0 = int32_t(by0);
         t.x1 = int32_t(bx1);
         t.y1 = int32_t(by1);
-        const Planes pl = make_planes(pin);
+        const Planes& pl = PlanesOf(mesh, tri, pin, pr);
         t.inv_area = pl.inv_area;
         for (int k = 0; k < 3; ++k) {
             t.z[k] = pl.z[k];
@@ -181,7 +195,7 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, const Prepare
             t.v[k] = pl.v[k];
         }
         t.prim = prim;
-        t.object = mesh.object_of(tri);
+        t.object = pr.object;
         t.material = material;
         t.simd = small_span || fits_int32(t) ? 1 : 0;
         if (scalar_reference)
@@ -206,8 +220,8 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, const Prepare
         for (int x = xa; x <= xb; ++x, e0 += step0, e1 += step1, e2 += step2) {
             if (e0 < et[0] || e1 < et[1] || e2 < et[2]) continue;
             if (!ready) {
-                pl = make_planes(pin);
-                object = mesh.object_of(tri);
+                pl = PlanesOf(mesh, tri, pin, pr);
+                object = pr.object;
                 ready = true;
             }
             const float l1 = float(e1) * pl.inv_area;

@@ -25,6 +25,12 @@ struct PhongSink final : detail::TileSink {
     // first sample that holds each, and the resolve averages the samples'
     // colours (empty samples count the background) in integers, rounded
     // (raster::SampleSum: alpha-weighted, so transparent backgrounds work).
+    //
+    // Sample 0 holds its own triangle first, so the row is shaded from
+    // sample 0 straight into the image, as a one-sample tile is: that is
+    // the final colour of every pixel whose samples agree (most of them),
+    // and the colour of sample 0's triangle (or the background) in the
+    // others. Only the other triangles of those are gathered and shaded.
     void covered_samples(const detail::TileBuffer* const* t, int samples, int x, int y, int w, int h,
                          int) const override {
         constexpr int kMax = limits::kTileSize * limits::kMaxSamples;
@@ -32,39 +38,40 @@ struct PhongSink final : detail::TileSink {
         float b1[kMax], b2[kMax];
         uint32_t count[kMax];
         alignas(64) uint8_t rgba[kMax * 4];
-        int first[limits::kTileSize + 1];
+        int first[limits::kTileSize + 1], where[limits::kTileSize];
+        uint32_t held0[limits::kTileSize]; // samples holding sample 0's triangle (or nothing)
         uint8_t bg[4];
         std::memcpy(bg, &pass->background, 4);
         for (int r = 0; r < h; ++r) {
             const size_t row = size_t(r) * detail::kTileStride;
-            // Most pixels lie inside one triangle: every sample agrees. Found
-            // for the whole row at once (a loop the compiler vectorises).
-            uint32_t differ_row[limits::kTileSize];
+            uint8_t* dst = out->at(x, y + r);
+            detail::shade_rows(*pass, t[0]->prim + row, t[0]->b1 + row, t[0]->b2 + row, detail::kTileStride,
+                               w, 1, dst, size_t(w) * 4);
+            // The pixels whose samples differ, found for the whole row at
+            // once (a loop the compiler vectorises).
+            uint32_t differ[limits::kTileSize];
             const uint32_t* p0_row = t[0]->prim + row;
-            std::memset(differ_row, 0, sizeof differ_row);
+            std::memset(differ, 0, sizeof differ);
             for (int k = 1; k < samples; ++k) {
                 const uint32_t* pk = t[k]->prim + row;
-                for (int px = 0; px < limits::kTileSize; ++px) differ_row[px] |= pk[px] ^ p0_row[px];
+                for (int px = 0; px < limits::kTileSize; ++px) differ[px] |= pk[px] ^ p0_row[px];
             }
-            int n = 0;
+            int n = 0, m = 0;
             for (int px = 0; px < w; ++px) {
-                first[px] = n;
+                if (differ[px] == 0) continue;
                 const size_t i = row + size_t(px);
                 const uint32_t p0 = p0_row[px];
-                const uint32_t differ = differ_row[px];
-                if (differ == 0) {
-                    if (p0 == 0) continue;
-                    prim[n] = p0;
-                    b1[n] = t[0]->b1[i];
-                    b2[n] = t[0]->b2[i];
-                    count[n] = uint32_t(samples);
-                    ++n;
-                    continue;
-                }
-                for (int k = 0; k < samples; ++k) {
+                where[m] = px;
+                first[m] = n;
+                uint32_t same = 1;
+                for (int k = 1; k < samples; ++k) {
                     const uint32_t p = t[k]->prim[i];
+                    if (p == p0) {
+                        ++same;
+                        continue;
+                    }
                     if (p == 0) continue;
-                    int e = first[px];
+                    int e = first[m];
                     while (e < n && prim[e] != p) ++e;
                     if (e < n) {
                         ++count[e];
@@ -76,28 +83,26 @@ struct PhongSink final : detail::TileSink {
                     count[n] = 1;
                     ++n;
                 }
+                held0[m] = same;
+                ++m;
             }
-            first[w] = n;
+            if (m == 0) continue;
+            first[m] = n;
             if (n > 0) detail::shade_rows(*pass, prim, b1, b2, size_t(n), n, 1, rgba, size_t(n) * 4);
-            uint8_t* dst = out->at(x, y + r);
-            for (int px = 0; px < w; ++px) {
-                const int e0 = first[px], e1 = first[px + 1];
-                if (e1 == e0) { // no sample covered
-                    std::memcpy(dst + size_t(px) * 4, bg, 4);
-                    continue;
-                }
-                if (e1 == e0 + 1 && count[e0] == uint32_t(samples)) { // (c * S + S / 2) / S = c
-                    std::memcpy(dst + size_t(px) * 4, rgba + size_t(e0) * 4, 4);
-                    continue;
-                }
+            for (int j = 0; j < m; ++j) {
+                uint8_t* px = dst + size_t(where[j]) * 4;
                 raster::SampleSum sum;
-                uint32_t covered = 0;
-                for (int e = e0; e < e1; ++e) {
+                // Sample 0's colour as shaded above: its triangle's, or the
+                // background's when it is empty (then `held0` counts the
+                // empty samples and the rest are all covered).
+                sum.add(px, held0[j]);
+                uint32_t covered = held0[j];
+                for (int e = first[j]; e < first[j + 1]; ++e) {
                     covered += count[e];
                     sum.add(rgba + size_t(e) * 4, count[e]);
                 }
-                sum.add(bg, uint32_t(samples) - covered);
-                sum.resolve(uint32_t(samples), dst + size_t(px) * 4);
+                if (p0_row[where[j]] != 0) sum.add(bg, uint32_t(samples) - covered);
+                sum.resolve(uint32_t(samples), px);
             }
         }
     }
