@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -38,6 +39,11 @@ LightSet default_lights();
 struct ShadeOptions {
     glm::vec4 background{0.0f, 0.0f, 0.0f, 0.0f}; // empty pixels
     bool scalar_reference = false;
+    // Objects that are not lit: a pixel of object id i < flat_colours.size()
+    // takes flat_colours[i] (RGBA bytes in memory order) as it is, and only
+    // the other objects are Phong-shaded. (The region style's leaves are
+    // flat paint over shaded bark.) Empty: every object is lit.
+    std::span<const uint32_t> flat_colours;
 };
 
 // Phong shading of every covered pixel.

@@ -290,6 +290,7 @@ PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeO
     p.uniform = mesh.materials.empty() ? &kDefault : &mesh.materials[0];
     if (mesh.materials.size() > 1 || (p.uniform->texture >= 0 && !mesh.uvs.empty())) p.uniform = nullptr;
     p.scalar_reference = opt.scalar_reference;
+    p.flat = opt.flat_colours;
     p.lanes = interpolate_lanes();
     if (p.lanes > 16 || (p.lanes & (p.lanes - 1)) != 0) p.scalar_reference = true; // no such target yet
     return p;
@@ -298,8 +299,39 @@ PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeO
 namespace {
 
 // Up to 64 pixels of one row.
+void shade_lit_run(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int w,
+                   uint8_t* out, ShadeRow& row, InterpTable& table, int* where);
+
 void shade_run(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int w,
                uint8_t* out, ShadeRow& row, InterpTable& table, int* where) {
+    if (!pass.flat.empty()) {
+        // The flat objects' pixels are left out of the lighting (as empty
+        // ones), then given their colours.
+        uint32_t lit[64];
+        uint32_t colour[64];
+        bool any = false;
+        for (int j = 0; j < w; ++j) {
+            lit[j] = prim[j];
+            if (prim[j] == 0) continue;
+            const uint32_t object = pass.mesh->object_of((prim[j] & ~kBackFaceBit) - 1);
+            if (object >= pass.flat.size()) continue;
+            colour[j] = pass.flat[object];
+            lit[j] = 0;
+            any = true;
+        }
+        if (any) {
+            shade_lit_run(pass, lit, b1, b2, w, out, row, table, where);
+            for (int j = 0; j < w; ++j)
+                if (lit[j] == 0 && prim[j] != 0) std::memcpy(out + size_t(j) * 4, &colour[j], 4);
+            return;
+        }
+    }
+    shade_lit_run(pass, prim, b1, b2, w, out, row, table, where);
+}
+
+// Up to 64 pixels of one row, every covered one lit.
+void shade_lit_run(const PhongPass& pass, const uint32_t* prim, const float* b1, const float* b2, int w,
+                   uint8_t* out, ShadeRow& row, InterpTable& table, int* where) {
     {
         const int m = gather_row(*pass.mesh, prim, b1, b2, w, pass.background_row, pass.uniform, pass.lanes,
                                  out, row, pass.scalar_reference ? nullptr : &table, where);

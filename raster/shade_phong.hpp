@@ -72,7 +72,8 @@ struct PhongPass {
     uint8_t background_row[64 * 4]; // 64 of them, for copying a run at once
     const Material* uniform = nullptr;
     bool scalar_reference = false;
-    int lanes = 1; // interpolate_lanes()
+    int lanes = 1;                  // interpolate_lanes()
+    std::span<const uint32_t> flat; // ShadeOptions::flat_colours
 };
 PhongPass prepare_phong(const ClipMesh& cm, const LightSet& lights, const ShadeOptions& opt);
 

@@ -528,15 +528,43 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
         return frame;
     }
 
+    // Multisampled photoreal bark: one multisampled Phong draw in which the
+    // leaves are flat paint (their table colours, unlit) and only the
+    // branches are lit, resolved per pixel like any multisampled frame. The
+    // passes and the leaves' pixel counts come from a one-sample G-buffer
+    // beside it (pixel centres).
+    if (render.samples > 1 && options.branches == BranchStyle::Photoreal &&
+        frame.triangles <= raster::limits::kBatchTriangles) {
+        raster::ImageRGBA8& img = options.background ? sc.tree : out;
+        raster::ShadeOptions so;
+        so.scalar_reference = scalar;
+        so.flat_colours = table; // branch_id (nl + 1) is past it: lit
+        if (Status s = raster::render_phong(cm, dopt, bark_lights(frame.light), so, img, pool); !s)
+            return s.error();
+        if (passes || render.trace_leaves) {
+            raster::GBuffer own;
+            raster::GBuffer& g = render.gbuffer ? *render.gbuffer : own;
+            raster::DrawOptions one = dopt;
+            one.samples = 1;
+            if (Status s = raster::rasterize(cm, one, g, pool); !s) return s.error();
+            if (passes) fill_passes(g, img);
+            if (render.trace_leaves) {
+                frame.leaf_layer = dominant_layers(masks, nl);
+                frame.leaf_colour = colours;
+                frame.leaf_pixels.assign(nl, 0);
+                for (uint32_t id : g.id)
+                    if (id >= 1 && id <= nl) ++frame.leaf_pixels[id - 1];
+            }
+        }
+        if (options.background) frame.cut_pixels = over_background(img, options, out);
+        return frame;
+    }
+
     if (render.samples != 1)
-        return make_error(ErrorKind::InvalidInput,
-                          std::string("regions: ") +
-                              (options.branches == BranchStyle::Photoreal
-                                   ? "photoreal branches are drawn"
-                                   : "a frame of more than " +
-                                         std::to_string(raster::limits::kBatchTriangles) +
-                                         " triangles is drawn") +
-                              " at one sample per pixel, not " + std::to_string(render.samples));
+        return make_error(ErrorKind::InvalidInput, "regions: a frame of more than " +
+                                                       std::to_string(raster::limits::kBatchTriangles) +
+                                                       " triangles is drawn at one sample per pixel, not " +
+                                                       std::to_string(render.samples));
     raster::GBuffer own;
     raster::GBuffer& g = render.gbuffer ? *render.gbuffer : own;
     if (Status s = raster::rasterize(cm, dopt, g, pool); !s) return s.error();

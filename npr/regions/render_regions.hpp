@@ -99,8 +99,10 @@ struct RegionRenderOptions {
     // leaf colour looked up and the pixel's samples averaged, so the
     // regions' edges and thin twigs are antialiased. With passes, the grey
     // passes and shares come from a one-sample G-buffer drawn beside it and
-    // the composite is the multisampled frame. Photoreal branches and more
-    // than one batch of triangles need a G-buffer: one sample, more refused.
+    // the composite is the multisampled frame. Photoreal bark is lit once per
+    // pixel and triangle by a multisampled Phong draw in which the leaves are
+    // unlit flat colours. More than one batch of triangles needs a G-buffer:
+    // one sample, more refused.
     int samples = 1;
     // Fill RegionFrame's per-leaf trace (the wind's stability figures).
     bool trace_leaves = false;

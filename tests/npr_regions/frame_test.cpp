@@ -102,6 +102,44 @@ TEST_CASE("multisampled region frames: golden, any thread count, every target, t
     CHECK(p4.shares.dominant == p1.shares.dominant);
 }
 
+TEST_CASE("multisampled photoreal bark: lit once per pixel and triangle, leaves their flat paint",
+          "[regions][msaa]") {
+    auto o = region_preset("oil");
+    REQUIRE(o);
+    o->branches = BranchStyle::Photoreal;
+    const auto draw = [&](int samples, int threads, bool scalar, RegionPasses* passes = nullptr) {
+        raster::ThreadPool pool(threads);
+        RegionRenderOptions ro;
+        ro.samples = samples;
+        ro.scalar_reference = scalar;
+        ro.trace_leaves = true;
+        auto f = render_regions(tree(), *o, camera(160), pool, passes, ro);
+        REQUIRE(f);
+        return std::move(*f);
+    };
+    const RegionFrame one = draw(1, 1, false), four = draw(4, 1, false);
+    CHECK(draw(4, 2, false).image.pixels == four.image.pixels);
+    CHECK(draw(4, 1, true).image.pixels == four.image.pixels);
+    // The leaves' counts come from pixel centres, as at one sample.
+    CHECK(four.leaf_pixels == one.leaf_pixels);
+    // Inside a leaf or the bark the one-sample colour; the edges mixed; the
+    // bark lit (many colours), not flat paint.
+    size_t same = 0, partial = 0;
+    for (size_t i = 0; i < one.image.pixels.size(); i += 4) {
+        same += std::memcmp(&one.image.pixels[i], &four.image.pixels[i], 4) == 0;
+        partial += four.image.pixels[i + 3] != 0 && four.image.pixels[i + 3] != 255;
+    }
+    CHECK(same > one.image.pixels.size() / 4 * 8 / 10);
+    CHECK(partial > 100);
+    CHECK(same < one.image.pixels.size() / 4);
+    RegionPasses p4;
+    const RegionFrame with = draw(4, 1, false, &p4);
+    CHECK(with.image.pixels == four.image.pixels);
+    REQUIRE(!p4.images.empty());
+    CHECK(p4.images.back().name == "composite");
+    CHECK(p4.images.back().image.pixels == four.image.pixels);
+}
+
 TEST_CASE("resolve_ids: every SIMD target gives the scalar bytes", "[regions][simd]") {
     std::vector<uint32_t> ids(1037), table(300);
     uint64_t x = 12345;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -69,6 +70,47 @@ TEST_CASE("render_phong gives rasterize + shade_phong's bytes", "[raster][render
                 }
             }
         }
+    }
+}
+
+TEST_CASE("flat colours: those objects' pixels take their colour unlit, the others are shaded as before",
+          "[raster][render_phong]") {
+    const Scene s = interpenetrating(150);
+    raster::ThreadPool pool(2);
+    const raster::ClipMesh cm = raster::transform(s.mesh, s.camera, pool);
+    raster::GBuffer g;
+    REQUIRE(raster::rasterize(cm, {}, g, pool));
+    uint32_t max_id = 0;
+    for (uint32_t id : g.id) max_id = std::max(max_id, id);
+    REQUIRE(max_id >= 2); // some objects flat (ids below 2), some lit
+    const std::vector<uint32_t> flat = {0xdeadbeefu, 0x11223344u};
+    for (bool scalar : {false, true}) {
+        raster::ShadeOptions so;
+        so.background = {0.1f, 0.2f, 0.3f, 0.5f};
+        so.scalar_reference = scalar;
+        raster::ImageRGBA8 lit;
+        raster::shade_phong(cm, g, s.lights, so, lit, pool);
+        so.flat_colours = flat;
+        raster::ImageRGBA8 got, shaded;
+        REQUIRE(raster::render_phong(cm, {}, s.lights, so, got, pool));
+        raster::shade_phong(cm, g, s.lights, so, shaded, pool);
+        CHECK(differing(got, shaded) == 0);
+        size_t flat_pixels = 0, lit_pixels = 0;
+        for (size_t i = 0; i < g.prim.size(); ++i) {
+            uint32_t want;
+            std::memcpy(&want, &lit.pixels[4 * i], 4);
+            if (g.prim[i] != 0 && g.id[i] < flat.size()) {
+                want = flat[g.id[i]];
+                ++flat_pixels;
+            } else if (g.prim[i] != 0) {
+                ++lit_pixels;
+            }
+            uint32_t have;
+            std::memcpy(&have, &got.pixels[4 * i], 4);
+            if (have != want) FAIL("pixel " << i);
+        }
+        CHECK(flat_pixels > 1000);
+        CHECK(lit_pixels > 1000);
     }
 }
 
