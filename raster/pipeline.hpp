@@ -233,6 +233,26 @@ static_assert(1 << kTileShift == limits::kTileSize);
 // caller bins the others and the rest with bin_triangle.
 size_t bin_simd(const DrawContext& dc, const uint32_t* tris, size_t n, BinLanes& out);
 
+// One chunk's triangles, binned by tile (CSR: the entries of tile t are
+// items[offset[t] .. offset[t+1])). An entry is a triangle index, or
+// kClippedEntry | an index into `clipped` for a triangle set up already.
+struct Chunk {
+    std::vector<TriSetup> clipped;
+    std::vector<uint32_t> entry, range; // per binned item: its entry, its tile box (tile_box)
+    std::vector<uint32_t> offset;
+    std::vector<uint32_t> items;
+    std::vector<uint32_t> fill; // scratch: where each tile's next item goes
+};
+// Tiles x0/64 .. x1/64, y0/64 .. y1/64 of a pixel box, 8 bits each:
+// x0 | y0 << 8 | x1 << 16 | y1 << 24.
+uint32_t tile_box(int x0, int y0, int x1, int y1);
+// Bins triangles [begin, end) of the draw (dcs[0].opt's list, or the
+// mesh's own order) into `ch`, over a region of tiles_x x (ntiles /
+// tiles_x) tiles. With S > 1 samples, dcs[s] is sample s's context and the
+// chunk is binned once for all of them (cover_items_samples).
+void bin_chunk(const DrawContext* dcs, int S, uint64_t begin, uint64_t end, int tiles_x, uint32_t ntiles,
+               Chunk& ch);
+
 // Clips a triangle and appends the set-ups of the pieces.
 void bin_clipped(const ClipMesh& cm, uint32_t tri, const DrawOptions& opt, const Rect& region, int64_t ox,
                  int64_t oy, std::vector<TriSetup>& clipped);

@@ -490,6 +490,15 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
         passes->shares = paint_shares(masks, pixels);
     };
 
+    // The per-leaf trace, each leaf's pixels counted in a one-sample G-buffer.
+    const auto trace_from = [&](const raster::GBuffer& g) {
+        frame.leaf_layer = dominant_layers(masks, nl);
+        frame.leaf_colour = colours;
+        frame.leaf_pixels.assign(nl, 0);
+        for (uint32_t id : g.id)
+            if (id >= 1 && id <= nl) ++frame.leaf_pixels[id - 1];
+    };
+
     // Most frames need nothing of the G-buffer but this one lookup: resolved
     // tile by tile as the rasterizer finishes each. A multisampled frame is
     // always made so (its passes from a one-sample G-buffer beside it).
@@ -548,13 +557,7 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
             one.samples = 1;
             if (Status s = raster::rasterize(cm, one, g, pool); !s) return s.error();
             if (passes) fill_passes(g, img);
-            if (render.trace_leaves) {
-                frame.leaf_layer = dominant_layers(masks, nl);
-                frame.leaf_colour = colours;
-                frame.leaf_pixels.assign(nl, 0);
-                for (uint32_t id : g.id)
-                    if (id >= 1 && id <= nl) ++frame.leaf_pixels[id - 1];
-            }
+            if (render.trace_leaves) trace_from(g);
         }
         if (options.background) frame.cut_pixels = over_background(img, options, out);
         return frame;
@@ -581,13 +584,7 @@ Result<RegionFrame> render_regions(const RegionGeometry& geo, const RegionOption
 
     if (passes) fill_passes(g, img);
 
-    if (render.trace_leaves) {
-        frame.leaf_layer = dominant_layers(masks, nl);
-        frame.leaf_colour = colours;
-        frame.leaf_pixels.assign(nl, 0);
-        for (uint32_t id : g.id)
-            if (id >= 1 && id <= nl) ++frame.leaf_pixels[id - 1];
-    }
+    if (render.trace_leaves) trace_from(g);
 
     if (options.background)
         frame.cut_pixels = over_background(img, options, out);
