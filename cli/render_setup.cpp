@@ -307,8 +307,7 @@ void add_render_options(CLI::App* sub, RenderArgs& a, const std::vector<Style>& 
     }
     sub->add_option("--samples", args->samples,
                     "Samples per pixel of the final image: 1, 4, 8 or 16 (multisampling: coverage and depth "
-                    "per sample, each triangle shaded once per pixel, an integer resolve; the photo and "
-                    "region styles so far)")
+                    "per sample, each triangle shaded once per pixel, an integer resolve; every style)")
         ->check(CLI::IsMember({1, 4, 8, 16}))
         ->capture_default_str()
         ->group(kGroupRender);

@@ -73,4 +73,20 @@ inline void blend_over(const uint8_t* s, uint8_t* d) {
     d[3] = uint8_t((a * 255 + uint32_t(d[3]) * (255 - a) + 127) / 255);
 }
 
+// `s` over `d`, both straight alpha, `d` possibly transparent too (two
+// partly covered layers), in integers: alpha a_s + a_d (1 - a_s), colour the
+// mean of the two weighted by a_s and a_d (1 - a_s), rounded. Over an
+// opaque `d` these are blend_over's bytes.
+inline void over_straight(const uint8_t* s, uint8_t* d) {
+    const uint32_t ws = uint32_t(s[3]) * 255, wd = uint32_t(d[3]) * (255 - s[3]);
+    const uint32_t total = ws + wd;
+    if (total == 0) {
+        d[0] = d[1] = d[2] = d[3] = 0;
+        return;
+    }
+    for (int c = 0; c < 3; ++c)
+        d[c] = uint8_t((uint32_t(s[c]) * ws + uint32_t(d[c]) * wd + total / 2) / total);
+    d[3] = uint8_t((total + 127) / 255);
+}
+
 } // namespace canopy::raster

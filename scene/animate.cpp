@@ -103,22 +103,24 @@ Result<FrameRenderer> animate_blobs(const BlobsSpec& blobs, const AnimSpec& spec
             return anim::posed_blob_scene(*rest, *sk, pose, posed, st->ctx.pool);
         };
     }
-    return FrameRenderer([st, rest, cache, o, animation = spec.blobs, trace = spec.trace,
-                          scene_at](int f) -> Result<AnimFrame> {
-        AnimFrame out;
-        auto fr =
-            anim::render_blob_frame(*rest, o, st->shot, st->framing, animation, f, *cache, *st->ctx.pool,
-                                    trace ? &out.trace : nullptr, st->ctx.budget, scene_at.get());
-        if (!fr) return fr.error();
-        out.image = std::move(fr->image);
-        for (const npr::blobs::BlobInfo& b : fr->blobs) {
-            out.rank[b.id] = int(out.rank.size());
-            out.points[b.id] = b.control_points;
-        }
-        out.has_trace = trace;
-        out.keyframes_computed = cache->computed;
-        return out;
-    });
+    anim::BlobAnimation animation = spec.blobs;
+    animation.samples = ctx.samples;
+    return FrameRenderer(
+        [st, rest, cache, o, animation, trace = spec.trace, scene_at](int f) -> Result<AnimFrame> {
+            AnimFrame out;
+            auto fr =
+                anim::render_blob_frame(*rest, o, st->shot, st->framing, animation, f, *cache, *st->ctx.pool,
+                                        trace ? &out.trace : nullptr, st->ctx.budget, scene_at.get());
+            if (!fr) return fr.error();
+            out.image = std::move(fr->image);
+            for (const npr::blobs::BlobInfo& b : fr->blobs) {
+                out.rank[b.id] = int(out.rank.size());
+                out.points[b.id] = b.control_points;
+            }
+            out.has_trace = trace;
+            out.keyframes_computed = cache->computed;
+            return out;
+        });
 }
 
 // The colour-region style: one G-buffer and (when the shading tree holds

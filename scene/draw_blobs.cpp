@@ -66,6 +66,7 @@ Status draw_blobs_into(const BlobsSpec& spec, const DrawContext& ctx, npr::blobs
     how.budget = ctx.budget;
     how.workspace = ctx.cache ? &ctx.cache->blobs : nullptr;
     how.image = &out;
+    how.samples = ctx.samples;
     return npr::blobs::render_blobs_into(*scene, *o, ctx.camera, *ctx.pool, frame, how);
 }
 

@@ -85,10 +85,6 @@ Status validate_scene(const Scene& s) {
     if (Status st = range("max_work", s.max_work, 0.0, kMaxMaxWork); !st) return st;
     if (!raster::valid_sample_count(s.samples))
         return bad("samples " + std::to_string(s.samples) + ": must be 1, 4, 8 or 16");
-    if (s.samples != 1 && s.style == Style::Blobs)
-        return bad("samples " + std::to_string(s.samples) +
-                   ": the blob style draws one sample per pixel (multisampling is the photo and region "
-                   "styles' so far)");
     if (s.tree.steps != -1)
         if (Status st = range("tree.steps", s.tree.steps, 0, 1000); !st) return st;
     if (Status st = range("photo.sides", s.photo.sides, 0, 64); !st) return st;

@@ -33,8 +33,18 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
         moved = std::move(*sc);
     }
     const blobs::BlobScene& here = moved ? *moved : scene;
-    if (animation.coherence == Coherence::None)
-        return blobs::render_blobs(here, options, camera, pool, nullptr, frame_budget.get(), nullptr, trace);
+    blobs::BlobRenderOptions how;
+    how.budget = frame_budget.get();
+    how.trace = trace;
+    how.samples = animation.samples;
+    const auto render = [&](const blobs::FramePlan* plan) -> Result<blobs::BlobFrame> {
+        blobs::BlobFrame f;
+        blobs::BlobRenderOptions h = how;
+        h.plan = plan;
+        if (Status s = blobs::render_blobs_into(here, options, camera, pool, f, h); !s) return s.error();
+        return f;
+    };
+    if (animation.coherence == Coherence::None) return render(nullptr);
     const int every = animation.keyframe_every;
     const KeySpan span = key_span(frame, every);
     // Drop keyframes this and later frames no longer need.
@@ -62,7 +72,7 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
         keys[j] = &it->second;
     }
     const blobs::FramePlan plan = plan_frame(keys, span.u);
-    return blobs::render_blobs(here, options, camera, pool, nullptr, frame_budget.get(), &plan, trace);
+    return render(&plan);
 }
 
 blobs::BlobScene posed_blob_scene(const blobs::BlobScene& rest, const plant::MeshSkin& skin,

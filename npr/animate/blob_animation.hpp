@@ -25,6 +25,7 @@ enum class Coherence { Keyframes, None };
 struct BlobAnimation {
     Coherence coherence = Coherence::Keyframes;
     int keyframe_every = 8; // paper: "every nth frame"; 1..limits::kMaxKeyframeEvery
+    int samples = 1;        // per pixel of each frame (blobs::BlobRenderOptions::samples)
 };
 
 // Keyframe index -> shapes. Frames rendered in ascending order reuse it;

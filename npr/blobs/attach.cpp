@@ -9,6 +9,7 @@
 #include "npr/blobs/grow_plane.hpp"
 #include "plant/mesher.hpp"
 #include "raster/limits.hpp"
+#include "raster/samples.hpp"
 #include "raster/shade.hpp"
 
 namespace canopy::npr::blobs {
@@ -154,7 +155,8 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
                      const std::vector<uint32_t>& source, const std::vector<uint32_t>& object,
                      const std::vector<float>& push_depth, const raster::Camera& camera,
                      const BlobOptions& options, raster::GBuffer& structure, raster::ImageRGBA8& frame,
-                     raster::ThreadPool& pool, raster::WorkBudget* budget, AttachScratch* scratch) {
+                     raster::ThreadPool& pool, raster::WorkBudget* budget, AttachScratch* scratch,
+                     int samples, StructureLayer* layer) {
     if (pieces.empty()) return {};
     if (source.size() != pieces.size() || object.size() != pieces.size())
         return make_error(ErrorKind::Internal, "attached branches: lists of different lengths");
@@ -262,6 +264,81 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
     structure.prim.clear();
     structure.b1.clear();
     structure.b2.clear();
+    if (samples > 1) {
+        if (!layer) return make_error(ErrorKind::Internal, "draw_attached: samples without a layer");
+        if (mesh.triangle_count() > raster::limits::kBatchTriangles)
+            return make_error(ErrorKind::LimitExceeded,
+                              "blobs: multisampled attached branches take at most " +
+                                  std::to_string(raster::limits::kBatchTriangles) + " triangles");
+        // The layer grown to the same box as the depth.
+        if (layer->rect.width > 0 && layer->rect.height > 0)
+            grow_plane(layer->image.pixels, layer->rect, to, uint8_t(0), 4);
+        else
+            layer->image.pixels.assign(size_t(to.width) * size_t(to.height) * 4, 0);
+        layer->image.width = to.width;
+        layer->image.height = to.height;
+        layer->rect = to;
+        d.samples = samples;
+        raster::ShadeOptions clear = so;
+        clear.background = glm::vec4(0.0f);
+        raster::ImageRGBA8& part = sc.part;
+        if (Status s = raster::render_phong(cm, d, options.scene_lights, clear, part, pool); !s) return s;
+        // Each covered pixel: the nearest covered sample against the
+        // structure's depth there, which then becomes the nearer (pushed
+        // behind the group's billboard, as below).
+        sc.front.assign(size_t(region.width) * size_t(region.height), 0);
+        struct Nearest final : raster::TileConsumer {
+            raster::GBuffer* depth;
+            const std::vector<float>* push_depth;
+            uint8_t* front;
+            raster::Rect region;
+            int x0, y0;
+            bool takes_samples() const override { return true; }
+            void consume(const raster::TileView&) const override {} // nothing drawn there
+            void consume_samples(std::span<const raster::TileView> v) const override {
+                for (int y = 0; y < v[0].height; ++y)
+                    for (int x = 0; x < v[0].width; ++x) {
+                        const size_t i = size_t(y) * v[0].stride + size_t(x);
+                        float da = kInf;
+                        uint32_t id = 0;
+                        for (const raster::TileView& s : v)
+                            if (s.prim[i] != 0 && s.depth[i] < da) {
+                                da = s.depth[i];
+                                id = s.id[i];
+                            }
+                        if (!(da < kInf)) continue;
+                        const int fx = region.x + v[0].x + x, fy = region.y + v[0].y + y;
+                        float& dd = depth->depth[depth->index(fx - x0, fy - y0)];
+                        if (!(da < dd)) continue; // the structure is in front
+                        front[size_t(v[0].y + y) * size_t(region.width) + size_t(v[0].x + x)] = 1;
+                        const float push = id < push_depth->size() ? (*push_depth)[id] : 0.0f;
+                        const float behind = da > push ? da : std::nextafter(push, kInf);
+                        dd = std::min(behind, dd);
+                    }
+            }
+        } nearest;
+        nearest.depth = &structure;
+        nearest.push_depth = &push_depth;
+        nearest.front = sc.front.data();
+        nearest.region = region;
+        nearest.x0 = x0;
+        nearest.y0 = y0;
+        if (Status s = raster::rasterize_tiles(cm, d, nearest, pool); !s) return s;
+        for (int y = 0; y < region.height; ++y)
+            for (int x = 0; x < region.width; ++x) {
+                const uint8_t* p = part.at(x, y);
+                if (p[3] == 0) continue;
+                uint8_t* l = layer->image.at(region.x + x - to.x, region.y + y - to.y);
+                if (sc.front[size_t(y) * size_t(region.width) + size_t(x)]) {
+                    raster::over_straight(p, l);
+                } else {
+                    uint8_t under[4] = {p[0], p[1], p[2], p[3]};
+                    raster::over_straight(l, under);
+                    std::copy_n(under, 4, l);
+                }
+            }
+        return {};
+    }
     // The pieces drawn and shaded tile by tile, each pixel merged by depth
     // while the tile is in cache: no G-buffer or image of their region.
     struct Merge final : raster::ShadedTileConsumer {

@@ -32,6 +32,7 @@
 
 #include "core/status.hpp"
 #include "npr/blobs/blob_options.hpp"
+#include "npr/blobs/composite.hpp"
 #include "npr/blobs/group_render.hpp"
 #include "plant/mesher.hpp"
 #include "plant/tree_model.hpp"
@@ -65,6 +66,10 @@ void attached_pieces(const BlobScene& scene, size_t k, int structure_level, cons
 // becomes one holding only depth, over the structure and the pieces).
 // `push_depth[id]` is the depth of group id's billboard: a piece nearer than
 // it takes a depth just behind it.
+// With samples > 1 the pieces go into `layer` (draw_structure's) instead of
+// the frame: multisampled over nothing, laid over the layer where the
+// nearest of a pixel's covered samples is in front of the structure there,
+// under it elsewhere; their depth is the nearest covered sample's.
 // `scratch`, when given, holds what the draw works in, kept from frame to
 // frame so that a frame's pieces are drawn without allocating.
 struct AttachScratch {
@@ -79,12 +84,13 @@ struct AttachScratch {
     raster::GBuffer g;
     raster::ImageRGBA8 part;
     raster::DrawScratch draw;
+    std::vector<uint8_t> front; // multisampled: the pieces' pixels in front of the structure
 };
 Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& pieces,
                      const std::vector<uint32_t>& source, const std::vector<uint32_t>& object,
                      const std::vector<float>& push_depth, const raster::Camera& camera,
                      const BlobOptions& options, raster::GBuffer& structure, raster::ImageRGBA8& frame,
                      raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr,
-                     AttachScratch* scratch = nullptr);
+                     AttachScratch* scratch = nullptr, int samples = 1, StructureLayer* layer = nullptr);
 
 } // namespace canopy::npr::blobs

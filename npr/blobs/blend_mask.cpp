@@ -7,6 +7,7 @@
 
 #include "raster/image.hpp"
 #include "raster/limits.hpp"
+#include "raster/samples.hpp"
 
 namespace canopy::npr::blobs {
 
@@ -316,7 +317,12 @@ struct MixTiles final : raster::TileConsumer {
                     A[3] = 255;
                     M[0] = M[1] = M[2] = row.a[k];
                     M[3] = 255;
-                    std::memcpy(D, m.covered[i] ? px + i * 4 : A, 4);
+                    if (m.detail_alpha) {
+                        std::memcpy(D, A, 4);
+                        raster::blend_over(px + i * 4, D);
+                    } else {
+                        std::memcpy(D, m.covered[i] ? px + i * 4 : A, 4);
+                    }
                     m.need[i] = 2;
                 }
                 mix_run(m, r, base, n);
@@ -357,7 +363,12 @@ void mix_unshaded(const WashMix& mix, int y, int x0, int x1) {
         if (mix.need[i] == 2) continue;
         std::memcpy(r.A + n * 4, bg, 4);
         std::memset(r.M + n * 4, 255, 4);
-        std::memcpy(r.D + n * 4, mix.covered[i] ? px + i * 4 : bg, 4);
+        if (mix.detail_alpha) {
+            std::memcpy(r.D + n * 4, bg, 4);
+            raster::blend_over(px + i * 4, r.D + n * 4);
+        } else {
+            std::memcpy(r.D + n * 4, mix.covered[i] ? px + i * 4 : bg, 4);
+        }
         r.where[n++] = x;
         if (n == kRun) {
             mix_run(mix, r, base, n);

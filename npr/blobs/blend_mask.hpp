@@ -117,6 +117,9 @@ struct WashMix {
     const uint8_t* covered = nullptr;
     float amount = 1.0f; // BlobOptions::detail
     raster::ImageRGBA8* detail = nullptr;
+    // The detail is multisampled, its coverage in alpha: it is laid over
+    // the wash by its alpha instead of taken where `covered`.
+    bool detail_alpha = false;
     bool scalar_reference = false;
     WashScratch* scratch = nullptr; // required (its lights; the rows are on the stack)
 };

@@ -53,6 +53,7 @@ struct Shared {
     // With passes: the tree's mesh in its materials' mean colours, untextured
     // (Fig. 4a shades the group with it); nullptr otherwise.
     const raster::ClipMesh* plain = nullptr;
+    int samples = 1; // of the detail, the structure and the attached branches (BlobRenderOptions)
 };
 
 // One group's part of a frame, kept from frame to frame (its vectors keep
@@ -126,6 +127,11 @@ struct GroupKeep {
     const raster::LightSet* lights = nullptr;
     raster::ShadeOptions so;
     bool prim = false;
+    // With lights, the detail's samples: more than one and the detail is a
+    // multisampled draw of its own (coverage in alpha over nothing), while
+    // the coverage, depth and prims stay the one-sample draw's (the shape,
+    // as blob_shapes sees it).
+    int samples = 1;
 };
 
 // Group render (into sc.cov and what `keep` says) and, with `shrink`, the

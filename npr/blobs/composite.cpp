@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "raster/limits.hpp"
+#include "raster/samples.hpp"
 
 namespace canopy::npr::blobs {
 
@@ -53,10 +54,41 @@ void painter_order(std::span<const Billboard> billboards, std::vector<size_t>& o
     });
 }
 
+// A multisampled draw's depth per pixel into `g` (region pixels): the
+// nearest of its covered samples, +inf where none is covered.
+struct NearestSample final : raster::TileConsumer {
+    raster::GBuffer* g = nullptr;
+    bool takes_samples() const override { return true; }
+    void consume(const raster::TileView& t) const override { // a tile no triangle touched
+        for (int y = 0; y < t.height; ++y)
+            std::fill_n(&g->depth[g->index(t.x, t.y + y)], t.width, std::numeric_limits<float>::infinity());
+    }
+    void consume_samples(std::span<const raster::TileView> v) const override {
+        for (int y = 0; y < v[0].height; ++y) {
+            float* out = &g->depth[g->index(v[0].x, v[0].y + y)];
+            for (int x = 0; x < v[0].width; ++x) {
+                float d = std::numeric_limits<float>::infinity();
+                const size_t i = size_t(y) * v[0].stride + size_t(x);
+                for (const raster::TileView& s : v)
+                    if (s.prim[i] != 0 && s.depth[i] < d) d = s.depth[i];
+                out[x] = d;
+            }
+        }
+    }
+};
+
+Status nearest_sample_depth(const raster::ClipMesh& cm, const raster::DrawOptions& d, raster::GBuffer& g,
+                            raster::ThreadPool& pool) {
+    NearestSample c;
+    c.g = &g;
+    return raster::rasterize_tiles(cm, d, c, pool);
+}
+
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
                       raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
-                      raster::WorkBudget* budget, StructureScratch* scratch) {
+                      raster::WorkBudget* budget, StructureScratch* scratch, int samples,
+                      StructureLayer* layer) {
     std::optional<StructureScratch> own;
     StructureScratch& sc = scratch ? *scratch : own.emplace();
     const int W = tree.camera.width, H = tree.camera.height;
@@ -71,6 +103,11 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
     frame.pixels.clear();
     frame.pixels.reserve(row.size() * size_t(std::max(H, 0)));
     for (int y = 0; y < H; ++y) frame.pixels.insert(frame.pixels.end(), row.begin(), row.end());
+    if (layer) { // nothing yet (its storage kept)
+        layer->rect = {};
+        layer->image.width = layer->image.height = 0;
+        layer->image.pixels.clear();
+    }
     if (region.width <= 0) return {};
     raster::DrawOptions d;
     d.triangles = triangles;
@@ -90,6 +127,21 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
     g.prim.clear();
     g.b1.clear();
     g.b2.clear();
+    if (samples > 1) {
+        // The layer (the structure over nothing, its coverage in alpha) and
+        // the nearest sample's depth; the frame keeps the background.
+        if (!layer) return make_error(ErrorKind::Internal, "draw_structure: samples without a layer");
+        if (triangles.size() > raster::limits::kBatchTriangles)
+            return make_error(ErrorKind::LimitExceeded,
+                              "blobs: multisampled structure branches take at most " +
+                                  std::to_string(raster::limits::kBatchTriangles) + " triangles");
+        d.samples = samples;
+        raster::ShadeOptions clear = so;
+        clear.background = glm::vec4(0.0f);
+        if (Status s = raster::render_phong(tree, d, lights, clear, layer->image, pool); !s) return s;
+        layer->rect = region;
+        return nearest_sample_depth(tree, d, g, pool);
+    }
     if (triangles.size() > raster::limits::kBatchTriangles) {
         // Too many for one pass of tiles: a G-buffer of the region after all.
         raster::GBuffer full;
@@ -128,41 +180,67 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
 }
 
 void composite(std::span<const Billboard> billboards, std::span<const size_t> order,
-               const raster::GBuffer* structure, raster::ImageRGBA8& frame, raster::ThreadPool& pool) {
+               const raster::GBuffer* structure, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
+               const StructureLayer* layer) {
     constexpr int kBand = 16;
     const uint32_t bands = uint32_t((frame.height + kBand - 1) / kBand);
+    // The layer's pixel at frame (x, y), or nullptr where it draws nothing.
+    const auto layer_at = [&](int x, int y) -> const uint8_t* {
+        if (!layer) return nullptr;
+        const int lx = x - layer->rect.x, ly = y - layer->rect.y;
+        if (lx < 0 || ly < 0 || lx >= layer->image.width || ly >= layer->image.height) return nullptr;
+        const uint8_t* p = layer->image.at(lx, ly);
+        return p[3] != 0 ? p : nullptr;
+    };
     pool.run(bands, [&](uint32_t band, int) {
         const int y0 = int(band) * kBand, y1 = std::min(frame.height, y0 + kBand);
-        for (size_t k : order) {
-            const Billboard& b = billboards[k];
-            const int by0 = std::max(y0, b.region.y), by1 = std::min(y1, b.region.y + b.region.height);
-            const bool spans =
-                b.span_begin.size() == size_t(b.image.height) && b.span_end.size() == size_t(b.image.height);
-            for (int y = by0; y < by1; ++y) {
-                int bx0 = std::max(0, b.region.x), bx1 = std::min(frame.width, b.region.x + b.region.width);
-                if (spans) { // the row's pixels with alpha > 0 lie in its span
-                    const size_t r = size_t(y - b.region.y);
-                    bx0 = std::max(bx0, b.region.x + b.span_begin[r]);
-                    bx1 = std::min(bx1, b.region.x + b.span_end[r]);
-                }
-                for (int x = bx0; x < bx1; ++x) {
-                    const uint8_t* s = b.image.at(x - b.region.x, y - b.region.y);
-                    if (s[3] == 0) continue;
-                    if (hidden(b, structure, x, y)) continue;
-                    uint8_t* d = frame.at(x, y);
-                    float a;
-                    if (b.fade_under.empty()) {
-                        if (s[3] == 255) {
-                            std::copy(s, s + 4, d);
-                            continue;
-                        }
-                        a = float(s[3]) / 255.0f;
-                    } else {
-                        a = float(s[3]) / 255.0f * fade_factor(billboards, b, x, y);
+        // With a layer, two passes over the billboards: those the structure
+        // hides at a pixel, where its layer lets them show; then the layer;
+        // then those in front of it. Without one, the hidden are skipped.
+        for (int pass = layer ? 0 : 1; pass < 2; ++pass) {
+            if (pass == 1 && layer)
+                for (int y = std::max(y0, layer->rect.y);
+                     y < std::min(y1, layer->rect.y + layer->rect.height); ++y)
+                    for (int x = std::max(0, layer->rect.x);
+                         x < std::min(frame.width, layer->rect.x + layer->rect.width); ++x)
+                        if (const uint8_t* p = layer_at(x, y)) raster::over_straight(p, frame.at(x, y));
+            for (size_t k : order) {
+                const Billboard& b = billboards[k];
+                const int by0 = std::max(y0, b.region.y), by1 = std::min(y1, b.region.y + b.region.height);
+                const bool spans = b.span_begin.size() == size_t(b.image.height) &&
+                                   b.span_end.size() == size_t(b.image.height);
+                for (int y = by0; y < by1; ++y) {
+                    int bx0 = std::max(0, b.region.x),
+                        bx1 = std::min(frame.width, b.region.x + b.region.width);
+                    if (spans) { // the row's pixels with alpha > 0 lie in its span
+                        const size_t r = size_t(y - b.region.y);
+                        bx0 = std::max(bx0, b.region.x + b.span_begin[r]);
+                        bx1 = std::min(bx1, b.region.x + b.span_end[r]);
                     }
-                    for (int c = 0; c < 3; ++c)
-                        d[c] = raster::to_u8((float(s[c]) * a + float(d[c]) * (1.0f - a)) / 255.0f);
-                    d[3] = raster::to_u8(a + float(d[3]) / 255.0f * (1.0f - a));
+                    for (int x = bx0; x < bx1; ++x) {
+                        const uint8_t* s = b.image.at(x - b.region.x, y - b.region.y);
+                        if (s[3] == 0) continue;
+                        const bool under = hidden(b, structure, x, y);
+                        if (under != (pass == 0)) continue;
+                        if (under) { // shows only where the layer is not opaque
+                            const uint8_t* p = layer_at(x, y);
+                            if (p && p[3] == 255) continue;
+                        }
+                        uint8_t* d = frame.at(x, y);
+                        float a;
+                        if (b.fade_under.empty()) {
+                            if (s[3] == 255) {
+                                std::copy(s, s + 4, d);
+                                continue;
+                            }
+                            a = float(s[3]) / 255.0f;
+                        } else {
+                            a = float(s[3]) / 255.0f * fade_factor(billboards, b, x, y);
+                        }
+                        for (int c = 0; c < 3; ++c)
+                            d[c] = raster::to_u8((float(s[c]) * a + float(d[c]) * (1.0f - a)) / 255.0f);
+                        d[3] = raster::to_u8(a + float(d[3]) / 255.0f * (1.0f - a));
+                    }
                 }
             }
         }

@@ -35,22 +35,47 @@ struct StructureScratch {
     raster::DrawScratch draw;
 };
 
+// A multisampled frame's structure and attached branches as a layer of its
+// own: `image` (straight alpha, the samples' coverage; transparent where
+// nothing is drawn) covers `rect` of the frame. Its depth (the nearest of
+// each pixel's covered samples) is the structure G-buffer's.
+struct StructureLayer {
+    raster::ImageRGBA8 image;
+    raster::Rect rect{};
+};
+
 // The frame before the billboards: `background` everywhere, the structure
 // triangles z-buffered (only their screen box `region`; width 0 = none) and
-// Phong-shaded under `lights` over it. `g` keeps the structure's depth over
+// Phong-shaded under `lights` over it. With samples > 1 the structure goes
+// to `layer` instead (multisampled, over nothing) and `g` gets the nearest
+// covered sample's depth per pixel; the frame is the background alone. `g` keeps the structure's depth over
 // the region and nothing else (id, prim and barycentrics left empty): all
 // the billboards' depth test needs, at a fifth of a G-buffer's memory.
 // The frame's storage is reused.
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
                       raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
-                      raster::WorkBudget* budget = nullptr, StructureScratch* scratch = nullptr);
+                      raster::WorkBudget* budget = nullptr, StructureScratch* scratch = nullptr,
+                      int samples = 1, StructureLayer* layer = nullptr);
+
+// A multisampled draw's depth per pixel into `g` (its region's size, every
+// pixel written): the nearest of the pixel's covered samples, +inf where
+// none is.
+Status nearest_sample_depth(const raster::ClipMesh& cm, const raster::DrawOptions& d, raster::GBuffer& g,
+                            raster::ThreadPool& pool);
 
 // frame: the structure already shaded over the background; structure: its
 // G-buffer, anywhere in the frame (origin_x/y); pixels outside it have no
 // structure (nullptr = none at all).
+//
+// With a `layer` (a multisampled frame), `frame` holds the background alone
+// and the structure is laid per pixel in its place in the painter's order:
+// the billboards it hides there first (as far as its coverage lets them
+// show), then the layer over them, then the billboards in front of it. For a
+// pixel the layer covers fully this is the frame without a layer.
 void composite(std::span<const Billboard> billboards, std::span<const size_t> order,
-               const raster::GBuffer* structure, raster::ImageRGBA8& frame, raster::ThreadPool& pool);
+               const raster::GBuffer* structure, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
+               const StructureLayer* layer = nullptr);
 
 // Who owns each pixel of a composited frame, for flicker metrics: the two
 // largest contributions (owner id and share of the pixel's colour, in

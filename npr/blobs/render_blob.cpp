@@ -16,6 +16,7 @@
 #include "npr/blobs/limits.hpp"
 #include "npr/common/draw.hpp"
 #include "raster/limits.hpp"
+#include "raster/samples.hpp"
 #include "raster/shade.hpp"
 
 namespace canopy::npr::blobs::work {
@@ -199,6 +200,8 @@ Status render_kept(const raster::ClipMesh& tree, const std::vector<uint32_t>& tr
         sc.prim.resize(npix);
         kept.prim = sc.prim.data();
     }
+    const bool multisampled = keep.lights && keep.samples > 1;
+    if (multisampled) kept.detail = nullptr; // drawn apart, below
     raster::DrawOptions d;
     d.scratch = &sc.draw;
     d.barycentrics = keep.lights != nullptr;
@@ -207,7 +210,16 @@ Status render_kept(const raster::ClipMesh& tree, const std::vector<uint32_t>& tr
     d.region = region;
     d.triangles = tris;
     Status s;
-    if (keep.lights) {
+    if (multisampled) {
+        KeptPlain c;
+        c.kept = &kept;
+        d.barycentrics = false;
+        s = raster::rasterize_tiles(tree, d, c, one);
+        if (s) {
+            d.samples = keep.samples;
+            s = raster::render_phong(tree, d, *keep.lights, keep.so, sc.detail, one);
+        }
+    } else if (keep.lights) {
         KeptShaded c;
         c.kept = &kept;
         s = raster::render_phong_tiles(tree, d, *keep.lights, keep.so, c, one);
@@ -365,7 +377,11 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         keep.lights = &sh.opt.scene_lights;
         keep.so = so;
         keep.prim = sh.opt.silhouettes;
+        keep.samples = sh.samples;
     }
+    // The detail multisampled (its coverage in alpha): every group of one
+    // batch; a larger one keeps its one-sample G-buffer detail.
+    const bool detail_alpha = sh.samples > 1 && tris.size() <= raster::limits::kBatchTriangles;
     if (Status s = wrap_group(sh.tree, tris, sh.scene.mesh.closed_leaves, region, sh.pad, sh.opt, !planned,
                               keep, sc, w, sh.budget);
         !s) {
@@ -478,7 +494,19 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     if (all)
         shade_wash_and_mask(blob, bg, sh.scene.leaf_colour, sh.opt.scene_lights, sh.blend, abstract, mask,
                             wo);
-    if (all) {
+    if (all && detail_alpha) {
+        raster::DrawOptions d;
+        d.scratch = &sc.draw;
+        d.cull = sh.scene.mesh.closed_leaves ? raster::Cull::Back : raster::Cull::None;
+        d.budget = sh.budget;
+        d.region = region;
+        d.triangles = tris;
+        d.samples = sh.samples;
+        if (Status s = raster::render_phong(sh.tree, d, sh.opt.scene_lights, so, detail, one); !s) {
+            r.status = s;
+            return;
+        }
+    } else if (all) {
         reshape(detail, W, H);
         raster::shade_phong(sh.tree, g, sh.opt.scene_lights, so, detail, one);
     } else if (!lean) {
@@ -522,7 +550,14 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         if (!all) continue;
         for (size_t i = size_t(y) * size_t(W) + size_t(x0), end = size_t(y) * size_t(W) + size_t(x1); i < end;
              ++i)
-            if (!cov.covered[i]) std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
+            if (detail_alpha) { // the detail's coverage over the wash
+                uint8_t under[4];
+                std::copy_n(&abstract.pixels[i * 4], 4, under);
+                raster::blend_over(&detail_filled.pixels[i * 4], under);
+                std::copy_n(under, 4, &detail_filled.pixels[i * 4]);
+            } else if (!cov.covered[i]) {
+                std::copy_n(&abstract.pixels[i * 4], 4, &detail_filled.pixels[i * 4]);
+            }
     }
     times.shading += since(t);
 
@@ -541,6 +576,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         wm.covered = cov.covered.data();
         wm.amount = sh.opt.detail;
         wm.detail = &detail;
+        wm.detail_alpha = detail_alpha;
         wm.scalar_reference = sh.opt.scalar_reference;
         wm.scratch = &sc.wash;
         if (Status s = wash_and_mix(bcm, blob, bd, wm, one); !s) {

@@ -26,6 +26,7 @@
 #include "npr/common/draw.hpp"
 #include "npr/common/polygon.hpp"
 #include "raster/limits.hpp"
+#include "raster/samples.hpp"
 #include "raster/shade.hpp"
 
 namespace canopy::npr::blobs {
@@ -101,6 +102,7 @@ struct BlobWorkspace::Kept {
     raster::ClipMesh tree; // the scene's mesh through the camera
     raster::LightSet blend;
     raster::GBuffer structure; // the structure's G-buffer (then its depth with the attached branches)
+    StructureLayer layer;      // multisampled: the structure and attached branches
     StructureScratch structure_scratch;
     AttachScratch attach;
     std::vector<raster::Rect> regions;
@@ -142,6 +144,9 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
     raster::WorkBudget* const budget = how.budget;
     const FramePlan* const plan = how.plan;
     if (Status s = validate_blob_options(options); !s) return s;
+    if (!raster::valid_sample_count(how.samples))
+        return make_error(ErrorKind::InvalidInput,
+                          "blobs: samples must be 1, 4, 8 or 16, not " + std::to_string(how.samples));
     if (plan && plan->shapes.size() != scene.leafy.size())
         return make_error(ErrorKind::Internal, "frame plan: " + std::to_string(plan->shapes.size()) +
                                                    " shapes for " + std::to_string(scene.leafy.size()) +
@@ -160,6 +165,20 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
 
     blend_lights(options.blend_light, camera, ws.blend);
     Shared sh{scene, options, camera, tree, ws.blend, {}, {}, budget};
+    sh.samples = how.samples;
+    StructureLayer* const layer = how.samples > 1 ? &ws.layer : nullptr;
+    // The structure as the passes show it: the layer, when there is one,
+    // laid over the frame's background.
+    const auto structure_pass = [&] {
+        passes->structure = image;
+        if (!layer) return;
+        for (int y = 0; y < layer->image.height; ++y)
+            for (int x = 0; x < layer->image.width; ++x) {
+                const int fx = layer->rect.x + x, fy = layer->rect.y + y;
+                if (fx >= 0 && fy >= 0 && fx < image.width && fy < image.height)
+                    raster::over_straight(layer->image.at(x, y), passes->structure.at(fx, fy));
+            }
+    };
     // Fig. 4a's mesh: the same triangles, each material in its texture's
     // mean colour (the scene's leaf and bark colours), untextured.
     std::optional<raster::Mesh> plain;
@@ -199,8 +218,8 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
         raster::ThreadPool one(1);
         structure_status = draw_structure(tree, scene.structure_triangles, structure_region,
                                           options.scene_lights, options.background, options.scalar_reference,
-                                          sg, image, one, budget, &ws.structure_scratch);
-        if (passes) passes->structure = image;
+                                          sg, image, one, budget, &ws.structure_scratch, how.samples, layer);
+        if (passes) structure_pass();
         structure_seconds += since(ts);
     };
 
@@ -306,10 +325,10 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
     since(t);
     if (!pieces.empty()) {
         if (Status s = draw_attached(scene, pieces, piece_source, piece_object, push_depth, camera, options,
-                                     sg, image, pool, budget, &ws.attach);
+                                     sg, image, pool, budget, &ws.attach, how.samples, layer);
             !s)
             return s;
-        if (passes) passes->structure = image;
+        if (passes) structure_pass();
         frame.times.attach += since(t);
     }
     // The structure's depth (with the attached branches), if any.
@@ -329,7 +348,7 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
     } else {
         painter_order(billboards, order);
     }
-    composite(billboards, order, structure_depth, image, pool);
+    composite(billboards, order, structure_depth, image, pool, layer);
     if (how.trace)
         trace_composite(billboards, order, structure_depth, camera.width, camera.height, *how.trace, pool);
     // The blobs' infos in painter's order (copied over the kept ones, whose

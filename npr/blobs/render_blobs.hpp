@@ -103,6 +103,14 @@ struct BlobRenderOptions {
     // The frame is drawn here (its storage reused when it has the frame's
     // size) and BlobFrame::image is left empty; nullptr = into BlobFrame::image.
     raster::ImageRGBA8* image = nullptr;
+    // Samples per pixel (raster/samples.hpp) of the structure, the attached
+    // branches and each group's detail: the structure and branches become a
+    // layer laid in its place in the painter's order (composite.hpp), the
+    // detail is laid over the wash by its coverage. The blobs' shapes (the
+    // group coverage the outline wraps) stay the one-sample draw's, as
+    // blob_shapes and the keyframes see them. A group of more than one
+    // batch of triangles keeps one-sample detail.
+    int samples = 1;
 };
 
 // Checks every option against its range; the message names the option.

@@ -117,7 +117,7 @@ raster::Camera blob_camera(int size) {
                                 glm::vec3(0, 1, 0), 35.0f, size, size, 1.05f);
 }
 
-bool blobs_scene(bool edges, Image& out) {
+bool blobs_scene(bool edges, Image& out, int samples = 1) {
     npr::blobs::BlobOptions o;
     if (edges) {
         o.silhouettes = true;
@@ -126,6 +126,17 @@ bool blobs_scene(bool edges, Image& out) {
         o.control_points = 10;
     }
     raster::ThreadPool pool(edges ? 2 : 1);
+    if (samples > 1) { // tests/npr_blobs/frame_test.cpp's multisampled frame
+        auto scene = npr::blobs::build_blob_scene(broadleaf(), o);
+        if (!scene) return g_error = scene.error().to_string(), false;
+        npr::blobs::BlobFrame f;
+        npr::blobs::BlobRenderOptions how;
+        how.samples = samples;
+        if (Status s = npr::blobs::render_blobs_into(*scene, o, blob_camera(256), pool, f, how); !s)
+            return g_error = s.error().to_string(), false;
+        out = std::move(f.image);
+        return true;
+    }
     auto f = npr::blobs::render_blobs(broadleaf(), o, blob_camera(256), pool);
     if (!f) return g_error = f.error().to_string(), false;
     out = std::move(f->image);
@@ -233,6 +244,7 @@ std::vector<Scene> scenes() {
         {"raster_cutout_quad_16x", [](Image& o) { return msaa_scene(test::cutout_quad(128), 16, o); }});
     s.push_back({"blobs_broadleaf_256", [](Image& o) { return blobs_scene(false, o); }});
     s.push_back({"blobs_broadleaf_256_edges", [](Image& o) { return blobs_scene(true, o); }});
+    s.push_back({"blobs_broadleaf_256_4x", [](Image& o) { return blobs_scene(false, o, 4); }});
     for (const char* p : {"paper", "oil", "watercolor"})
         s.push_back({std::string("regions_") + p + "_160", [p](Image& o) { return regions_scene(p, o); }});
     s.push_back({"regions_oil_160_4x", [](Image& o) { return regions_scene("oil", o, 4); }});

@@ -84,11 +84,24 @@ TEST_CASE("a Quaternius tree renders photoreal at 8 samples per pixel", "[mesh][
     std::remove(single.c_str());
 }
 
-TEST_CASE("the blob style refuses more than one sample per pixel", "[mesh][cli][msaa]") {
+TEST_CASE("a Quaternius tree in the blob style at 4 samples per pixel", "[mesh][cli][msaa]") {
+    const Tree& t = kTrees[0];
+    const std::string four = tmp("Tree_1-blobs-4x.png"), one = tmp("Tree_1-blobs-1x.png");
     std::string err;
-    CHECK(run_canopy("render --style blobs --samples 4 --size 64x64 -o " + tmp("refused.png"), &err) == 3);
-    CHECK(err == "canopy: scene: samples 4: the blob style draws one sample per pixel (multisampling is the "
-                 "photo and region styles' so far)\n");
+    REQUIRE(run_canopy(args(t, four) + " --style blobs --samples 4", &err) == 0);
+    CHECK(canopy::test::without_wrote(err).empty());
+    REQUIRE(run_canopy(args(t, one) + " --style blobs") == 0);
+    auto a = canopy::io::read_image(four), b = canopy::io::read_image(one);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    size_t differ = 0;
+    for (size_t i = 0; i < a->pixels.size(); i += 4)
+        differ += std::memcmp(&a->pixels[i], &b->pixels[i], 4) != 0;
+    CHECK(differ > 100);
+    CHECK(differ < a->pixels.size() / 4 / 4);
+    CHECK(run_canopy("render --style blobs --samples 3 --size 64x64 -o " + tmp("refused.png"), &err) != 0);
+    std::remove(four.c_str());
+    std::remove(one.c_str());
 }
 
 TEST_CASE("the painterly styles draw a mesh's own triangles", "[mesh][cli]") {

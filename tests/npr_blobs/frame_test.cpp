@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -65,6 +66,51 @@ TEST_CASE("default tree at 256x256: golden bytes, same at 1 and 2 threads", "[bl
         }
         (void)io::write_png(std::string(dir) + "/structure.png", passes.structure);
     }
+}
+
+TEST_CASE("multisampled blob frames: golden, any thread count, the reference; interiors keep their bytes",
+          "[blobs][golden][msaa]") {
+    const auto& t = test::grown("broadleaf");
+    const raster::Camera cam = test::preset_camera("broadleaf", 256, 256);
+    BlobOptions o;
+    auto scene = build_blob_scene(t.model, o);
+    REQUIRE(scene.ok());
+    const auto draw = [&](int samples, int threads, bool scalar) {
+        BlobOptions so = o;
+        so.scalar_reference = scalar;
+        raster::ThreadPool pool(threads);
+        BlobFrame f;
+        BlobRenderOptions how;
+        how.samples = samples;
+        REQUIRE(render_blobs_into(*scene, so, cam, pool, f, how));
+        return f;
+    };
+    const BlobFrame four = draw(4, 1, false), one = draw(1, 1, false);
+    CHECK(test::check_golden("blobs_broadleaf_256_4x", four.image) == "");
+    CHECK(draw(4, 2, false).image.pixels == four.image.pixels);
+    CHECK(draw(4, 1, true).image.pixels == four.image.pixels);
+    CHECK(draw(16, 2, false).image.pixels == draw(16, 1, true).image.pixels);
+    // The same blobs (shapes are the one-sample coverage's), most pixels the
+    // one-sample frame's, the edges of branches and leaves mixed.
+    REQUIRE(four.blobs.size() == one.blobs.size());
+    for (size_t k = 0; k < one.blobs.size(); ++k) {
+        CHECK(four.blobs[k].id == one.blobs[k].id);
+        CHECK(four.blobs[k].control_points == one.blobs[k].control_points);
+    }
+    size_t same = 0;
+    for (size_t i = 0; i < one.image.pixels.size(); i += 4)
+        same += std::memcmp(&one.image.pixels[i], &four.image.pixels[i], 4) == 0;
+    const size_t n = one.image.pixels.size() / 4;
+    INFO("same " << same << " of " << n);
+    CHECK(same > n * 8 / 10);
+    CHECK(same < n - 500);
+    BlobFrame bad;
+    BlobRenderOptions how;
+    how.samples = 3;
+    raster::ThreadPool pool(1);
+    const Status s = render_blobs_into(*scene, o, cam, pool, bad, how);
+    REQUIRE(!s);
+    CHECK(s.error().message == "blobs: samples must be 1, 4, 8 or 16, not 3");
 }
 
 TEST_CASE("silhouettes and a white outline: golden bytes", "[blobs][golden]") {

@@ -45,3 +45,33 @@ TEST_CASE("blob frame: the shaded-only-where-shown path gives the full path's by
         }
     }
 }
+
+TEST_CASE("multisampled blob frame: the shortcut path gives the full path's bytes", "[blobs][frame][msaa]") {
+    const auto& t = test::grown("broadleaf");
+    const raster::Camera cam = test::preset_camera("broadleaf", 200, 180);
+    std::vector<BlobOptions> variants(3);
+    variants[1].silhouettes = true;
+    variants[1].detail = 0.4f;
+    variants[2].outline_fit = OutlineFit::Leaves;
+    variants[2].scalar_reference = true;
+    auto scene = build_blob_scene(t.model, variants[0]);
+    REQUIRE(scene.ok());
+    for (size_t v = 0; v < variants.size(); ++v) {
+        INFO("variant " << v);
+        auto sc = build_blob_scene(t.model, variants[v]);
+        REQUIRE(sc.ok());
+        raster::ThreadPool p1(1), p2(2);
+        const auto draw = [&](raster::ThreadPool& pool, BlobPasses* passes) {
+            BlobFrame f;
+            BlobRenderOptions how;
+            how.samples = 4;
+            how.passes = passes;
+            REQUIRE(render_blobs_into(*sc, variants[v], cam, pool, f, how));
+            return f;
+        };
+        BlobPasses passes;
+        const BlobFrame full = draw(p1, &passes), fast1 = draw(p1, nullptr), fast2 = draw(p2, nullptr);
+        CHECK(fast1.image.pixels == full.image.pixels);
+        CHECK(fast2.image.pixels == full.image.pixels);
+    }
+}

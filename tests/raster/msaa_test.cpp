@@ -316,3 +316,37 @@ TEST_CASE("msaa: sample counts and draws that cannot take samples are refused", 
     CHECK(raster::valid_sample_count(16));
     CHECK(!raster::valid_sample_count(12));
 }
+
+TEST_CASE("over_straight: blend_over's bytes over an opaque pixel; two partial layers by their weights",
+          "[raster][msaa]") {
+    canopy::Rng rng(5);
+    for (int i = 0; i < 20000; ++i) {
+        uint8_t s[4], d[4];
+        for (int c = 0; c < 4; ++c) {
+            s[c] = uint8_t(rng.uniform(0.0, 256.0));
+            d[c] = uint8_t(rng.uniform(0.0, 256.0));
+        }
+        d[3] = 255;
+        uint8_t a[4], b[4];
+        std::copy_n(d, 4, a);
+        std::copy_n(d, 4, b);
+        raster::blend_over(s, a);
+        raster::over_straight(s, b);
+        REQUIRE(std::equal(a, a + 4, b));
+    }
+    // Half-covered red over half-covered blue: alpha 0.5 + 0.25, colour 2:1.
+    const uint8_t red[4] = {255, 0, 0, 128};
+    uint8_t blue[4] = {0, 0, 255, 128};
+    raster::over_straight(red, blue);
+    CHECK(int(blue[3]) == 192);
+    CHECK(int(blue[0]) == 170);
+    CHECK(int(blue[2]) == 85);
+    // Over nothing: the pixel itself; nothing over nothing: nothing.
+    uint8_t none[4] = {0, 0, 0, 0};
+    raster::over_straight(red, none);
+    CHECK(std::equal(red, red + 4, none));
+    uint8_t zero[4] = {9, 9, 9, 0};
+    const uint8_t clear[4] = {1, 2, 3, 0};
+    raster::over_straight(clear, zero);
+    CHECK(int(zero[3]) == 0);
+}
