@@ -215,7 +215,7 @@ int prepare_render(RenderArgs& a, const std::vector<Style>& styles, CLI::App& su
     // The work budget of a still, and of each frame of a shot: --max-work
     // times the image's pixels (scene/work_limits.hpp).
     out.budget = std::make_unique<raster::WorkBudget>(
-        scene::work_budget_pixels(a.max_work, size->width, size->height),
+        scene::work_budget_pixels(a.max_work, size->width, size->height, a.samples),
         scene::work_budget_message(a.max_work, size->width, size->height));
     ctx.budget = out.budget.get();
     ctx.pool = out.pool.get();

@@ -44,7 +44,7 @@ struct RenderArgs {
     bool test_scene = false;
     bool list_keys = false;
     double max_work = scene::kDefaultMaxWork;
-    int samples = 1; // per pixel of the final image (Scene::samples)
+    int samples = 4; // per pixel of the final image (Scene::samples)
     // What the command says (stills only): no "wrote" line, the stages'
     // times, a JSON report, the resolved scene instead of a render.
     bool quiet = false, verbose = false, json = false, print_scene = false;

@@ -97,6 +97,7 @@ Result<Figure> render_movie(const Subject& s, const anim::Shot& shot, anim::Cohe
     anim::BlobAnimation a;
     a.coherence = coherence;
     a.keyframe_every = kEvery;
+    a.samples = scene::Scene{}.samples; // `canopy animate`'s default
     anim::KeyframeCache cache;
     anim::FlickerMeter meter;
     double seconds = 0.0;

@@ -24,6 +24,7 @@
 #include "raster/gbuffer.hpp"
 #include "raster/primitives.hpp"
 #include "raster/rasterizer.hpp"
+#include "raster/samples.hpp"
 #include "raster/shade.hpp"
 #include "scene/load_scene.hpp"
 #include "scene/render.hpp"
@@ -31,6 +32,14 @@
 
 namespace canopy::gallery {
 namespace {
+
+// The frames as `canopy render` draws them: at the scene's default samples
+// per pixel, so each figure is its command's image.
+npr::regions::RegionRenderOptions frame_options() {
+    npr::regions::RegionRenderOptions ro;
+    ro.samples = scene::Scene{}.samples;
+    return ro;
+}
 
 using npr::regions::RegionLayer;
 using npr::regions::RegionOptions;
@@ -41,9 +50,13 @@ constexpr int kGallerySize = 512;
 const uint8_t kCanvas[4] = {238, 233, 220, 255}; // a paper tone under the stills
 
 void on_canvas(raster::ImageRGBA8& img) {
-    for (size_t i = 0; i < img.pixels.size(); i += 4)
-        if (img.pixels[i + 3] == 0)
-            for (size_t k = 0; k < 4; ++k) img.pixels[i + k] = kCanvas[k];
+    for (size_t i = 0; i < img.pixels.size(); i += 4) {
+        if (img.pixels[i + 3] == 255) continue;
+        // A multisampled edge over the canvas, as `canopy render` lays it.
+        uint8_t over[4] = {kCanvas[0], kCanvas[1], kCanvas[2], kCanvas[3]};
+        raster::blend_over(&img.pixels[i], over);
+        std::memcpy(&img.pixels[i], over, 4);
+    }
 }
 
 // The cluster spheres of one generation, Phong-shaded under the style's
@@ -186,7 +199,7 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
     auto shot = [&](const RegionOptions& o, const raster::Camera& cam, const std::string& name,
                     const std::string& number, const std::string& caption, const std::string& command,
                     npr::regions::RegionPasses* passes = nullptr) -> Status {
-        auto f = npr::regions::render_regions(tree, o, cam, pool, passes);
+        auto f = npr::regions::render_regions(tree, o, cam, pool, passes, frame_options());
         if (!f) return f.error();
         on_canvas(f->image);
         return write(std::move(f->image), name, number, caption, command);
@@ -257,7 +270,7 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
         npr::regions::RegionPasses ps;
         const bool left = f1.style == &*paper;
         auto f = npr::regions::render_regions(*f1.model, o, view_of(*f1.model, f1.direction, 0.0), pool,
-                                              left ? &ps : nullptr);
+                                              left ? &ps : nullptr, frame_options());
         if (!f) return f.error();
         const std::string painting_file = std::string("landscape_") + f1.light_name + ".png";
         CANOPY_TRY(write(
@@ -302,7 +315,7 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
         lit.contrast = {0.3f, 0.9f};
         o.layers = {lit};
         npr::regions::RegionPasses ps;
-        auto f = npr::regions::render_regions(tree, o, front, pool, &ps);
+        auto f = npr::regions::render_regions(tree, o, front, pool, &ps, frame_options());
         if (!f) return f.error();
         if (const auto* img = pass(ps, "slf_diffuse"))
             CANOPY_TRY(write(*img, "regions_fig3_diffuse", "3",
@@ -321,7 +334,7 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
     // Fig. 5: cluster spheres per generation and the spherical SLF they give.
     {
         npr::regions::RegionPasses ps;
-        auto f = npr::regions::render_regions(tree, *paper, front, pool, &ps);
+        auto f = npr::regions::render_regions(tree, *paper, front, pool, &ps, frame_options());
         if (!f) return f.error();
         const plant::TreeModel faced =
             npr::regions::face_leaves(tree, glm::dvec3(front.eye), paper->facing_rate);
@@ -334,7 +347,7 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
                 spheres.add(c.centre + glm::dvec3(c.radius));
             }
             const raster::Camera cam = view_of(tree, p->camera_direction, 0.0, &spheres);
-            auto under = npr::regions::render_regions(tree, *paper, cam, pool);
+            auto under = npr::regions::render_regions(tree, *paper, cam, pool, nullptr, frame_options());
             if (!under) return under.error();
             on_canvas(under->image);
             auto img = cluster_spheres(tree, *paper, g, cam, pool);
@@ -369,7 +382,7 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
             npr::regions::RegionPasses bp;
             auto bf = npr::regions::render_regions(
                 bush_grown->model, *paper, view_of(bush_grown->model, bush_preset->camera_direction, 0.0),
-                pool, &bp);
+                pool, &bp, frame_options());
             if (!bf) return bf.error();
             if (const auto* s = pass(bp, "slf_age_g1")) {
                 fig6_commands +=
@@ -453,7 +466,8 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
         o.light_relative_to_camera = false;
         o.light_longitude = dmath::atan2(l.x, l.z) * (180.0 / dmath::kPi);
         for (const auto& [turn, side] : sides) {
-            auto f = npr::regions::render_regions(*f1.model, o, view_of(*f1.model, f1.direction, turn), pool);
+            auto f = npr::regions::render_regions(*f1.model, o, view_of(*f1.model, f1.direction, turn), pool,
+                                                  nullptr, frame_options());
             if (!f) return f.error();
             on_canvas(f->image);
             // Printed to read back exactly (%.17g).
@@ -494,9 +508,8 @@ Status draw_region_figures(raster::ThreadPool& pool, const FigureSink& sink) {
             panels.push_back(std::move(*img));
             const char panel = samples == 1 ? 'a' : 'b';
             commands += std::string(samples == 1 ? "" : "\n") + "(" + panel +
-                        ") canopy render --style regions --size 384x384" +
-                        (samples == 1 ? std::string() : " --samples " + std::to_string(samples)) +
-                        " -o regions_antialiasing_" + panel + ".png";
+                        ") canopy render --style regions --size 384x384" + " --samples " +
+                        std::to_string(samples) + " -o regions_antialiasing_" + panel + ".png";
         }
         CANOPY_TRY(write(side_by_side(panels), "regions_antialiasing", "",
                          "Antialiasing (not a figure of the paper): the flat colours at one sample per pixel "

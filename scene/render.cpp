@@ -87,7 +87,7 @@ Renderer::Renderer(const Scene& scene, const LoadedScene& loaded) : state_(std::
     if (st.valid && (loaded.camera.width != scene.width || loaded.camera.height != scene.height))
         st.valid = make_error(ErrorKind::InvalidInput, "scene: the loaded scene was framed for another size");
     if (st.valid) {
-        st.budget.limit = work_budget_pixels(scene.max_work, scene.width, scene.height);
+        st.budget.limit = work_budget_pixels(scene.max_work, scene.width, scene.height, scene.samples);
         st.budget.message = work_budget_message(scene.max_work, scene.width, scene.height);
     }
 }

@@ -93,9 +93,9 @@ struct Scene {
     int width = 1024, height = 1024;
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; // RGBA in [0, 1]; alpha 0 = transparent
     // Samples per pixel of the final image (raster/samples.hpp): 1, 4, 8 or
-    // 16. Multisampling is the photo and region styles' so far; the blob
-    // style takes 1 and refuses more (validate_scene).
-    int samples = 1;
+    // 16, every style. 4 by default: antialiased edges and whole thin twigs
+    // for about twice a one-sample frame's time (docs/benchmarks.md).
+    int samples = 4;
     // Pixel visits a render may make, as a multiple of its pixels (0 = no
     // bound; scene/work_limits.hpp).
     double max_work = kDefaultMaxWork;

@@ -38,10 +38,13 @@ inline std::string work_budget_message(double max_work, int width, int height) {
            "budget";
 }
 
-// The budget for a width x height image; 0 (no bound) for max_work 0.
-inline uint64_t work_budget_pixels(double max_work, int width, int height) {
+// The budget for a width x height image at `samples` per pixel; 0 (no
+// bound) for max_work 0. The rasterizer charges each sample of a pixel, and
+// the styles' per-pixel passes charge each pixel once per sample too, so the
+// multiple means the same at any sample count.
+inline uint64_t work_budget_pixels(double max_work, int width, int height, int samples = 1) {
     if (!(max_work > 0.0)) return 0;
-    const double p = max_work * double(width) * double(height);
+    const double p = max_work * double(width) * double(height) * double(samples > 1 ? samples : 1);
     return p >= 1.8e19 ? UINT64_MAX : uint64_t(p) + 1;
 }
 

@@ -1,7 +1,9 @@
 // canopy_blob_bench: one blob-style frame of the default tree, stage by
 // stage, at 1 and 2 threads; medians over rounds, and the peak resident
 // memory of the process.
-//   canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]
+//   canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--samples S] [--hashes 0|1]
+// (--samples: per pixel of the timed frames, 1, 4, 8 or 16; the hashes are
+// always of one-sample frames)
 // Last, FNV-1a hashes of the frame's bytes under a few option sets (and of
 // every --passes image), so a speed-up can show it left the bytes alone.
 #include <sys/resource.h>
@@ -16,6 +18,7 @@
 
 #include "npr/blobs/render_blobs.hpp"
 #include "plant/presets.hpp"
+#include "raster/samples.hpp"
 
 using namespace canopy;
 
@@ -37,7 +40,7 @@ static double median(std::vector<double> v) {
 }
 
 int main(int argc, char** argv) {
-    int size = 1024, rounds = 15, hashes = 1;
+    int size = 1024, rounds = 15, hashes = 1, samples = 1;
     std::string preset = "broadleaf";
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--size"))
@@ -48,11 +51,13 @@ int main(int argc, char** argv) {
             hashes = std::atoi(argv[i + 1]);
         else if (!std::strcmp(argv[i], "--preset"))
             preset = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--samples"))
+            samples = std::atoi(argv[i + 1]);
     }
     const plant::Preset* p = plant::find_preset(preset);
-    if (!p || size < 16 || rounds < 1) {
-        std::fprintf(stderr,
-                     "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--hashes 0|1]\n");
+    if (!p || size < 16 || rounds < 1 || !raster::valid_sample_count(samples)) {
+        std::fprintf(stderr, "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--samples "
+                             "1|4|8|16] [--hashes 0|1]\n");
         return 2;
     }
     auto grown = plant::grow_preset(*p);
@@ -75,9 +80,9 @@ int main(int argc, char** argv) {
         "(group + mesh, once per tree) %.2f ms\n",
         preset.c_str(), size, size, scene->leafy.size(), scene->mesh.mesh.triangle_count(),
         scene->structure_triangles.size(), scene->mesh.mesh.positions.size(), scene_s * 1e3);
-    std::printf(
-        "medians of %d rounds, ms (stages: thread time summed over blobs; FRAME wall, CPU process time)\n",
-        rounds);
+    std::printf("medians of %d rounds at %d sample(s) per pixel, ms (stages: thread time summed over blobs; "
+                "FRAME wall, CPU process time)\n",
+                rounds, samples);
     std::printf("%-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "threads", "structure", "grp-rend",
                 "shrink", "spline", "geometry", "shading", "combine", "outline", "composite", "FRAME", "CPU");
     double best[2][2] = {{1e30, 1e30}, {1e30, 1e30}}; // per thread count: the best round's FRAME, CPU
@@ -86,11 +91,14 @@ int main(int argc, char** argv) {
         std::vector<double> c[11];
         for (int r = 0; r < rounds + 1; ++r) {
             const double cpu0 = cpu_seconds();
-            auto f = npr::blobs::render_blobs(scene.value(), o, cam, pool);
+            npr::blobs::BlobFrame f;
+            npr::blobs::BlobRenderOptions how;
+            how.samples = samples;
+            const Status st = npr::blobs::render_blobs_into(scene.value(), o, cam, pool, f, how);
             const double cpu = cpu_seconds() - cpu0;
-            if (!f) return 1;
+            if (!st) return 1;
             if (r == 0) continue; // warm-up
-            const auto& t = f->times;
+            const auto& t = f.times;
             const double v[10] = {t.structure, t.group_render, t.shrink_wrap, t.spline,    t.geometry,
                                   t.shading,   t.combine,      t.outline,     t.composite, t.total};
             for (int k = 0; k < 10; ++k) c[k].push_back(v[k] * 1e3);

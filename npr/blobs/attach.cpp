@@ -282,6 +282,9 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
         raster::ShadeOptions clear = so;
         clear.background = glm::vec4(0.0f);
         raster::ImageRGBA8& part = sc.part;
+        part.width = region.width; // in its kept storage
+        part.height = region.height;
+        part.pixels.resize(size_t(region.width) * size_t(region.height) * 4);
         if (Status s = raster::render_phong(cm, d, options.scene_lights, clear, part, pool); !s) return s;
         // Each covered pixel: the nearest covered sample against the
         // structure's depth there, which then becomes the nearer (pushed

@@ -130,7 +130,8 @@ struct GroupKeep {
     // With lights, the detail's samples: more than one and the detail is a
     // multisampled draw of its own (coverage in alpha over nothing), while
     // the coverage, depth and prims stay the one-sample draw's (the shape,
-    // as blob_shapes sees it).
+    // as blob_shapes sees it). A grown region's new pixels are charged once
+    // per sample.
     int samples = 1;
 };
 

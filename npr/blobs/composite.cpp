@@ -138,6 +138,10 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
         d.samples = samples;
         raster::ShadeOptions clear = so;
         clear.background = glm::vec4(0.0f);
+        // Sized here, in its kept storage (render_phong would make a new one).
+        layer->image.width = region.width;
+        layer->image.height = region.height;
+        layer->image.pixels.resize(size_t(region.width) * size_t(region.height) * 4);
         if (Status s = raster::render_phong(tree, d, lights, clear, layer->image, pool); !s) return s;
         layer->rect = region;
         return nearest_sample_depth(tree, d, g, pool);

@@ -283,7 +283,8 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
         return {};
     const int64_t more =
         int64_t(grown.width) * int64_t(grown.height) - int64_t(region.width) * int64_t(region.height);
-    if (Status s = raster::charge(budget, uint64_t(std::max<int64_t>(more, 0))); !s) return s;
+    if (Status s = raster::charge(budget, uint64_t(std::max<int64_t>(more, 0)) * uint64_t(keep.samples)); !s)
+        return s;
     const int dx = region.x - grown.x, dy = region.y - grown.y;
     if (keep.gbuffer) {
         grow_plane(g.depth, region, grown, std::numeric_limits<float>::infinity());
@@ -377,8 +378,8 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         keep.lights = &sh.opt.scene_lights;
         keep.so = so;
         keep.prim = sh.opt.silhouettes;
-        keep.samples = sh.samples;
     }
+    keep.samples = sh.samples; // (also what a grown region's pixels are charged)
     // The detail multisampled (its coverage in alpha): every group of one
     // batch; a larger one keeps its one-sample G-buffer detail.
     const bool detail_alpha = sh.samples > 1 && tris.size() <= raster::limits::kBatchTriangles;
@@ -502,6 +503,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         d.region = region;
         d.triangles = tris;
         d.samples = sh.samples;
+        reshape(detail, W, H); // in its kept storage
         if (Status s = raster::render_phong(sh.tree, d, sh.opt.scene_lights, so, detail, one); !s) {
             r.status = s;
             return;

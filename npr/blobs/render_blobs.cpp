@@ -245,7 +245,7 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
     // detail, combine, billboard) visit its rectangle: charged before any runs.
     uint64_t group_pixels = 0;
     for (size_t k = 0; k < n; ++k) group_pixels += uint64_t(std::max<int64_t>(area(uint32_t(k)), 0));
-    if (Status s = raster::charge(budget, group_pixels); !s) return s;
+    if (Status s = raster::charge(budget, group_pixels * uint64_t(how.samples)); !s) return s;
     // Largest first, equal areas in group order (a stable sort's order,
     // without its buffer).
     std::sort(order_of_work.begin(), order_of_work.end(), [&](uint32_t a, uint32_t b) {

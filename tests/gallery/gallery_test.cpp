@@ -71,7 +71,7 @@ TEST_CASE("the blob stills come in page order with main's pixels, and the sink's
     }
     // Fig. 3's three panels; Fig. 4's frame is `canopy render --style blobs --size 512x512`'s.
     CHECK(c.seen[0].hashes[0] == "021b8d8a71f6d0b4");
-    CHECK(c.seen[1].hashes[0] == "9802ae6b1c131491");
+    CHECK(c.seen[1].hashes[0] == "7d72ab1b16a49089");
 }
 
 TEST_CASE("the first colour-region still is Fig. 1's left tree over its painted landscape") {
@@ -85,7 +85,7 @@ TEST_CASE("the first colour-region still is Fig. 1's left tree over its painted 
     CHECK(c.seen[0].name == "regions_fig1_left");
     CHECK(c.seen[0].number == "1");
     REQUIRE(c.seen[0].hashes.size() == 1);
-    CHECK(c.seen[0].hashes[0] == "ae8fc42eb936ec88"); // as its command draws it (commands_test.cpp)
+    CHECK(c.seen[0].hashes[0] == "639a0211f5cfeaea"); // as its command draws it (commands_test.cpp)
 }
 
 TEST_CASE("a movie figure is the frames of the canopy animate line it names") {
@@ -115,8 +115,8 @@ TEST_CASE("a movie figure is the frames of the canopy animate line it names") {
     CHECK(has_flicker);
     REQUIRE(m.hashes.size() == 96);
     // `canopy hash` of that command's f_000.png and f_095.png.
-    CHECK(m.hashes.front() == "a699ae2642a1048a");
-    CHECK(m.hashes.back() == "838ae68ec35886df");
+    CHECK(m.hashes.front() == "64a8a1964065eec8");
+    CHECK(m.hashes.back() == "a222fe147fc00947");
 }
 
 TEST_CASE("a wind movie is the frames of the canopy animate line it names, with its stability") {
@@ -148,8 +148,8 @@ TEST_CASE("a wind movie is the frames of the canopy animate line it names, with 
     REQUIRE(m.hashes.size() == 72);
     // `canopy hash` of f_000.png and f_071.png of that command (with
     // --frames 0,71), run by the binary before the gallery drew it itself.
-    CHECK(m.hashes.front() == "f5d99212a719950d");
-    CHECK(m.hashes.back() == "05c0d67d96ac5891");
+    CHECK(m.hashes.front() == "a64af981c4847871");
+    CHECK(m.hashes.back() == "ad731dc6e4f8e324");
 }
 
 TEST_CASE("the painted landscape is the gallery's landscape.png") {

@@ -72,7 +72,7 @@ TEST_CASE("a Quaternius tree renders photoreal at 8 samples per pixel", "[mesh][
     CHECK(canopy::test::check_golden("mesh_photo_Tree_1_128_8x", *img) == "");
     // The one-sample picture differs (its edges), in a minority of pixels.
     const std::string single = tmp("Tree_1-1x.png");
-    REQUIRE(run_canopy(args(t, single)) == 0);
+    REQUIRE(run_canopy(args(t, single) + " --samples 1") == 0);
     auto one = canopy::io::read_image(single);
     REQUIRE(one.ok());
     size_t differ = 0;
@@ -90,7 +90,7 @@ TEST_CASE("a Quaternius tree in the blob style at 4 samples per pixel", "[mesh][
     std::string err;
     REQUIRE(run_canopy(args(t, four) + " --style blobs --samples 4", &err) == 0);
     CHECK(canopy::test::without_wrote(err).empty());
-    REQUIRE(run_canopy(args(t, one) + " --style blobs") == 0);
+    REQUIRE(run_canopy(args(t, one) + " --style blobs --samples 1") == 0);
     auto a = canopy::io::read_image(four), b = canopy::io::read_image(one);
     REQUIRE(a.ok());
     REQUIRE(b.ok());
