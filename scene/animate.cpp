@@ -201,9 +201,9 @@ Result<FrameRenderer> set_up(const Scene& scene, const LoadedScene& loaded, cons
         st->own_pool = std::make_unique<raster::ThreadPool>(options.threads);
         st->ctx.pool = st->own_pool.get();
     }
-    st->budget =
-        std::make_unique<raster::WorkBudget>(work_budget_pixels(scene.max_work, scene.width, scene.height, scene.samples),
-                                             work_budget_message(scene.max_work, scene.width, scene.height));
+    st->budget = std::make_unique<raster::WorkBudget>(
+        work_budget_pixels(scene.max_work, scene.width, scene.height, scene.samples),
+        work_budget_message(scene.max_work, scene.width, scene.height));
     st->budget->cancel = options.cancel;
     st->ctx.budget = st->budget.get();
     st->cancel = options.cancel;

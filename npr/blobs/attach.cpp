@@ -266,10 +266,6 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
     structure.b2.clear();
     if (samples > 1) {
         if (!layer) return make_error(ErrorKind::Internal, "draw_attached: samples without a layer");
-        if (mesh.triangle_count() > raster::limits::kBatchTriangles)
-            return make_error(ErrorKind::LimitExceeded,
-                              "blobs: multisampled attached branches take at most " +
-                                  std::to_string(raster::limits::kBatchTriangles) + " triangles");
         // The layer grown to the same box as the depth.
         if (layer->rect.width > 0 && layer->rect.height > 0)
             grow_plane(layer->image.pixels, layer->rect, to, uint8_t(0), 4);
@@ -279,13 +275,10 @@ Status draw_attached(const BlobScene& scene, const std::vector<plant::Segment>& 
         layer->image.height = to.height;
         layer->rect = to;
         d.samples = samples;
-        raster::ShadeOptions clear = so;
-        clear.background = glm::vec4(0.0f);
         raster::ImageRGBA8& part = sc.part;
-        part.width = region.width; // in its kept storage
-        part.height = region.height;
-        part.pixels.resize(size_t(region.width) * size_t(region.height) * 4);
-        if (Status s = raster::render_phong(cm, d, options.scene_lights, clear, part, pool); !s) return s;
+        if (Status s = render_over_nothing(cm, d, options.scene_lights, so, "attached branches", part, pool);
+            !s)
+            return s;
         // Each covered pixel: the nearest covered sample against the
         // structure's depth there, which then becomes the nearer (pushed
         // behind the group's billboard, as below).

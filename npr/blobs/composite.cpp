@@ -84,6 +84,23 @@ Status nearest_sample_depth(const raster::ClipMesh& cm, const raster::DrawOption
     return raster::rasterize_tiles(cm, d, c, pool);
 }
 
+Status render_over_nothing(const raster::ClipMesh& cm, const raster::DrawOptions& d,
+                           const raster::LightSet& lights, const raster::ShadeOptions& so, const char* what,
+                           raster::ImageRGBA8& out, raster::ThreadPool& pool) {
+    const uint64_t n = d.triangles.empty() ? cm.mesh->triangle_count() : d.triangles.size();
+    if (n > raster::limits::kBatchTriangles)
+        return make_error(ErrorKind::LimitExceeded,
+                          std::string("blobs: multisampled ") + what + " take at most " +
+                              std::to_string(raster::limits::kBatchTriangles) + " triangles");
+    raster::ShadeOptions clear = so;
+    clear.background = glm::vec4(0.0f);
+    // Sized here, in its kept storage (render_phong would make a new one).
+    out.width = d.region.width;
+    out.height = d.region.height;
+    out.pixels.resize(size_t(d.region.width) * size_t(d.region.height) * 4);
+    return raster::render_phong(cm, d, lights, clear, out, pool);
+}
+
 Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> triangles, raster::Rect region,
                       const raster::LightSet& lights, glm::vec4 background, bool scalar_reference,
                       raster::GBuffer& g, raster::ImageRGBA8& frame, raster::ThreadPool& pool,
@@ -131,18 +148,9 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
         // The layer (the structure over nothing, its coverage in alpha) and
         // the nearest sample's depth; the frame keeps the background.
         if (!layer) return make_error(ErrorKind::Internal, "draw_structure: samples without a layer");
-        if (triangles.size() > raster::limits::kBatchTriangles)
-            return make_error(ErrorKind::LimitExceeded,
-                              "blobs: multisampled structure branches take at most " +
-                                  std::to_string(raster::limits::kBatchTriangles) + " triangles");
         d.samples = samples;
-        raster::ShadeOptions clear = so;
-        clear.background = glm::vec4(0.0f);
-        // Sized here, in its kept storage (render_phong would make a new one).
-        layer->image.width = region.width;
-        layer->image.height = region.height;
-        layer->image.pixels.resize(size_t(region.width) * size_t(region.height) * 4);
-        if (Status s = raster::render_phong(tree, d, lights, clear, layer->image, pool); !s) return s;
+        if (Status s = render_over_nothing(tree, d, lights, so, "structure branches", layer->image, pool); !s)
+            return s;
         layer->rect = region;
         return nearest_sample_depth(tree, d, g, pool);
     }

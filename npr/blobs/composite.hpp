@@ -58,6 +58,13 @@ Status draw_structure(const raster::ClipMesh& tree, std::span<const uint32_t> tr
                       raster::WorkBudget* budget = nullptr, StructureScratch* scratch = nullptr,
                       int samples = 1, StructureLayer* layer = nullptr);
 
+// A multisampled Phong draw of `d`'s region over nothing (its coverage in
+// alpha) into `out`, sized in its own storage; more than one batch of
+// triangles is refused, naming `what`.
+Status render_over_nothing(const raster::ClipMesh& cm, const raster::DrawOptions& d,
+                           const raster::LightSet& lights, const raster::ShadeOptions& so, const char* what,
+                           raster::ImageRGBA8& out, raster::ThreadPool& pool);
+
 // A multisampled draw's depth per pixel into `g` (its region's size, every
 // pixel written): the nearest of the pixel's covered samples, +inf where
 // none is.
