@@ -6,8 +6,12 @@ namespace canopy::npr::blobs {
 
 void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8_t>& inside,
                      const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out,
-                     std::vector<int32_t>* span_begin, std::vector<int32_t>* span_end, raster::Rect* crop) {
+                     std::vector<int32_t>* span_begin, std::vector<int32_t>* span_end, raster::Rect* crop,
+                     const std::vector<uint8_t>* cover, int samples) {
     const int W = combined.width, H = combined.height;
+    const uint8_t full = uint8_t(samples);
+    // Whether pixel i is drawn as inside (or, multisampled, partly).
+    const auto in = [&](size_t i) { return cover ? (*cover)[i] != 0 : inside[i] != 0; };
     // The box written: the whole image, or the pixels drawn (inside, or under ink).
     int cx = 0, cy = 0, cw = std::max(W, 0), ch = std::max(H, 0);
     if (crop) {
@@ -15,9 +19,9 @@ void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8
         for (int y = 0; y < H; ++y) {
             const size_t row = size_t(y) * size_t(W);
             int a = 0, b = W;
-            while (a < W && !inside[row + size_t(a)] && !(ink[row + size_t(a)] > 0.0f)) ++a;
+            while (a < W && !in(row + size_t(a)) && !(ink[row + size_t(a)] > 0.0f)) ++a;
             if (a == W) continue;
-            while (b > a && !inside[row + size_t(b - 1)] && !(ink[row + size_t(b - 1)] > 0.0f)) --b;
+            while (b > a && !in(row + size_t(b - 1)) && !(ink[row + size_t(b - 1)] > 0.0f)) --b;
             x0 = std::min(x0, a);
             x1 = std::max(x1, b);
             y0 = std::min(y0, y);
@@ -52,7 +56,15 @@ void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8
             const size_t i = size_t(y) * size_t(W) + size_t(cx + ox);
             const float k = ink[i];
             uint8_t* o = &out.pixels[(size_t(oy) * size_t(cw) + size_t(ox)) * 4];
-            if (inside[i]) {
+            if (cover && (*cover)[i] != 0 && (*cover)[i] != full) {
+                // Partly covered: the ink (alpha k) over the mix at coverage f.
+                const float f = float((*cover)[i]) / float(samples);
+                const uint8_t* c = &combined.pixels[i * 4];
+                const float a = k + f * (1.0f - k);
+                for (int chn = 0; chn < 3; ++chn)
+                    o[chn] = raster::to_u8((oc[chn] * k + unit[c[chn]] * (f * (1.0f - k))) / a);
+                o[3] = raster::to_u8(a);
+            } else if (cover ? (*cover)[i] == full : inside[i] != 0) {
                 const uint8_t* c = &combined.pixels[i * 4];
                 if (k == 0.0f) {
                     o[0] = plain[c[0]];

@@ -47,9 +47,14 @@ void set_spans(Billboard& b);
 // spans are relative to it: a blob's outline keeps well inside the group's
 // region, so its box is about 40 % of the region's pixels. The storage of
 // `out` and the spans is reused.
+// With `cover` (a multisampled frame: per pixel, how many of `samples`
+// samples the polygon covers), a pixel all of whose samples are inside is
+// as `inside` says, one none of whose are is outside, and a partly covered
+// one is the ink over the mix at coverage cover / samples.
 void clip_to_outline(const raster::ImageRGBA8& combined, const std::vector<uint8_t>& inside,
                      const std::vector<float>& ink, glm::vec3 ink_colour, raster::ImageRGBA8& out,
                      std::vector<int32_t>* span_begin = nullptr, std::vector<int32_t>* span_end = nullptr,
-                     raster::Rect* crop = nullptr);
+                     raster::Rect* crop = nullptr, const std::vector<uint8_t>* cover = nullptr,
+                     int samples = 1);
 
 } // namespace canopy::npr::blobs

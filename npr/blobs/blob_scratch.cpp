@@ -26,6 +26,9 @@ void each_buffer(Scratch& s, F&& f) {
     v(s.cov.covered);
     v(s.inside);
     v(s.need);
+    v(s.cover);
+    v(s.any);
+    v(s.shifted);
     v(s.prim);
     v(s.ink);
     v(s.span_begin);

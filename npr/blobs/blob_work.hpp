@@ -86,6 +86,10 @@ struct Scratch {
     raster::GBuffer group, blob; // group: only when GroupKeep::gbuffer
     CoverageMask cov;
     std::vector<uint8_t> inside, need;
+    // Multisampled: per pixel, how many samples the outline's polygon covers
+    // (0..samples), and whether any does (the pixels the billboard draws).
+    std::vector<uint8_t> cover, any;
+    std::vector<glm::vec2> shifted; // the polygon moved to a sample's points
     std::vector<uint32_t> prim;
     std::vector<float> ink;
     std::vector<int> span_begin, span_end;

@@ -419,6 +419,24 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
                    sc.spline);
     std::vector<uint8_t>& inside = sc.inside;
     fill_polygon(poly, W, H, inside, sc.fill);
+    // Multisampled, the polygon's edge is antialiased too: each sample's fill
+    // (the polygon moved by minus its offset), counted per pixel. The
+    // outline's ink keeps to the pixel centres' `inside`; `drawn` is what
+    // the billboard draws (any sample inside).
+    const bool clip_samples = sh.samples > 1;
+    const std::vector<uint8_t>& drawn = clip_samples ? sc.any : inside;
+    if (clip_samples) {
+        sc.cover.assign(npix, 0);
+        for (const raster::SampleOffset& o : raster::sample_pattern(sh.samples)) {
+            const glm::vec2 d(float(o.x) / 16.0f, float(o.y) / 16.0f);
+            sc.shifted.resize(poly.size());
+            for (size_t i = 0; i < poly.size(); ++i) sc.shifted[i] = poly[i] - d;
+            fill_polygon(sc.shifted, W, H, sc.need, sc.fill); // (need is made below)
+            for (size_t i = 0; i < npix; ++i) sc.cover[i] = uint8_t(sc.cover[i] + sc.need[i]);
+        }
+        sc.any.resize(npix);
+        for (size_t i = 0; i < npix; ++i) sc.any[i] = uint8_t(sc.cover[i] != 0);
+    }
     times.spline += since(t);
 
     // Blob geometry: peaks, height field, mesh at the group's depth.
@@ -477,7 +495,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     outline_ink(poly, inside, W, H, outline, ink, sh.opt.scalar_reference, &sc.outline);
     std::vector<uint8_t>& need = sc.need;
     need.resize(npix);
-    for (size_t i = 0; i < npix; ++i) need[i] = uint8_t(inside[i] & uint8_t(ink[i] != 1.0f));
+    for (size_t i = 0; i < npix; ++i) need[i] = uint8_t(drawn[i] & uint8_t(ink[i] != 1.0f));
     times.outline += since(t);
 
     // Wash, mask, detail. The billboard shows the mix only inside the
@@ -543,7 +561,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     x0s.assign(size_t(H), 0);
     x1s.assign(size_t(H), 0);
     for (int y = 0; y < H; ++y) {
-        const uint8_t* in = inside.data() + size_t(y) * size_t(W);
+        const uint8_t* in = drawn.data() + size_t(y) * size_t(W);
         int x0 = 0, x1 = W;
         while (x0 < W && !in[x0]) ++x0;
         while (x1 > x0 && !in[x1 - 1]) --x1;
@@ -609,7 +627,8 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     // the whole region).
     raster::Rect crop;
     clip_to_outline(combined, inside, ink, sh.ink_colour, r.billboard.image, &r.billboard.span_begin,
-                    &r.billboard.span_end, all ? nullptr : &crop);
+                    &r.billboard.span_end, all ? nullptr : &crop, clip_samples ? &sc.cover : nullptr,
+                    sh.samples);
     r.billboard.region =
         all ? region : raster::Rect{region.x + crop.x, region.y + crop.y, crop.width, crop.height};
     if (planned && planned->alpha < 1.0f) // fading in or out

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "npr/blobs/composite.hpp"
+#include "raster/samples.hpp"
 
 using namespace canopy;
 using namespace canopy::npr::blobs;
@@ -123,4 +124,70 @@ TEST_CASE("clip_to_outline: its row spans hold every pixel with alpha", "[blobs]
         }
     }
     CHECK(b.span_begin[15] == 9); // ink 0.5 reaches d < 130: x = 20 - 11
+}
+
+TEST_CASE("composite with a structure layer: hidden blobs under it, then it, then blobs in front",
+          "[blobs][composite][msaa]") {
+    // The same scene, the branch now a layer over a white frame: column 4
+    // fully covered, column 7 half covered (a multisampled edge).
+    std::vector<Billboard> b = {square(1, 0, 0, 6, 0.3f, 255, 0, 0), square(2, 3, 0, 6, 0.6f, 0, 0, 255)};
+    raster::GBuffer sg;
+    sg.resize(10, 6);
+    StructureLayer layer;
+    layer.rect = {0, 0, 10, 6};
+    layer.image = raster::ImageRGBA8(10, 6);
+    for (int y = 0; y < 6; ++y) {
+        for (int x : {4, 7}) {
+            sg.depth[sg.index(x, y)] = 0.45f;
+            uint8_t* p = layer.image.at(x, y);
+            p[1] = 255;
+            p[3] = x == 4 ? 255 : 128;
+        }
+    }
+    raster::ImageRGBA8 frame(10, 6);
+    for (size_t i = 0; i < frame.pixels.size(); ++i) frame.pixels[i] = 255;
+    for (int threads : {1, 2}) {
+        raster::ImageRGBA8 f = frame;
+        raster::ThreadPool pool(threads);
+        composite(b, painter_order(b), &sg, f, pool, &layer);
+        auto px = [&](int x) { return std::vector<int>{f.at(x, 2)[0], f.at(x, 2)[1], f.at(x, 2)[2]}; };
+        CHECK(px(4) == std::vector<int>{255, 0, 0}); // red in front of the branch
+        CHECK(px(6) == std::vector<int>{0, 0, 255}); // blue alone
+        // Blue lies under the half-covered branch edge: half blue, half green.
+        CHECK(px(7) == std::vector<int>{0, 128, 127});
+        CHECK(px(9) == std::vector<int>{255, 255, 255}); // the frame's background
+    }
+    // Without coverage (every layer pixel opaque) it is the frame that holds
+    // the structure already.
+    for (int y = 0; y < 6; ++y) layer.image.at(7, y)[3] = 255;
+    raster::ImageRGBA8 with = frame, without = frame;
+    raster::ThreadPool pool(1);
+    composite(b, painter_order(b), &sg, with, pool, &layer);
+    for (int y = 0; y < 6; ++y)
+        for (int x = 0; x < 10; ++x)
+            if (layer.image.at(x, y)[3] != 0) raster::over_straight(layer.image.at(x, y), without.at(x, y));
+    composite(b, painter_order(b), &sg, without, pool);
+    CHECK(with.pixels == without.pixels);
+}
+
+TEST_CASE("clip_to_outline with sample coverage: partly covered pixels take their share", "[blobs][msaa]") {
+    raster::ImageRGBA8 combined(4, 1);
+    for (int x = 0; x < 4; ++x) {
+        uint8_t* p = combined.at(x, 0);
+        p[0] = 200, p[1] = 100, p[2] = 50, p[3] = 255;
+    }
+    const std::vector<uint8_t> inside = {1, 1, 0, 0};
+    const std::vector<uint8_t> cover = {4, 2, 1, 0};
+    const std::vector<float> ink = {0.0f, 0.0f, 0.0f, 0.5f};
+    raster::ImageRGBA8 out, centres;
+    clip_to_outline(combined, inside, ink, glm::vec3(0.0f), out, nullptr, nullptr, nullptr, &cover, 4);
+    clip_to_outline(combined, inside, ink, glm::vec3(0.0f), centres);
+    CHECK(std::vector<int>(out.pixels.begin(), out.pixels.begin() + 4) ==
+          std::vector<int>(centres.pixels.begin(), centres.pixels.begin() + 4)); // all four samples
+    CHECK(std::vector<int>(out.pixels.begin() + 4, out.pixels.begin() + 8) ==
+          std::vector<int>{200, 100, 50, 128});
+    CHECK(std::vector<int>(out.pixels.begin() + 8, out.pixels.begin() + 12) ==
+          std::vector<int>{200, 100, 50, 64});
+    CHECK(std::vector<int>(out.pixels.begin() + 12, out.pixels.end()) ==
+          std::vector<int>(centres.pixels.begin() + 12, centres.pixels.end())); // ink alone
 }
