@@ -144,7 +144,15 @@ Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
             }
             parts.push_back(std::move(panel));
         }
-        for (const Shot* s : {&tree, static_cast<const Shot*>(&edges)}) {
+        // One sample per pixel: the detail passes are laid over the trunk
+        // where they are not the white they are flattened on, which an
+        // antialiased edge would blur into a pale rim.
+        Shot one = tree, one_edges = edges;
+        for (Shot* s : {&one, &one_edges}) {
+            s->scene.samples = 1;
+            s->flags += " --samples 1";
+        }
+        for (const Shot* s : {static_cast<const Shot*>(&one), static_cast<const Shot*>(&one_edges)}) {
             // Drawn by the blob style itself, for its frame's blob list:
             // the painter's order the detail images are laid down in.
             auto loaded = scene::load_scene(s->scene);
@@ -181,7 +189,7 @@ Status draw_blob_figures(raster::ThreadPool& pool, const FigureSink& sink) {
                              "detail pass, every group's leaves photoreal, without edges; (right) with "
                              "black silhouette edges",
                              "(a) the built-in textures: the detail pass samples them (plant/texture)\n(b) " +
-                                 passes_command(tree, how) + "\n(c) " + passes_command(edges, how),
+                                 passes_command(one, how) + "\n(c) " + passes_command(one_edges, how),
                              side_by_side(parts));
             !s)
             return s;

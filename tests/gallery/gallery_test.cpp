@@ -71,7 +71,7 @@ TEST_CASE("the blob stills come in page order with main's pixels, and the sink's
     }
     // Fig. 3's three panels; Fig. 4's frame is `canopy render --style blobs --size 512x512`'s.
     CHECK(c.seen[0].hashes[0] == "021b8d8a71f6d0b4");
-    CHECK(c.seen[1].hashes[0] == "7d72ab1b16a49089");
+    CHECK(c.seen[1].hashes[0] == "be498ec4e4b183a5");
 }
 
 TEST_CASE("the first colour-region still is Fig. 1's left tree over its painted landscape") {
@@ -115,8 +115,8 @@ TEST_CASE("a movie figure is the frames of the canopy animate line it names") {
     CHECK(has_flicker);
     REQUIRE(m.hashes.size() == 96);
     // `canopy hash` of that command's f_000.png and f_095.png.
-    CHECK(m.hashes.front() == "64a8a1964065eec8");
-    CHECK(m.hashes.back() == "a222fe147fc00947");
+    CHECK(m.hashes.front() == "f21e2c743e92fb45");
+    CHECK(m.hashes.back() == "8e0b26147a96d9c6");
 }
 
 TEST_CASE("a wind movie is the frames of the canopy animate line it names, with its stability") {
