@@ -262,10 +262,13 @@ Result<Fig6> draw_fig6(const Subject& s, raster::ThreadPool& pool) {
                                   : std::vector<uint32_t>{c->under_k, c->front_k};
         for (int row = 0; row < 2; ++row) {
             alone(plans[row]);
-            auto fr =
-                npr::blobs::render_blobs(s.scene, s.options, camera, pool, nullptr, nullptr, &plans[row]);
-            if (!fr) return fr.error();
-            blit_scaled(fr->image, sx, sy, side, scale, strip, gap + j * (cell + gap),
+            npr::blobs::BlobFrame fr;
+            npr::blobs::BlobRenderOptions how;
+            how.plan = &plans[row];
+            how.samples = scene::Scene{}.samples; // as its canopy animate line draws it
+            if (Status st = npr::blobs::render_blobs_into(s.scene, s.options, camera, pool, fr, how); !st)
+                return st.error();
+            blit_scaled(fr.image, sx, sy, side, scale, strip, gap + j * (cell + gap),
                         gap + row * (cell + gap));
         }
     }
