@@ -426,14 +426,9 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     const bool clip_samples = sh.samples > 1;
     const std::vector<uint8_t>& drawn = clip_samples ? sc.any : inside;
     if (clip_samples) {
-        sc.cover.assign(npix, 0);
-        for (const raster::SampleOffset& o : raster::sample_pattern(sh.samples)) {
-            const glm::vec2 d(float(o.x) / 16.0f, float(o.y) / 16.0f);
-            sc.shifted.resize(poly.size());
-            for (size_t i = 0; i < poly.size(); ++i) sc.shifted[i] = poly[i] - d;
-            fill_polygon(sc.shifted, W, H, sc.need, sc.fill); // (need is made below)
-            for (size_t i = 0; i < npix; ++i) sc.cover[i] = uint8_t(sc.cover[i] + sc.need[i]);
-        }
+        // (`need` as working storage: it is made below)
+        fill_polygon_samples(poly, W, H, raster::sample_pattern(sh.samples), sc.cover, sc.shifted, sc.need,
+                             sc.fill);
         sc.any.resize(npix);
         for (size_t i = 0; i < npix; ++i) sc.any[i] = uint8_t(sc.cover[i] != 0);
     }

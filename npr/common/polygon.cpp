@@ -65,6 +65,21 @@ void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std
     }
 }
 
+void fill_polygon_samples(std::span<const glm::vec2> polygon, int width, int height,
+                          std::span<const raster::SampleOffset> offsets, std::vector<uint8_t>& cover,
+                          std::vector<glm::vec2>& moved, std::vector<uint8_t>& mask,
+                          PolygonScratch& scratch) {
+    const size_t n = size_t(std::max(width, 0)) * size_t(std::max(height, 0));
+    cover.assign(n, 0);
+    for (const raster::SampleOffset& o : offsets) {
+        const glm::vec2 d(float(o.x) / 16.0f, float(o.y) / 16.0f);
+        moved.resize(polygon.size());
+        for (size_t i = 0; i < polygon.size(); ++i) moved[i] = polygon[i] - d;
+        fill_polygon(moved, width, height, mask, scratch);
+        for (size_t i = 0; i < n; ++i) cover[i] = uint8_t(cover[i] + mask[i]);
+    }
+}
+
 double signed_area2(std::span<const glm::vec2> polygon) {
     double s = 0.0;
     const size_t n = polygon.size();

@@ -37,6 +37,14 @@ std::string args(const Tree& t, const std::string& out) {
     return a + " -o " + out;
 }
 
+// Pixels whose four bytes differ between two images of one size.
+size_t differing_pixels(const canopy::raster::ImageRGBA8& a, const canopy::raster::ImageRGBA8& b) {
+    REQUIRE(a.pixels.size() == b.pixels.size());
+    size_t n = 0;
+    for (size_t i = 0; i < a.pixels.size(); i += 4) n += std::memcmp(&a.pixels[i], &b.pixels[i], 4) != 0;
+    return n;
+}
+
 } // namespace
 
 TEST_CASE("the Quaternius trees render photoreal with their textures", "[mesh][cli]") {
@@ -75,9 +83,7 @@ TEST_CASE("a Quaternius tree renders photoreal at 8 samples per pixel", "[mesh][
     REQUIRE(run_canopy(args(t, single) + " --samples 1") == 0);
     auto one = canopy::io::read_image(single);
     REQUIRE(one.ok());
-    size_t differ = 0;
-    for (size_t i = 0; i < one->pixels.size(); i += 4)
-        differ += std::memcmp(&one->pixels[i], &img->pixels[i], 4) != 0;
+    const size_t differ = differing_pixels(*one, *img);
     CHECK(differ > 100);
     CHECK(differ < one->pixels.size() / 4 / 4);
     std::remove(out.c_str());
@@ -94,9 +100,7 @@ TEST_CASE("a Quaternius tree in the blob style at 4 samples per pixel", "[mesh][
     auto a = canopy::io::read_image(four), b = canopy::io::read_image(one);
     REQUIRE(a.ok());
     REQUIRE(b.ok());
-    size_t differ = 0;
-    for (size_t i = 0; i < a->pixels.size(); i += 4)
-        differ += std::memcmp(&a->pixels[i], &b->pixels[i], 4) != 0;
+    const size_t differ = differing_pixels(*a, *b);
     CHECK(differ > 100);
     CHECK(differ < a->pixels.size() / 4 / 4);
     CHECK(run_canopy("render --style blobs --samples 3 --size 64x64 -o " + tmp("refused.png"), &err) != 0);
