@@ -204,12 +204,12 @@ int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const 
         where[m] = j;
         m += prims[j] != 0;
     }
-    if (table && uniform && !mesh.normals.empty()) {
-        // The common case (one untextured material, vertex normals): each
-        // group of `lanes` pixels lists its triangles in a table, and the
-        // interpolation runs in SIMD (interpolate_simd), table lookups for
-        // the per-triangle values.
-        const bool two_sided = uniform->two_sided;
+    if (table && !mesh.normals.empty()) {
+        // The common case (vertex normals): each group of `lanes` pixels
+        // lists its triangles in a table, and the interpolation runs in SIMD
+        // (interpolate_simd), table lookups for the per-triangle values; so
+        // do the materials and textures (material_simd) unless there is one
+        // untextured material, whose colours are in the row already.
         InterpTable& t = *table;
         // First which slots start a new entry, without a branch (neighbours
         // change triangles every few pixels, unpredictably) ...
@@ -246,13 +246,30 @@ int gather_row(const Mesh& mesh, const uint32_t* prims, const float* b1s, const 
                 t.f[InterpTable::N0y + 3 * v][at] = q.y;
                 t.f[InterpTable::N0z + 3 * v][at] = q.z;
             }
-            t.f[InterpTable::Flip][at] = (prim & kBackFaceBit) != 0 && two_sided ? 1.0f : 0.0f;
+            const Material& mat = uniform ? *uniform : mesh.materials[mesh.material_of(tri)];
+            t.f[InterpTable::Flip][at] = (prim & kBackFaceBit) != 0 && mat.two_sided ? 1.0f : 0.0f;
+            if (uniform) continue;
+            t.f[InterpTable::Kr][at] = mat.diffuse.r;
+            t.f[InterpTable::Kg][at] = mat.diffuse.g;
+            t.f[InterpTable::Kb][at] = mat.diffuse.b;
+            t.f[InterpTable::Sr][at] = mat.specular.r;
+            t.f[InterpTable::Sg][at] = mat.specular.g;
+            t.f[InterpTable::Sb][at] = mat.specular.b;
+            t.f[InterpTable::Shin][at] = mat.shininess;
+            const bool textured = mat.texture >= 0 && !mesh.uvs.empty();
+            t.tex[at] = textured ? mat.texture : -1;
+            for (int v = 0; v < 3; ++v) {
+                const glm::vec2 uv = textured ? mesh.uvs[idx[v]] : glm::vec2(0.0f);
+                t.f[InterpTable::U0 + 2 * v][at] = uv.x;
+                t.f[InterpTable::V0 + 2 * v][at] = uv.y;
+            }
         }
         for (int k = m, end = (m + lanes - 1) & ~(lanes - 1); k < end; ++k) {
             t.tix[k] = 0;
             t.b1[k] = t.b2[k] = 0.0f;
         }
         interpolate_simd(t, row, m);
+        if (!uniform) material_simd(t, mesh, row, m);
     } else {
         gather_scalar(mesh, prims, b1s, b2s, m, uniform, row, where);
     }

@@ -29,11 +29,15 @@ struct ShadeRow {
 // group start + tix[k] of the field arrays.
 struct InterpTable {
     // Flip: 1 where the normal is negated (a two-sided material's back face), else 0.
+    // The material's fields (from Kr on) are filled only when the triangles'
+    // materials differ or are textured (material_simd reads them).
     // clang-format off
     enum Field { P0x, P0y, P0z, P1x, P1y, P1z, P2x, P2y, P2z,
-                 N0x, N0y, N0z, N1x, N1y, N1z, N2x, N2y, N2z, Flip, kFields };
+                 N0x, N0y, N0z, N1x, N1y, N1z, N2x, N2y, N2z, Flip,
+                 Kr, Kg, Kb, Sr, Sg, Sb, Shin, U0, V0, U1, V1, U2, V2, kFields };
     // clang-format on
     alignas(64) float f[kFields][kShadeRow];
+    alignas(64) int32_t tex[kShadeRow]; // each entry's texture, -1 = none
     alignas(64) int32_t tix[kShadeRow];
     int32_t entry_at[kShadeRow];                    // where each entry goes in the field arrays ...
     uint32_t entry_prim[kShadeRow];                 // ... and its G-buffer prim
@@ -45,6 +49,12 @@ int interpolate_lanes();
 // Slots [0, n) of the row: the normal and position of each pixel, with
 // gather_row's operations in its order.
 void interpolate_simd(const InterpTable& t, ShadeRow& row, int n);
+// Slots [0, n) of the row: the diffuse colour (times the bilinear texel of
+// the interpolated uv, where the entry is textured), specular colour and
+// exponent of each pixel, with gather_row's and sample_bilinear's operations
+// in their order. The texels themselves are fetched lane by lane (textures
+// differ by lane, and a wrap's indices are integer rules).
+void material_simd(const InterpTable& t, const Mesh& mesh, ShadeRow& row, int n);
 
 // A light prepared once per pass: directional vectors normalised.
 struct PreparedLight {

@@ -1,12 +1,16 @@
-// The SIMD twin of light_row_scalar: pixels in lanes, the same operations in
+// The SIMD twins of light_row_scalar and gather_row: pixels in lanes, the same operations in
 // the same order, so every target gives the reference's bits.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "raster/shade_phong_simd.cpp"
+#include <bit>
+#include <type_traits>
+
 #include "hwy/foreach_target.h" // IWYU pragma: keep
 #include "hwy/highway.h"
 
 #include "raster/dmath-inl.h"
 #include "raster/shade_phong.hpp"
+#include "raster/texture.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace canopy::raster::detail {
@@ -149,6 +153,90 @@ void InterpolateSimd(const InterpTable& t, ShadeRow& row, int n) {
     }
 }
 
+// The diffuse colour of a vector of pixels: sample_bilinear's operations
+// (the non-finite guard, the clamp, the scaled corner and its fractions, the
+// weights) in lanes; the four texels of each textured lane fetched by
+// bilinear_texels, which wraps by the texture's integer rule.
+void MaterialSimd(const InterpTable& t, const Mesh& mesh, ShadeRow& row, int n) {
+    static_assert(std::endian::native == std::endian::little, "texels are read as little-endian words");
+    const hn::ScalableTag<float> d;
+    const hn::RebindToSigned<decltype(d)> di;
+    const int lanes = int(hn::Lanes(d));
+    constexpr int kMax = 16; // prepare_phong keeps wider targets on the scalar reference
+    const auto one = hn::Set(d, 1.0f), zero = hn::Zero(d), half = hn::Set(d, 0.5f);
+    const auto lim = hn::Set(d, float(1 << 20));
+    const auto byte = hn::Set(di, 0xFF);
+    alignas(64) float x0s[kMax], y0s[kMax], ws[kMax], hs[kMax];
+    alignas(64) int32_t on[kMax];
+    alignas(64) uint32_t q[4][kMax];
+    using T = InterpTable;
+    for (int g = 0; g < n && lanes <= kMax; g += lanes) {
+        const auto ix = hn::IndicesFromVec(d, hn::Load(di, t.tix + g));
+        const auto f = [&](int field) { return hn::TableLookupLanes(hn::Load(d, t.f[field] + g), ix); };
+        auto kr = f(T::Kr), kg = f(T::Kg), kb = f(T::Kb);
+        hn::Store(f(T::Sr), d, row.sr + g);
+        hn::Store(f(T::Sg), d, row.sg + g);
+        hn::Store(f(T::Sb), d, row.sb + g);
+        hn::Store(f(T::Shin), d, row.shin + g);
+        bool any = false;
+        for (int j = 0; j < lanes; ++j) {
+            const int32_t tex = t.tex[g + t.tix[g + j]];
+            on[j] = tex >= 0 ? -1 : 0;
+            any |= tex >= 0;
+            const Texture* tx = tex >= 0 ? &mesh.textures[size_t(tex)] : nullptr;
+            ws[j] = tx ? float(tx->width) : 1.0f;
+            hs[j] = tx ? float(tx->height) : 1.0f;
+        }
+        if (any) {
+            const auto b1 = hn::Load(d, t.b1 + g), b2 = hn::Load(d, t.b2 + g);
+            const auto b0 = hn::Sub(hn::Sub(one, b1), b2);
+            const auto lerp = [&](int f0, int f1, int f2) {
+                return hn::Add(hn::Add(hn::Mul(f(f0), b0), hn::Mul(f(f1), b1)), hn::Mul(f(f2), b2));
+            };
+            auto u = lerp(T::U0, T::U1, T::U2), v = lerp(T::V0, T::V1, T::V2);
+            // Non-finite: x - x is NaN, never equal to 0.
+            const auto finite = hn::And(hn::Eq(hn::Sub(u, u), zero), hn::Eq(hn::Sub(v, v), zero));
+            u = hn::Max(hn::Min(hn::IfThenElseZero(finite, u), lim), hn::Neg(lim));
+            v = hn::Max(hn::Min(hn::IfThenElseZero(finite, v), lim), hn::Neg(lim));
+            const auto fu = hn::Sub(hn::Mul(u, hn::Load(d, ws)), half);
+            const auto fv = hn::Sub(hn::Mul(hn::Sub(one, v), hn::Load(d, hs)), half);
+            const auto x0f = hn::Floor(fu), y0f = hn::Floor(fv);
+            const auto fx = hn::Sub(fu, x0f), fy = hn::Sub(fv, y0f);
+            hn::Store(x0f, d, x0s);
+            hn::Store(y0f, d, y0s);
+            for (int j = 0; j < lanes; ++j) {
+                const int32_t tex = t.tex[g + t.tix[g + j]];
+                uint32_t c[4] = {0, 0, 0, 0};
+                if (tex >= 0)
+                    bilinear_texels(mesh.textures[size_t(tex)], int64_t(x0s[j]), int64_t(y0s[j]), c);
+                for (int k = 0; k < 4; ++k) q[k][j] = c[k];
+            }
+            const auto c00 = hn::BitCast(di, hn::Load(hn::RebindToUnsigned<decltype(d)>(), q[0]));
+            const auto c10 = hn::BitCast(di, hn::Load(hn::RebindToUnsigned<decltype(d)>(), q[1]));
+            const auto c01 = hn::BitCast(di, hn::Load(hn::RebindToUnsigned<decltype(d)>(), q[2]));
+            const auto c11 = hn::BitCast(di, hn::Load(hn::RebindToUnsigned<decltype(d)>(), q[3]));
+            const auto mx = hn::Sub(one, fx), my = hn::Sub(one, fy);
+            const auto textured = hn::RebindMask(d, hn::Ne(hn::Load(di, on), hn::Zero(di)));
+            const auto channel = [&](auto shift, hn::Vec<decltype(d)>& k) {
+                const auto at = [&](auto c) {
+                    return hn::ConvertTo(d, hn::And(hn::ShiftRight<decltype(shift)::value>(c), byte));
+                };
+                const auto top = hn::Add(hn::Mul(at(c00), mx), hn::Mul(at(c10), fx));
+                const auto bottom = hn::Add(hn::Mul(at(c01), mx), hn::Mul(at(c11), fx));
+                const auto c =
+                    hn::Mul(hn::Add(hn::Mul(top, my), hn::Mul(bottom, fy)), hn::Set(d, 1.0f / 255.0f));
+                k = hn::IfThenElse(textured, hn::Mul(k, c), k);
+            };
+            channel(std::integral_constant<int, 0>(), kr);
+            channel(std::integral_constant<int, 8>(), kg);
+            channel(std::integral_constant<int, 16>(), kb);
+        }
+        hn::Store(kr, d, row.kr + g);
+        hn::Store(kg, d, row.kg + g);
+        hn::Store(kb, d, row.kb + g);
+    }
+}
+
 void LightRowSimd(const LightingSetup& ls, ShadeRow& row, int n) {
     LightRow(ls, row, n, false);
 }
@@ -170,6 +258,10 @@ int interpolate_lanes() {
 HWY_EXPORT(InterpolateSimd);
 void interpolate_simd(const InterpTable& t, ShadeRow& row, int n) {
     HWY_DYNAMIC_DISPATCH(InterpolateSimd)(t, row, n);
+}
+HWY_EXPORT(MaterialSimd);
+void material_simd(const InterpTable& t, const Mesh& mesh, ShadeRow& row, int n) {
+    HWY_DYNAMIC_DISPATCH(MaterialSimd)(t, mesh, row, n);
 }
 HWY_EXPORT(LightRowSimd);
 void light_row_simd(const LightingSetup& ls, ShadeRow& row, int n) {

@@ -1,17 +1,9 @@
 #include "raster/texture.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace canopy::raster {
-namespace {
-
-int wrap_index(int64_t i, int n, Wrap wrap) {
-    if (wrap == Wrap::Clamp) return int(i < 0 ? 0 : (i >= n ? n - 1 : i));
-    int64_t m = i % n;
-    return int(m < 0 ? m + n : m);
-}
-
-} // namespace
 
 Texel sample_bilinear(const Texture& tex, float u, float v) {
     if (!std::isfinite(u) || !std::isfinite(v)) u = v = 0.0f;
@@ -24,19 +16,13 @@ Texel sample_bilinear(const Texture& tex, float u, float v) {
     const float fv = (1.0f - v) * float(tex.height) - 0.5f;
     const float x0f = std::floor(fu), y0f = std::floor(fv);
     const float fx = fu - x0f, fy = fv - y0f;
-    const int64_t x0 = int64_t(x0f), y0 = int64_t(y0f);
-    // Both texels inside the texture (the common case): no wrapping to do,
-    // which the general rule would also give (it costs two integer divisions).
-    const bool in_x = x0 >= 0 && x0 + 1 < tex.width, in_y = y0 >= 0 && y0 + 1 < tex.height;
-    const int xa = in_x ? int(x0) : wrap_index(x0, tex.width, tex.wrap);
-    const int xb = in_x ? int(x0) + 1 : wrap_index(x0 + 1, tex.width, tex.wrap);
-    const int ya = in_y ? int(y0) : wrap_index(y0, tex.height, tex.wrap);
-    const int yb = in_y ? int(y0) + 1 : wrap_index(y0 + 1, tex.height, tex.wrap);
-    const uint8_t* px = tex.rgba.data();
-    const uint8_t* p00 = px + (size_t(ya) * size_t(tex.width) + size_t(xa)) * 4;
-    const uint8_t* p10 = px + (size_t(ya) * size_t(tex.width) + size_t(xb)) * 4;
-    const uint8_t* p01 = px + (size_t(yb) * size_t(tex.width) + size_t(xa)) * 4;
-    const uint8_t* p11 = px + (size_t(yb) * size_t(tex.width) + size_t(xb)) * 4;
+    uint32_t q[4];
+    bilinear_texels(tex, int64_t(x0f), int64_t(y0f), q);
+    uint8_t p00[4], p10[4], p01[4], p11[4];
+    std::memcpy(p00, &q[0], 4);
+    std::memcpy(p10, &q[1], 4);
+    std::memcpy(p01, &q[2], 4);
+    std::memcpy(p11, &q[3], 4);
     float c[4];
     for (int k = 0; k < 4; ++k) {
         float top = float(p00[k]) * (1.0f - fx) + float(p10[k]) * fx;

@@ -87,13 +87,20 @@ int main(int argc, char** argv) {
                 "shrink", "spline", "geometry", "shading", "combine", "outline", "composite", "FRAME", "CPU");
     double best[2][2] = {{1e30, 1e30}, {1e30, 1e30}}; // per thread count: the best round's FRAME, CPU
     for (int threads : {1, 2}) {
+        if (getenv("BENCH_THREADS") && atoi(getenv("BENCH_THREADS")) != threads) continue;
         raster::ThreadPool pool(threads);
         std::vector<double> c[11];
+        // Kept from round to round, as canopy animate keeps them from frame
+        // to frame: a fresh frame's first touch of its pages is not drawing.
+        npr::blobs::BlobFrame f;
+        npr::blobs::BlobWorkspace workspace;
+        raster::ImageRGBA8 image;
         for (int r = 0; r < rounds + 1; ++r) {
             const double cpu0 = cpu_seconds();
-            npr::blobs::BlobFrame f;
             npr::blobs::BlobRenderOptions how;
             how.samples = samples;
+            how.workspace = &workspace;
+            how.image = &image;
             const Status st = npr::blobs::render_blobs_into(scene.value(), o, cam, pool, f, how);
             const double cpu = cpu_seconds() - cpu0;
             if (!st) return 1;

@@ -13,7 +13,7 @@ using namespace canopy;
 using namespace canopy::test;
 
 TEST_CASE("each SIMD target matches the scalar reference bit for bit", "[raster][simd]") {
-    std::vector<Scene> scenes = {lit_sphere(160), cutout_quad(130), interpenetrating(100)};
+    std::vector<Scene> scenes = {lit_sphere(160), cutout_quad(130), interpenetrating(100), textured_mix(150)};
     std::vector<Rendered> reference;
     for (const auto& s : scenes) reference.push_back(render(s, 1, true));
     const auto targets = hwy::SupportedAndGeneratedTargets();
