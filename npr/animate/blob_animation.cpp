@@ -90,6 +90,7 @@ blobs::BlobScene posed_blob_scene(const blobs::BlobScene& rest, const plant::Mes
     s.bark_colour = rest.bark_colour;
     s.leafy = rest.leafy;
     s.triangles = rest.triangles;
+    s.vertices = rest.vertices;
     s.structure_triangles = rest.structure_triangles;
     if (!rest.segments.empty() && posed.segments.size() == rest.segments.size())
         s.segments = posed.segments; // the groups' own branches sway with the tree

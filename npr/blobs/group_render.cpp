@@ -92,6 +92,13 @@ BlobScene group_triangles(BlobScene s) {
     for (size_t g = 0; g < per_group.size(); ++g) {
         if (s.grouping.groups[g].leaves.empty() || per_group[g].empty()) continue;
         s.leafy.push_back(uint32_t(g));
+        std::vector<uint32_t> v;
+        v.reserve(per_group[g].size() * 3);
+        for (uint32_t t : per_group[g])
+            for (int k = 0; k < 3; ++k) v.push_back(s.mesh.mesh.indices[size_t(t) * 3 + size_t(k)]);
+        std::sort(v.begin(), v.end());
+        v.erase(std::unique(v.begin(), v.end()), v.end());
+        s.vertices.push_back(std::move(v));
         s.triangles.push_back(std::move(per_group[g]));
     }
     return s;
@@ -139,6 +146,18 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const std::vector<uint32_t>
             if (!project(cm.clip[idx[size_t(t) * 3 + size_t(k)]], W, H, sx, sy)) return {0, 0, W, H};
             b.add(sx, sy);
         }
+    return clamp_box(b, pad, W, H);
+}
+
+raster::Rect screen_rect_of_vertices(const raster::ClipMesh& cm, const std::vector<uint32_t>& vertices,
+                                     int pad) {
+    const int W = cm.camera.width, H = cm.camera.height;
+    Box b;
+    for (uint32_t v : vertices) {
+        double sx, sy;
+        if (!project(cm.clip[v], W, H, sx, sy)) return {0, 0, W, H};
+        b.add(sx, sy);
+    }
     return clamp_box(b, pad, W, H);
 }
 

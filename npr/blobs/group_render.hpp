@@ -30,7 +30,11 @@ struct BlobScene {
     // Per leafy group (index into grouping.groups), its triangles in mesh order.
     std::vector<uint32_t> leafy;                  // group indices with at least one leaf and a triangle
     std::vector<std::vector<uint32_t>> triangles; // parallel to leafy
-    std::vector<uint32_t> structure_triangles;    // structure branches up to options.structure_level
+    // Each group's vertices, sorted, once: its screen box is theirs, and a
+    // leaf's vertices serve about three triangles each. Empty: from the
+    // triangles (the same box).
+    std::vector<std::vector<uint32_t>> vertices; // parallel to leafy, or empty
+    std::vector<uint32_t> structure_triangles;   // structure branches up to options.structure_level
     // For the groups' own branches (BlobOptions::attach_branches, attach.hpp):
     // the tree's segments as this scene poses them (empty when the option was
     // off), the mesher's sides and the structure's bark material.
@@ -48,6 +52,9 @@ Result<BlobScene> build_blob_scene(const plant::TreeModel& model, const BlobOpti
 // Screen rectangle of the given triangles plus `pad`, clamped to the frame
 // (width 0 when nothing is on screen).
 raster::Rect screen_rect(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, int pad);
+// The same from the triangles' vertices (BlobScene::vertices).
+raster::Rect screen_rect_of_vertices(const raster::ClipMesh& cm, const std::vector<uint32_t>& vertices,
+                                     int pad);
 
 // Draws `triangles` alone into `region`: ids and depth of that group only
 // (charging `budget`, raster/work_budget.hpp). With `closed` (the group's

@@ -235,7 +235,8 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
     regions.assign(n, raster::Rect{});
     order_of_work.resize(n);
     pool.run(uint32_t(n), [&](uint32_t k, int) {
-        regions[k] = screen_rect(tree, scene.triangles[k], pad);
+        regions[k] = scene.vertices.size() == n ? screen_rect_of_vertices(tree, scene.vertices[k], pad)
+                                                : screen_rect(tree, scene.triangles[k], pad);
         if (plan && plan->shapes[k].visible)
             regions[k] = planned_region(regions[k], plan->shapes[k], pad, camera.width, camera.height);
     });
@@ -372,7 +373,9 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
     std::vector<Status> status(n);
     std::vector<Scratch> scratch(size_t(pool.size()));
     pool.run(uint32_t(n), [&](uint32_t k, int worker) {
-        raster::Rect region = screen_rect(tree, scene.triangles[k], pad);
+        raster::Rect region = scene.vertices.size() == n
+                                  ? screen_rect_of_vertices(tree, scene.vertices[k], pad)
+                                  : screen_rect(tree, scene.triangles[k], pad);
         BlobShape& b = out[k];
         b.id = scene.grouping.groups[scene.leafy[k]].id;
         if (region.width <= 0) return;

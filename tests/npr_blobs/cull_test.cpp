@@ -99,3 +99,40 @@ TEST_CASE("group render: the scalar reference culls the same way", "[blobs][cull
         CHECK(same_bytes(ref.b1, culled.b1));
     }
 }
+
+TEST_CASE("a group's screen box from its vertices is the box from its triangles", "[blobs][screen-rect]") {
+    npr::blobs::BlobOptions bo;
+    bo.division_diameter = plant::find_preset("broadleaf")->division_diameter;
+    auto scene = npr::blobs::build_blob_scene(test::grown("broadleaf").model, bo);
+    REQUIRE(scene.ok());
+    REQUIRE(scene->vertices.size() == scene->triangles.size());
+    const plant::Bounds b = plant::bounds_of(test::grown("broadleaf").model);
+    const glm::vec3 lo(b.min), hi(b.max), mid = (lo + hi) * 0.5f;
+    raster::ThreadPool one(1);
+    size_t fewer = 0, all = 0;
+    int whole = 0;
+    for (int view = 0; view < 4; ++view) {
+        // Three framed views, and an eye inside the crown (vertices behind it:
+        // the whole frame).
+        raster::Camera cam = view < 3
+                                 ? raster::frame_bounds(lo, hi, glm::vec3(float(view) - 1.0f, -0.3f, -1.0f),
+                                                        glm::vec3(0, 1, 0), 35.0f, 200, 150, 1.05f)
+                                 : raster::look_at(mid, mid + glm::vec3(0, 0, 1), glm::vec3(0, 1, 0), 60.0f,
+                                                   200, 150, 0.01f, 100.0f);
+        const raster::ClipMesh cm = raster::transform(scene->mesh.mesh, cam, one);
+        REQUIRE(cm.status.ok());
+        for (size_t k = 0; k < scene->leafy.size(); ++k) {
+            const raster::Rect a = npr::blobs::screen_rect(cm, scene->triangles[k], 5);
+            const raster::Rect v = npr::blobs::screen_rect_of_vertices(cm, scene->vertices[k], 5);
+            CHECK(a.x == v.x);
+            CHECK(a.y == v.y);
+            CHECK(a.width == v.width);
+            CHECK(a.height == v.height);
+            whole += a.width == 200 && a.height == 150;
+            fewer += scene->vertices[k].size();
+            all += scene->triangles[k].size() * 3;
+        }
+    }
+    CHECK(whole > 0);       // the inside eye sees some group's vertices behind it
+    CHECK(fewer * 2 < all); // and the vertex list is the cheaper walk
+}
