@@ -37,6 +37,7 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
     how.budget = frame_budget.get();
     how.trace = trace;
     how.samples = animation.samples;
+    how.workspace = &cache.workspace;
     const auto render = [&](const blobs::FramePlan* plan) -> Result<blobs::BlobFrame> {
         blobs::BlobFrame f;
         blobs::BlobRenderOptions h = how;

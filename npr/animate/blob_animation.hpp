@@ -28,11 +28,15 @@ struct BlobAnimation {
     int samples = 1;        // per pixel of each frame (blobs::BlobRenderOptions::samples)
 };
 
-// Keyframe index -> shapes. Frames rendered in ascending order reuse it;
-// keyframes behind the current segment are dropped.
+// What a run keeps from frame to frame: keyframe index -> shapes (frames
+// rendered in ascending order reuse them; keyframes behind the current
+// segment are dropped), and the frames' workspace, so that a frame does not
+// allocate and first-touch its buffers again (at 1024x1024 that was a third
+// of a blob frame). Neither changes a frame's bytes.
 struct KeyframeCache {
     std::map<int, std::vector<blobs::BlobShape>> keys;
     int computed = 0; // keyframes computed so far (for reports)
+    blobs::BlobWorkspace workspace;
 };
 
 Status validate_blob_animation(const BlobAnimation& a);
