@@ -3,7 +3,8 @@
 // Input: byte 0 = vertex count - 1 (1..256 vertices), byte 1 = options
 // (bits 0-1 cull, bit 2 orthographic camera, bit 3 draw a sub-rectangle,
 // bit 4 draw a triangle subset, bit 5 the scalar reference first, bit 6
-// vertex normals = the positions, so shading interpolates them; bit 7 also a
+// vertex normals = the positions, so shading interpolates them, and uvs =
+// their x and y over three materials, two of them textured; bit 7 also a
 // multisampled render_phong, 4, 8 or 16 samples by byte 0, whose status and
 // bytes must agree across the pools and kernels too), then 12
 // bytes per vertex (three raw floats: NaN, Inf, huge, denormal all arrive as
@@ -80,7 +81,32 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (ni > 3 * 4096) ni = 3 * 4096;
     for (size_t i = 0; i < ni; ++i) mesh.indices.push_back(uint32_t(data[pos + i] % (nv + 1)));
     size_t tris = ni / 3;
-    if (flags & 64) mesh.normals = mesh.positions;
+    if (flags & 64) {
+        // Normals, and uvs from the raw positions (NaN, Inf and huge uvs
+        // included) over three materials by triangle: a repeating and a
+        // clamped texture and a plain one, so the shading's per-pixel
+        // material and texel path meets hostile coordinates.
+        mesh.normals = mesh.positions;
+        for (const auto& p : mesh.positions) mesh.uvs.emplace_back(p.x, p.y);
+        for (int k = 0; k < 2; ++k) {
+            Texture t;
+            t.width = 3 + 2 * k;
+            t.height = 5 - k;
+            t.wrap = k == 0 ? Wrap::Repeat : Wrap::Clamp;
+            t.rgba.resize(size_t(t.width * t.height * 4));
+            for (size_t i = 0; i < t.rgba.size(); ++i)
+                t.rgba.mutable_data()[i] = uint8_t(i * 53 + size_t(k) * 7);
+            mesh.textures.push_back(std::move(t));
+        }
+        Material tex0, tex1, plain;
+        tex0.texture = 0;
+        tex0.two_sided = true;
+        tex1.texture = 1;
+        tex1.specular = {0.5f, 0.5f, 0.5f};
+        plain.specular = {1.0f, 1.0f, 1.0f};
+        mesh.materials = {tex0, tex1, plain};
+        for (size_t t = 0; t < tris; ++t) mesh.material_ids.push_back(uint16_t(t % 3));
+    }
     mesh.object_ids.resize(tris);
     for (size_t t = 0; t < tris; ++t) mesh.object_ids[t] = uint32_t(t + 1);
 

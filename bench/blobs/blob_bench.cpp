@@ -83,13 +83,14 @@ int main(int argc, char** argv) {
     std::printf("medians of %d rounds at %d sample(s) per pixel, ms (stages: thread time summed over blobs; "
                 "FRAME wall, CPU process time)\n",
                 rounds, samples);
-    std::printf("%-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "threads", "structure", "grp-rend",
-                "shrink", "spline", "geometry", "shading", "combine", "outline", "composite", "FRAME", "CPU");
+    std::printf("%-8s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "threads", "structure", "grp-rend",
+                "shrink", "spline", "geometry", "shading", "combine", "outline", "attach", "composite",
+                "FRAME", "CPU");
     double best[2][2] = {{1e30, 1e30}, {1e30, 1e30}}; // per thread count: the best round's FRAME, CPU
     for (int threads : {1, 2}) {
         if (getenv("BENCH_THREADS") && atoi(getenv("BENCH_THREADS")) != threads) continue;
         raster::ThreadPool pool(threads);
-        std::vector<double> c[11];
+        std::vector<double> c[12];
         // Kept from round to round, as canopy animate keeps them from frame
         // to frame: a fresh frame's first touch of its pages is not drawing.
         npr::blobs::BlobFrame f;
@@ -106,15 +107,16 @@ int main(int argc, char** argv) {
             if (!st) return 1;
             if (r == 0) continue; // warm-up
             const auto& t = f.times;
-            const double v[10] = {t.structure, t.group_render, t.shrink_wrap, t.spline,    t.geometry,
-                                  t.shading,   t.combine,      t.outline,     t.composite, t.total};
-            for (int k = 0; k < 10; ++k) c[k].push_back(v[k] * 1e3);
-            c[10].push_back(cpu * 1e3);
+            const double v[11] = {t.structure, t.group_render, t.shrink_wrap, t.spline,
+                                  t.geometry,  t.shading,      t.combine,     t.outline,
+                                  t.attach,    t.composite,    t.total};
+            for (int k = 0; k < 11; ++k) c[k].push_back(v[k] * 1e3);
+            c[11].push_back(cpu * 1e3);
             best[threads - 1][0] = std::min(best[threads - 1][0], t.total * 1e3);
             best[threads - 1][1] = std::min(best[threads - 1][1], cpu * 1e3);
         }
         std::printf("%-8d", threads);
-        for (int k = 0; k < 11; ++k) std::printf(" %9.2f", median(c[k]));
+        for (int k = 0; k < 12; ++k) std::printf(" %9.2f", median(c[k]));
         std::printf("\n");
     }
     // On a busy machine the best round is the closest to an idle one.

@@ -65,7 +65,8 @@ Result<blobs::BlobFrame> render_blob_frame(const blobs::BlobScene& scene, const 
                 key_scene = std::move(*sc);
             }
             auto shapes = blobs::blob_shapes(key_scene ? *key_scene : scene, options,
-                                             camera_at(shot, framing, double(kf)), pool, key_budget.get());
+                                             camera_at(shot, framing, double(kf)), pool, key_budget.get(),
+                                             &cache.workspace);
             if (!shapes) return shapes.error();
             it = cache.keys.emplace(k, std::move(*shapes)).first;
             ++cache.computed;

@@ -50,8 +50,13 @@ struct FramePlan {
 // peaks, minimum depth: the non-pixel part of render_blobs, the same values
 // it finds), groups in parallel; parallel to scene.leafy.
 // With a `budget`, every group's draw charges it (as render_blobs does).
+// With a `workspace` (render_blobs.hpp), its transformed mesh and worker
+// buffers are reused, so an animation's keyframe does not allocate and
+// first-touch them again; the shapes do not depend on it.
+struct BlobWorkspace;
 Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOptions& options,
                                            const raster::Camera& camera, raster::ThreadPool& pool,
-                                           raster::WorkBudget* budget = nullptr);
+                                           raster::WorkBudget* budget = nullptr,
+                                           BlobWorkspace* workspace = nullptr);
 
 } // namespace canopy::npr::blobs

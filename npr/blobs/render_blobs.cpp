@@ -363,15 +363,21 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
 
 Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOptions& options,
                                            const raster::Camera& camera, raster::ThreadPool& pool,
-                                           raster::WorkBudget* budget) {
+                                           raster::WorkBudget* budget, BlobWorkspace* kept_workspace) {
     if (Status s = validate_blob_options(options); !s) return s.error();
-    const raster::ClipMesh tree = raster::transform(scene.mesh.mesh, camera, pool);
+    std::optional<BlobWorkspace> own;
+    BlobWorkspace& workspace = kept_workspace ? *kept_workspace : own.emplace();
+    if (!workspace.kept) workspace.kept = std::make_unique<BlobWorkspace::Kept>();
+    BlobWorkspace::Kept& ws = *workspace.kept;
+    raster::ClipMesh& tree = ws.tree; // the next frame transforms its own again
+    raster::transform(scene.mesh.mesh, camera, pool, tree);
     if (!tree.status) return tree.status.error();
     const size_t n = scene.leafy.size();
     const int pad = int(std::ceil(frame_outline_widths(options, camera).second)) + 3; // render_blobs' regions
     std::vector<BlobShape> out(n);
     std::vector<Status> status(n);
-    std::vector<Scratch> scratch(size_t(pool.size()));
+    std::vector<Scratch>& scratch = ws.scratch;
+    if (scratch.size() < size_t(pool.size())) scratch.resize(size_t(pool.size()));
     pool.run(uint32_t(n), [&](uint32_t k, int worker) {
         raster::Rect region = scene.vertices.size() == n
                                   ? screen_rect_of_vertices(tree, scene.vertices[k], pad)
