@@ -10,6 +10,9 @@
 
 #include "raster/pipeline.hpp"
 
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::vec4) == 4 * sizeof(float),
+              "positions and clip coordinates are read and written as packed floats");
+
 HWY_BEFORE_NAMESPACE();
 namespace canopy::raster::detail {
 namespace HWY_NAMESPACE {
@@ -24,7 +27,7 @@ size_t TransformSimd(const TransformParams& tp, const glm::vec3* pos, size_t n, 
     const size_t lanes = hn::Lanes(dd);
     constexpr size_t kMax = 64; // more lanes than any target has
     if (lanes > kMax) return 0;
-    alignas(64) float in[3][kMax], out[4][kMax], sz[kMax], sw[kMax];
+    alignas(64) float sz[kMax], sw[kMax];
     alignas(64) int32_t sx[kMax], sy[kMax];
     alignas(64) uint32_t sc[kMax];
     const float* m = tp.m;
@@ -37,12 +40,9 @@ size_t TransformSimd(const TransformParams& tp, const glm::vec3* pos, size_t n, 
     };
     size_t i = 0;
     for (; i + lanes <= n; i += lanes) {
-        for (size_t k = 0; k < lanes; ++k) {
-            in[0][k] = pos[i + k].x;
-            in[1][k] = pos[i + k].y;
-            in[2][k] = pos[i + k].z;
-        }
-        const auto px = hn::Load(df, in[0]), py = hn::Load(df, in[1]), pz = hn::Load(df, in[2]);
+
+        hn::Vec<decltype(df)> px, py, pz;
+        hn::LoadInterleaved3(df, &pos[i].x, px, py, pz);
         // Row r of the clip-space product (no arrays of vectors: SVE's are sizeless).
         const auto row = [&](int r) {
             return hn::Add(
@@ -51,10 +51,7 @@ size_t TransformSimd(const TransformParams& tp, const glm::vec3* pos, size_t n, 
                 hn::Set(df, m[12 + r]));
         };
         const auto cx = row(0), cy = row(1), cz = row(2), cw = row(3);
-        hn::Store(cx, df, out[0]);
-        hn::Store(cy, df, out[1]);
-        hn::Store(cz, df, out[2]);
-        hn::Store(cw, df, out[3]);
+        hn::StoreInterleaved4(cx, cy, cz, cw, df, &clip[i].x);
         const auto finite =
             hn::And(hn::And(hn::IsFinite(cx), hn::IsFinite(cy)), hn::And(hn::IsFinite(cz), hn::IsFinite(cw)));
         const auto ncw = hn::Neg(cw);
@@ -98,7 +95,6 @@ size_t TransformSimd(const TransformParams& tp, const glm::vec3* pos, size_t n, 
         hn::Store(hn::IfThenElseZero(keepf, wf), df, sw);
         hn::Store(oc, du, sc);
         for (size_t k = 0; k < lanes; ++k) {
-            clip[i + k] = glm::vec4(out[0][k], out[1][k], out[2][k], out[3][k]);
             ClipMesh::Screen& s = screen[i + k];
             s.x = sx[k];
             s.y = sy[k];
