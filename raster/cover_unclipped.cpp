@@ -42,10 +42,21 @@ struct Prepared {
     int o1, o2; // original vertex order after the swap (emit's v[]): 0, then 1 and 2 or 2 and 1
     uint16_t material;
     bool cutout;
+    int64_t minx, maxx, miny, maxy; // the vertices' box
     // Made on first need and kept for the other samples.
     bool ready = false;
     Planes planes{};
     uint32_t object = 0;
+};
+
+// A prepared triangle's edges at the origin (0, 0): a sample's are these with
+// the constant term shifted (CoverPrepared), the same integers its own
+// vertices would give, so a multisampled draw makes them once.
+struct Edges {
+    int64_t ea[3], eb[3], ec[3], et[3];
+    PlaneInputs pin;
+    uint32_t prim;
+    bool small_span;
 };
 
 // The planes and object of a prepared triangle, made once.
@@ -81,6 +92,10 @@ HWY_INLINE bool Prepare(const DrawContext& dc, uint32_t tri, Prepared& p) {
         area = -area;
     }
     p.area = area;
+    p.minx = std::min({v[0].x, v[1].x, v[2].x});
+    p.maxx = std::max({v[0].x, v[1].x, v[2].x});
+    p.miny = std::min({v[0].y, v[1].y, v[2].y});
+    p.maxy = std::max({v[0].y, v[1].y, v[2].y});
     p.material = mesh.material_of(tri);
     p.cutout = false;
     if (dc.cutouts) {
@@ -90,22 +105,47 @@ HWY_INLINE bool Prepare(const DrawContext& dc, uint32_t tri, Prepared& p) {
     return true;
 }
 
+// Edge k is opposite vertex k (emit's loop).
+HWY_INLINE void MakeEdges(uint32_t tri, const Prepared& pr, Edges& ed) {
+    const Vert* pv[3] = {&pr.v[0], &pr.v[pr.o1], &pr.v[pr.o2]};
+    for (int k = 0; k < 3; ++k) {
+        const Vert& a = *pv[(k + 1) % 3];
+        const Vert& b = *pv[(k + 2) % 3];
+        const int64_t dx = b.x - a.x, dy = b.y - a.y;
+        ed.ea[k] = -dy;
+        ed.eb[k] = dx;
+        ed.ec[k] = dy * a.x - dx * a.y;
+        ed.et[k] = ((dy == 0 && dx > 0) || dy < 0) ? 0 : 1;
+    }
+    PlaneInputs& pin = ed.pin;
+    for (int k = 0; k < 3; ++k) {
+        pin.z[k] = pv[k]->z;
+        pin.inv_w[k] = pv[k]->inv_w;
+    }
+    pin.o1 = pr.o1;
+    pin.o2 = pr.o2;
+    pin.area = pr.area;
+    ed.prim = (tri + 1) | (pr.front ? 0u : kBackFaceBit);
+    // Within 64 pixels a side every edge value fits int32 lanes (|E| <
+    // 2^30 with the vector overrun, see fits_int32).
+    const int64_t span = int64_t(64) * limits::kSubpixel;
+    ed.small_span = pr.maxx - pr.minx <= span && pr.maxy - pr.miny <= span;
+}
+
 // Covers a prepared triangle at dc's origin (a sample's, when multisampled).
-HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr, const CoverContext& ctx,
-                              TileBuffer& tile, bool scalar_reference) {
+// Relative to an origin (ox, oy) every vertex moves by -(ox, oy): the box
+// with it, the edges' slopes not at all, and their constant term
+// dy (a.x - ox) - dx (a.y - oy) = c + ea ox + eb oy, exactly in int64.
+// `shared`: the edges made once for every sample; nullptr = made here, once
+// a pixel centre is in the box (a one-sample draw: most small triangles of a
+// dense mesh hold none).
+HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr, const Edges* shared,
+                              const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
     const ClipMesh& cm = *dc.cm;
     const Mesh& mesh = *cm.mesh;
-    const int o1 = pr.o1, o2 = pr.o2;
-    const int64_t area = pr.area;
-    const bool front = pr.front;
-    Vert v[3];
-    for (int i = 0; i < 3; ++i) v[i] = {pr.v[i].x - dc.ox, pr.v[i].y - dc.oy, pr.v[i].z, pr.v[i].inv_w};
-    const Vert& p0 = v[0];
-    const Vert& p1 = v[o1];
-    const Vert& p2 = v[o2];
     const int64_t half = limits::kSubpixel / 2;
-    const int64_t minx = std::min({p0.x, p1.x, p2.x}), maxx = std::max({p0.x, p1.x, p2.x});
-    const int64_t miny = std::min({p0.y, p1.y, p2.y}), maxy = std::max({p0.y, p1.y, p2.y});
+    const int64_t minx = pr.minx - dc.ox, maxx = pr.maxx - dc.ox;
+    const int64_t miny = pr.miny - dc.oy, maxy = pr.maxy - dc.oy;
     const int64_t bx0 =
         std::max<int64_t>((minx - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.x0);
     const int64_t bx1 = std::min<int64_t>((maxx - half) >> limits::kSubpixelBits, dc.wbox.x1);
@@ -126,33 +166,17 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr,
         return;
     }
 
-    // Edge k is opposite vertex k (emit's loop).
-    const Vert* pv[3] = {&p0, &p1, &p2};
-    int64_t ea[3], eb[3], ec[3], et[3];
-    for (int k = 0; k < 3; ++k) {
-        const Vert& a = *pv[(k + 1) % 3];
-        const Vert& b = *pv[(k + 2) % 3];
-        const int64_t dx = b.x - a.x, dy = b.y - a.y;
-        ea[k] = -dy;
-        eb[k] = dx;
-        ec[k] = dy * a.x - dx * a.y;
-        et[k] = ((dy == 0 && dx > 0) || dy < 0) ? 0 : 1;
-    }
-    PlaneInputs pin;
-    pin.z[0] = p0.z;
-    pin.z[1] = p1.z;
-    pin.z[2] = p2.z;
-    pin.inv_w[0] = p0.inv_w;
-    pin.inv_w[1] = p1.inv_w;
-    pin.inv_w[2] = p2.inv_w;
-    pin.o1 = o1;
-    pin.o2 = o2;
-    pin.area = area;
-    const uint32_t prim = (tri + 1) | (front ? 0u : kBackFaceBit);
-    // Within 64 pixels a side every edge value fits int32 lanes (|E| <
-    // 2^30 with the vector overrun, see fits_int32).
-    const int64_t span = int64_t(64) * limits::kSubpixel;
-    const bool small_span = maxx - minx <= span && maxy - miny <= span;
+    Edges own;
+    if (!shared) MakeEdges(tri, pr, own);
+    const Edges& ed = shared ? *shared : own;
+    const int64_t* const ea = ed.ea;
+    const int64_t* const eb = ed.eb;
+    const int64_t* const et = ed.et;
+    int64_t ec[3];
+    for (int k = 0; k < 3; ++k) ec[k] = ed.ec[k] + ea[k] * dc.ox + eb[k] * dc.oy;
+    const PlaneInputs& pin = ed.pin;
+    const uint32_t prim = ed.prim;
+    const bool small_span = ed.small_span;
     if (!scalar_reference && small_span && xb - xa < 4) {
         StampSetup st;
         const int64_t X = int64_t(xa) * limits::kSubpixel + limits::kSubpixel / 2;
@@ -245,7 +269,7 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr,
 HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
                                bool scalar_reference) {
     Prepared p;
-    if (Prepare(dc, tri, p)) CoverPrepared(dc, tri, p, ctx, tile, scalar_reference);
+    if (Prepare(dc, tri, p)) CoverPrepared(dc, tri, p, nullptr, ctx, tile, scalar_reference);
 }
 
 // Fetches the vertices of the triangles 4 and 8 entries ahead: a tile's
@@ -271,11 +295,14 @@ void CoverItemsSamples(const DrawContext* dcs, int samples, const uint32_t* item
         const uint32_t e = items[k];
         PrefetchAhead(dcs[0], items, k, n);
         if (!(e & kClippedEntry)) {
-            // One fetch and one winding test for all the samples; each
-            // sample's box, edges and kernel at its own origin.
+            // One fetch, winding test and edge set-up for all the samples;
+            // each sample's box, edge offsets and kernel at its own origin.
             Prepared p;
             if (!Prepare(dcs[0], e, p)) continue;
-            for (int s = 0; s < samples; ++s) CoverPrepared(dcs[s], e, p, ctx, *tiles[s], scalar_reference);
+            Edges ed;
+            MakeEdges(e, p, ed);
+            for (int s = 0; s < samples; ++s)
+                CoverPrepared(dcs[s], e, p, &ed, ctx, *tiles[s], scalar_reference);
             continue;
         }
         const TriSetup& t = clipped[e & kClippedIndexMask];
