@@ -163,9 +163,10 @@ raster::Rect screen_rect_of_vertices(const raster::ClipMesh& cm, const std::vect
 
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget, bool closed,
-                    bool barycentrics, raster::DrawScratch* scratch) {
+                    bool barycentrics, raster::DrawScratch* scratch, bool scalar_reference) {
     raster::DrawOptions d;
     d.scratch = scratch;
+    d.scalar_reference = scalar_reference;
     d.barycentrics = barycentrics;
     d.cull = closed ? raster::Cull::Back : raster::Cull::None;
     d.budget = budget;

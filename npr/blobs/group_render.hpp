@@ -61,9 +61,12 @@ raster::Rect screen_rect_of_vertices(const raster::ClipMesh& cm, const std::vect
 // triangles are leaves of a mesh with TreeMesh::closed_leaves) back faces
 // are culled: the same pixels, half the triangles. Without `barycentrics`
 // (a render only shrink-wrapped, never shaded) b1 and b2 are not written.
-// With a `scratch`, the rasterizer works in it (raster::DrawScratch).
+// With a `scratch`, the rasterizer works in it (raster::DrawScratch). With
+// `scalar_reference` it draws with the rasterizer's scalar reference
+// (BlobOptions::scalar_reference: the same bytes, the other code).
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget = nullptr,
-                    bool closed = false, bool barycentrics = true, raster::DrawScratch* scratch = nullptr);
+                    bool closed = false, bool barycentrics = true, raster::DrawScratch* scratch = nullptr,
+                    bool scalar_reference = false);
 
 } // namespace canopy::npr::blobs

@@ -183,7 +183,7 @@ struct KeptPlain final : raster::TileConsumer {
 // group_render's draw options; the smallest depth into `depth`.
 Status render_kept(const raster::ClipMesh& tree, const std::vector<uint32_t>& tris, bool closed,
                    raster::Rect region, const GroupKeep& keep, Scratch& sc, float& depth,
-                   raster::WorkBudget* budget) {
+                   raster::WorkBudget* budget, bool scalar_reference) {
     raster::ThreadPool one(1);
     const size_t npix = size_t(region.width) * size_t(region.height);
     sc.cov.width = region.width;
@@ -204,6 +204,7 @@ Status render_kept(const raster::ClipMesh& tree, const std::vector<uint32_t>& tr
     if (multisampled) kept.detail = nullptr; // drawn apart, below
     raster::DrawOptions d;
     d.scratch = &sc.draw;
+    d.scalar_reference = scalar_reference;
     d.barycentrics = keep.lights != nullptr;
     d.cull = closed ? raster::Cull::Back : raster::Cull::None;
     d.budget = budget;
@@ -258,12 +259,15 @@ Status wrap_group(const raster::ClipMesh& tree, const std::vector<uint32_t>& tri
         for (size_t i = 0; i < npix; ++i) covered[i] = id[i] != 0;
     };
     if (keep.gbuffer) {
-        if (Status s = group_render(tree, tris, region, g, one, budget, closed, keep.barycentrics, &sc.draw);
+        if (Status s = group_render(tree, tris, region, g, one, budget, closed, keep.barycentrics, &sc.draw,
+                                    opt.scalar_reference);
             !s)
             return s;
         coverage();
         w.depth = min_depth(g.depth.data(), size_t(region.width) * size_t(region.height));
-    } else if (Status s = render_kept(tree, tris, closed, region, keep, sc, w.depth, budget); !s) {
+    } else if (Status s =
+                   render_kept(tree, tris, closed, region, keep, sc, w.depth, budget, opt.scalar_reference);
+               !s) {
         return s;
     }
     w.on_screen = std::isfinite(w.depth);
@@ -466,6 +470,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     // the region is empty.
     raster::DrawOptions bd;
     bd.scratch = &sc.draw;
+    bd.scalar_reference = sh.opt.scalar_reference;
     {
         raster::Rect box = screen_rect(bcm, blob_triangles(blob, sc.blob_tris), 1);
         const int x0 = std::max(box.x, region.x), y0 = std::max(box.y, region.y);
@@ -511,6 +516,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     if (all && detail_alpha) {
         raster::DrawOptions d;
         d.scratch = &sc.draw;
+        d.scalar_reference = sh.opt.scalar_reference;
         d.cull = sh.scene.mesh.closed_leaves ? raster::Cull::Back : raster::Cull::None;
         d.budget = sh.budget;
         d.region = region;
