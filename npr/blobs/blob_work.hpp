@@ -1,9 +1,9 @@
 // npr/blobs/blob_work: the seam between a blob frame (render_blobs.cpp: the
 // structure, the groups in parallel, the composite) and one blob's passes
-// (render_blob.cpp: group render, shrink-wrap, spline, height field, wash,
-// mask, detail, billboard), and what each worker keeps between blobs and
-// frames (blob_scratch.cpp). Private to npr/blobs, not installed: the API is
-// render_blobs.hpp.
+// (wrap_group.cpp: group render and shrink-wrap; render_blob.cpp: spline,
+// height field, wash, mask, detail, billboard), and what each worker keeps
+// between blobs and frames (blob_scratch.cpp). Private to npr/blobs, not
+// installed: the API is render_blobs.hpp.
 #pragma once
 
 #include <chrono>
