@@ -88,6 +88,16 @@ int main(int argc, char** argv) {
     std::string sizes = "512,1024", threads = "1,2", styles = "blobs,blobs-none,photo,regions";
     std::string preset_name = "broadleaf";
     int frames = 240, every = 8, png_frames = 4;
+    const char* usage = "usage: canopy_anim_bench [--sizes 512,1024] [--frames N] [--threads 1,2] "
+                        "[--styles blobs,blobs-none,photo,regions,regions-wind] [--preset NAME] [--every N] "
+                        "[--png-frames N]\n";
+    // Options come in pairs: a lone one (--help among them) is a usage
+    // line, not a two-minute run of the defaults.
+    if (argc % 2 == 0) {
+        const bool help = !std::strcmp(argv[argc - 1], "--help") || !std::strcmp(argv[argc - 1], "-h");
+        std::fputs(usage, help ? stdout : stderr);
+        return help ? 0 : 2;
+    }
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string k = argv[i], v = argv[i + 1];
         if (k == "--sizes")
@@ -111,8 +121,7 @@ int main(int argc, char** argv) {
     }
     const plant::Preset* preset = plant::find_preset(preset_name);
     if (!preset || frames < 1 || every < 1) {
-        std::fprintf(stderr, "usage: canopy_anim_bench [--sizes 512,1024] [--frames N] [--threads 1,2] "
-                             "[--styles blobs,blobs-none,photo,regions] [--preset NAME] [--every N]\n");
+        std::fputs(usage, stderr);
         return 2;
     }
     auto grown = plant::grow_preset(*preset);

@@ -42,6 +42,15 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
     int size = 1024, rounds = 15, hashes = 1, samples = 1;
     std::string preset = "broadleaf";
+    const char* usage = "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--samples "
+                        "1|4|8|16] [--hashes 0|1]\n"
+                        "  (BENCH_THREADS=1 or 2 in the environment: that thread count alone)\n";
+    // Options come in pairs: a lone one (--help among them) is a usage line.
+    if (argc % 2 == 0) {
+        const bool help = !std::strcmp(argv[argc - 1], "--help") || !std::strcmp(argv[argc - 1], "-h");
+        std::fputs(usage, help ? stdout : stderr);
+        return help ? 0 : 2;
+    }
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--size"))
             size = std::atoi(argv[i + 1]);
@@ -53,11 +62,14 @@ int main(int argc, char** argv) {
             preset = argv[i + 1];
         else if (!std::strcmp(argv[i], "--samples"))
             samples = std::atoi(argv[i + 1]);
+        else {
+            std::fprintf(stderr, "canopy_blob_bench: unknown option %s\n%s", argv[i], usage);
+            return 2;
+        }
     }
     const plant::Preset* p = plant::find_preset(preset);
     if (!p || size < 16 || rounds < 1 || !raster::valid_sample_count(samples)) {
-        std::fprintf(stderr, "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--samples "
-                             "1|4|8|16] [--hashes 0|1]\n");
+        std::fputs(usage, stderr);
         return 2;
     }
     auto grown = plant::grow_preset(*p);
@@ -88,7 +100,7 @@ int main(int argc, char** argv) {
                 "FRAME", "CPU");
     double best[2][2] = {{1e30, 1e30}, {1e30, 1e30}}; // per thread count: the best round's FRAME, CPU
     for (int threads : {1, 2}) {
-        if (getenv("BENCH_THREADS") && atoi(getenv("BENCH_THREADS")) != threads) continue;
+        if (const char* only = std::getenv("BENCH_THREADS"); only && std::atoi(only) != threads) continue;
         raster::ThreadPool pool(threads);
         std::vector<double> c[12];
         // Kept from round to round, as canopy animate keeps them from frame
@@ -120,8 +132,14 @@ int main(int argc, char** argv) {
         std::printf("\n");
     }
     // On a busy machine the best round is the closest to an idle one.
-    std::printf("best round, ms: 1 thread FRAME %.2f CPU %.2f; 2 threads FRAME %.2f CPU %.2f\n", best[0][0],
-                best[0][1], best[1][0], best[1][1]);
+    std::printf("best round, ms:");
+    const char* sep = "";
+    for (int k = 0; k < 2; ++k) {
+        if (best[k][0] >= 1e30) continue; // not run (BENCH_THREADS)
+        std::printf("%s %d thread%s FRAME %.2f CPU %.2f", sep, k + 1, k ? "s" : "", best[k][0], best[k][1]);
+        sep = ";";
+    }
+    std::printf("\n");
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     std::printf("peak resident memory: %.1f MB\n", double(ru.ru_maxrss) / 1024.0);
