@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/pair_options.hpp"
 #include "io/image_io.hpp"
 #include "npr/animate/blob_animation.hpp"
 #include "npr/animate/camera_path.hpp"
@@ -91,13 +92,7 @@ int main(int argc, char** argv) {
     const char* usage = "usage: canopy_anim_bench [--sizes 512,1024] [--frames N] [--threads 1,2] "
                         "[--styles blobs,blobs-none,photo,regions,regions-wind] [--preset NAME] [--every N] "
                         "[--png-frames N]\n";
-    // Options come in pairs: a lone one (--help among them) is a usage
-    // line, not a two-minute run of the defaults.
-    if (argc % 2 == 0) {
-        const bool help = !std::strcmp(argv[argc - 1], "--help") || !std::strcmp(argv[argc - 1], "-h");
-        std::fputs(usage, help ? stdout : stderr);
-        return help ? 0 : 2;
-    }
+    if (const auto rc = canopy::bench::lone_option(argc, argv, usage)) return *rc;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string k = argv[i], v = argv[i + 1];
         if (k == "--sizes")

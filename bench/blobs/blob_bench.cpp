@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/pair_options.hpp"
 #include "npr/blobs/render_blobs.hpp"
 #include "plant/presets.hpp"
 #include "raster/samples.hpp"
@@ -45,12 +46,7 @@ int main(int argc, char** argv) {
     const char* usage = "usage: canopy_blob_bench [--size N] [--rounds R] [--preset NAME] [--samples "
                         "1|4|8|16] [--hashes 0|1]\n"
                         "  (BENCH_THREADS=1 or 2 in the environment: that thread count alone)\n";
-    // Options come in pairs: a lone one (--help among them) is a usage line.
-    if (argc % 2 == 0) {
-        const bool help = !std::strcmp(argv[argc - 1], "--help") || !std::strcmp(argv[argc - 1], "-h");
-        std::fputs(usage, help ? stdout : stderr);
-        return help ? 0 : 2;
-    }
+    if (const auto rc = canopy::bench::lone_option(argc, argv, usage)) return *rc;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--size"))
             size = std::atoi(argv[i + 1]);
