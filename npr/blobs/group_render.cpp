@@ -161,6 +161,12 @@ raster::Rect screen_rect_of_vertices(const raster::ClipMesh& cm, const std::vect
     return clamp_box(b, pad, W, H);
 }
 
+raster::Rect group_screen_rect(const raster::ClipMesh& cm, const BlobScene& scene, size_t k, int pad) {
+    return scene.vertices.size() == scene.triangles.size()
+               ? screen_rect_of_vertices(cm, scene.vertices[k], pad)
+               : screen_rect(cm, scene.triangles[k], pad);
+}
+
 Status group_render(const raster::ClipMesh& cm, const std::vector<uint32_t>& triangles, raster::Rect region,
                     raster::GBuffer& out, raster::ThreadPool& pool, raster::WorkBudget* budget, bool closed,
                     bool barycentrics, raster::DrawScratch* scratch, bool scalar_reference) {

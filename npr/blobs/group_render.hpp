@@ -55,6 +55,9 @@ raster::Rect screen_rect(const raster::ClipMesh& cm, const std::vector<uint32_t>
 // The same from the triangles' vertices (BlobScene::vertices).
 raster::Rect screen_rect_of_vertices(const raster::ClipMesh& cm, const std::vector<uint32_t>& vertices,
                                      int pad);
+// Leafy group k's screen rectangle: from its listed vertices when the scene
+// has them, else from its triangles (the same box).
+raster::Rect group_screen_rect(const raster::ClipMesh& cm, const BlobScene& scene, size_t k, int pad);
 
 // Draws `triangles` alone into `region`: ids and depth of that group only
 // (charging `budget`, raster/work_budget.hpp). With `closed` (the group's

@@ -235,8 +235,7 @@ Status render_blobs_into(const BlobScene& scene, const BlobOptions& options, con
     regions.assign(n, raster::Rect{});
     order_of_work.resize(n);
     pool.run(uint32_t(n), [&](uint32_t k, int) {
-        regions[k] = scene.vertices.size() == n ? screen_rect_of_vertices(tree, scene.vertices[k], pad)
-                                                : screen_rect(tree, scene.triangles[k], pad);
+        regions[k] = group_screen_rect(tree, scene, k, pad);
         if (plan && plan->shapes[k].visible)
             regions[k] = planned_region(regions[k], plan->shapes[k], pad, camera.width, camera.height);
     });
@@ -379,9 +378,7 @@ Result<std::vector<BlobShape>> blob_shapes(const BlobScene& scene, const BlobOpt
     std::vector<Scratch>& scratch = ws.scratch;
     if (scratch.size() < size_t(pool.size())) scratch.resize(size_t(pool.size()));
     pool.run(uint32_t(n), [&](uint32_t k, int worker) {
-        raster::Rect region = scene.vertices.size() == n
-                                  ? screen_rect_of_vertices(tree, scene.vertices[k], pad)
-                                  : screen_rect(tree, scene.triangles[k], pad);
+        raster::Rect region = group_screen_rect(tree, scene, k, pad);
         BlobShape& b = out[k];
         b.id = scene.grouping.groups[scene.leafy[k]].id;
         if (region.width <= 0) return;
