@@ -266,6 +266,84 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr,
     }
 }
 
+// The row kernel for every sample of a multisampled triangle in one call
+// (cover_simd_samples): its set-up, planes and vector constants made once
+// instead of once per sample. False, having drawn nothing, when the
+// triangle's boxes are small enough for the stamp or the scalar walk of
+// CoverPrepared (the same bytes either way).
+HWY_INLINE bool CoverRowsSamples(const DrawContext* dcs, int samples, uint32_t tri, Prepared& pr,
+                                 const Edges& ed, const CoverContext& ctx, TileBuffer* const* tiles) {
+    const Mesh& mesh = *dcs[0].cm->mesh;
+    const int64_t half = limits::kSubpixel / 2;
+    SampleEdges se;
+    int64_t ux0 = 0, ux1 = -1, uy0 = 0, uy1 = -1; // the union of the samples' boxes
+    int m = 0;
+    for (int s = 0; s < samples; ++s) {
+        const DrawContext& dc = dcs[s];
+        const int64_t bx0 = std::max<int64_t>(
+            (pr.minx - dc.ox - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.x0);
+        const int64_t bx1 = std::min<int64_t>((pr.maxx - dc.ox - half) >> limits::kSubpixelBits, dc.wbox.x1);
+        const int64_t by0 = std::max<int64_t>(
+            (pr.miny - dc.oy - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.y0);
+        const int64_t by1 = std::min<int64_t>((pr.maxy - dc.oy - half) >> limits::kSubpixelBits, dc.wbox.y1);
+        if (std::max<int64_t>(bx0, ctx.tile_x) > std::min<int64_t>(bx1, ctx.tile_x + ctx.width - 1) ||
+            std::max<int64_t>(by0, ctx.tile_y) > std::min<int64_t>(by1, ctx.tile_y + ctx.height - 1))
+            continue; // this sample covers nothing in the tile
+        for (int k = 0; k < 3; ++k) se.c[m][k] = ed.ec[k] + ed.ea[k] * dc.ox + ed.eb[k] * dc.oy;
+        se.y0[m] = int32_t(by0);
+        se.y1[m] = int32_t(by1);
+        se.tile[m] = tiles[s];
+        if (m == 0) {
+            ux0 = bx0, ux1 = bx1, uy0 = by0, uy1 = by1;
+        } else {
+            ux0 = std::min(ux0, bx0), ux1 = std::max(ux1, bx1);
+            uy0 = std::min(uy0, by0), uy1 = std::max(uy1, by1);
+        }
+        ++m;
+    }
+    if (m == 0) return true;
+    const int64_t xa = std::max<int64_t>(ux0, ctx.tile_x),
+                  xb = std::min<int64_t>(ux1, ctx.tile_x + ctx.width - 1);
+    const int64_t ya = std::max<int64_t>(uy0, ctx.tile_y),
+                  yb = std::min<int64_t>(uy1, ctx.tile_y + ctx.height - 1);
+    if ((xb - xa + 1) * (yb - ya + 1) <= kSmallBox || (ed.small_span && xb - xa < 4)) return false;
+    se.samples = m;
+    TriSetup t;
+    for (int k = 0; k < 3; ++k) {
+        t.a[k] = int32_t(ed.ea[k]);
+        t.b[k] = int32_t(ed.eb[k]);
+        t.c[k] = se.c[0][k];
+        t.t[k] = uint8_t(ed.et[k]);
+    }
+    t.cutout = 0;
+    t.x0 = int32_t(ux0);
+    t.y0 = int32_t(uy0);
+    t.x1 = int32_t(ux1);
+    t.y1 = int32_t(uy1);
+    // Exact in int32 lanes over the union box at every sample's constants.
+    bool fits = true;
+    if (!ed.small_span)
+        for (int s = 0; s < m && fits; ++s) {
+            for (int k = 0; k < 3; ++k) t.c[k] = se.c[s][k];
+            fits = fits_int32(t);
+        }
+    const Planes& pl = PlanesOf(mesh, tri, ed.pin, pr);
+    t.inv_area = pl.inv_area;
+    for (int k = 0; k < 3; ++k) {
+        t.c[k] = se.c[0][k];
+        t.z[k] = pl.z[k];
+        t.w[k] = pl.w[k];
+        t.u[k] = pl.u[k];
+        t.v[k] = pl.v[k];
+    }
+    t.prim = ed.prim;
+    t.object = pr.object;
+    t.material = pr.material;
+    t.simd = fits ? 1 : 0;
+    cover_simd_samples(t, se, ctx);
+    return true;
+}
+
 HWY_INLINE void CoverUnclipped(const DrawContext& dc, uint32_t tri, const CoverContext& ctx, TileBuffer& tile,
                                bool scalar_reference) {
     Prepared p;
@@ -301,6 +379,8 @@ void CoverItemsSamples(const DrawContext* dcs, int samples, const uint32_t* item
             if (!Prepare(dcs[0], e, p)) continue;
             Edges ed;
             MakeEdges(e, p, ed);
+            if (!scalar_reference && !p.cutout && CoverRowsSamples(dcs, samples, e, p, ed, ctx, tiles))
+                continue;
             for (int s = 0; s < samples; ++s)
                 CoverPrepared(dcs[s], e, p, &ed, ctx, *tiles[s], scalar_reference);
             continue;

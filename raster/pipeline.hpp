@@ -69,6 +69,21 @@ void cover_scalar(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile);
 // The SIMD kernel (Highway, dynamic dispatch): same bytes as cover_scalar.
 void cover_simd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile);
 
+// The samples of a multisampled triangle for cover_simd_samples: each one's
+// edge constants (the c of a TriSetup at its origin), its box's rows and
+// its tile. The TriSetup given beside it holds the rest, with a box whose
+// columns hold every sample's.
+struct SampleEdges {
+    int samples = 0;
+    int64_t c[limits::kMaxSamples][3];
+    int32_t y0[limits::kMaxSamples], y1[limits::kMaxSamples];
+    TileBuffer* tile[limits::kMaxSamples];
+};
+// cover_simd for every sample of `se` in one call: the same bytes in each
+// sample's tile as cover_simd of t with that sample's constants and rows.
+// The set-up of the vectors is shared.
+void cover_simd_samples(const TriSetup& t, const SampleEdges& se, const CoverContext& ctx);
+
 // Whether the int32 lanes of the SIMD kernel can hold every edge value of
 // `t` over its bounding box (else the scalar reference covers it), and the box
 // is big enough for whole vectors to pay.

@@ -63,13 +63,13 @@ std::vector<raster::GBuffer> sample_buffers(const raster::ClipMesh& cm, raster::
 
 // A small-triangle soup over a 150x130 frame (partial tiles, triangles over
 // the edges, depth fights), as the stamp-kernel test draws.
-raster::Mesh soup(int count) {
+raster::Mesh soup(int count, double min_size = 0.5, double max_size = 30.0) {
     canopy::Rng rng(23);
     raster::Mesh m;
     for (int i = 0; i < count; ++i) {
         const float x = float(rng.uniform(-4.0, 154.0)), y = float(rng.uniform(-4.0, 134.0));
         const float z = float(rng.uniform(-0.4, 0.4));
-        const float s = float(rng.uniform(0.5, 30.0));
+        const float s = float(rng.uniform(min_size, max_size));
         for (int k = 0; k < 3; ++k)
             m.positions.push_back({x + float(rng.uniform(0.0, s)), y + float(rng.uniform(0.0, s)),
                                    z + float(rng.uniform(-0.05, 0.05))});
@@ -84,12 +84,11 @@ raster::Mesh rectangle(float x0, float y0, float x1, float y1) {
     return triangles({{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y0, 0}, {x1, y1, 0}, {x0, y1, 0}});
 }
 
-} // namespace
-
-TEST_CASE("msaa: each sample is the one-sample draw moved by its offset", "[raster][msaa]") {
+// Every sample of a multisampled draw of `m` over a w x h frame against the
+// one-sample draw of the scene moved by minus the sample's offset.
+void check_samples_are_moved_draws(const raster::Mesh& m, int w, int h) {
     raster::ThreadPool pool(2);
-    const raster::Mesh m = soup(3000);
-    const raster::ClipMesh cm = raster::transform(m, pixel_camera(150, 130), pool);
+    const raster::ClipMesh cm = raster::transform(m, pixel_camera(w, h), pool);
     for (int samples : {4, 8, 16}) {
         const auto pattern = raster::sample_pattern(samples);
         REQUIRE(pattern.size() == size_t(samples));
@@ -118,6 +117,19 @@ TEST_CASE("msaa: each sample is the one-sample draw moved by its offset", "[rast
             }
         }
     }
+}
+
+} // namespace
+
+TEST_CASE("msaa: each sample is the one-sample draw moved by its offset", "[raster][msaa]") {
+    check_samples_are_moved_draws(soup(3000), 150, 130);
+}
+
+TEST_CASE("msaa: big triangles: each sample is the one-sample draw moved by its offset", "[raster][msaa]") {
+    // Triangles 60 to 300 pixels a side over a 300x260 frame: boxes wider
+    // than int32 edge values allow (the samples' reference walk beside the
+    // shared row kernel), many tiles each.
+    check_samples_are_moved_draws(soup(60, 60.0, 300.0), 300, 260);
 }
 
 TEST_CASE("msaa: clipped triangles: each sample is the one-sample draw at its points", "[raster][msaa]") {
