@@ -84,6 +84,11 @@ struct SampleEdges {
 // The set-up of the vectors is shared.
 void cover_simd_samples(const TriSetup& t, const SampleEdges& se, const CoverContext& ctx);
 
+// Bit x set where a sample of pixel x of the tile row starting at `row`
+// (an index into the tiles' planes) holds another triangle than sample 0,
+// for x < w <= limits::kTileSize (Highway, dynamic dispatch).
+uint64_t differing_samples(const TileBuffer* const* t, int samples, size_t row, int w);
+
 // Whether the int32 lanes of the SIMD kernel can hold every edge value of
 // `t` over its bounding box (else the scalar reference covers it), and the box
 // is big enough for whole vectors to pay.

@@ -47,18 +47,12 @@ struct PhongSink final : detail::TileSink {
             uint8_t* dst = out->at(x, y + r);
             detail::shade_rows(*pass, t[0]->prim + row, t[0]->b1 + row, t[0]->b2 + row, detail::kTileStride,
                                w, 1, dst, size_t(w) * 4);
-            // The pixels whose samples differ, found for the whole row at
-            // once (a loop the compiler vectorises).
-            uint32_t differ[limits::kTileSize];
+            // The pixels whose samples differ, found for the whole row at once.
             const uint32_t* p0_row = t[0]->prim + row;
-            std::memset(differ, 0, sizeof differ);
-            for (int k = 1; k < samples; ++k) {
-                const uint32_t* pk = t[k]->prim + row;
-                for (int px = 0; px < limits::kTileSize; ++px) differ[px] |= pk[px] ^ p0_row[px];
-            }
             int n = 0, m = 0;
-            for (int px = 0; px < w; ++px) {
-                if (differ[px] == 0) continue;
+            for (uint64_t differ = detail::differing_samples(t, samples, row, w); differ != 0;
+                 differ &= differ - 1) {
+                const int px = __builtin_ctzll(differ);
                 const size_t i = row + size_t(px);
                 const uint32_t p0 = p0_row[px];
                 where[m] = px;

@@ -4,7 +4,10 @@
 #include <hwy/highway.h>
 #include <hwy/targets.h>
 
+#include <vector>
+
 #include "core/rng.hpp"
+#include "raster/pipeline.hpp"
 #include "scenes.hpp"
 #include "support/raster_fixtures.hpp"
 #include "support/sha256.hpp"
@@ -75,4 +78,39 @@ TEST_CASE("small overlapping triangles give the scalar reference's bytes on ever
         }
         hwy::SetSupportedTargetsForTest(0);
     }
+}
+
+TEST_CASE("differing_samples: the pixels whose samples hold another triangle, on every target",
+          "[raster][simd][msaa]") {
+    // Sample planes where each pixel agrees or not at random (a differing
+    // sample anywhere from 1 to the last), for every row width 1 to 64 and
+    // 4 and 16 samples, against a plain loop.
+    canopy::Rng rng(5);
+    std::vector<raster::detail::TileBuffer> tiles(16);
+    const raster::detail::TileBuffer* t[16];
+    for (int k = 0; k < 16; ++k) t[k] = &tiles[size_t(k)];
+    for (size_t i = 0; i < sizeof tiles[0].prim / sizeof(uint32_t); ++i) {
+        const uint32_t p0 = uint32_t(rng.uniform(0.0, 3.0));
+        tiles[0].prim[i] = p0;
+        const int odd = rng.uniform(0.0, 1.0) < 0.3 ? 1 + int(rng.uniform(0.0, 15.0)) : 0;
+        for (int k = 1; k < 16; ++k) tiles[size_t(k)].prim[i] = k == odd ? p0 ^ (1u << (k + 8)) : p0;
+    }
+    const auto targets = hwy::SupportedAndGeneratedTargets();
+    for (int64_t target : targets) {
+        hwy::SetSupportedTargetsForTest(target);
+        INFO("target " << hwy::TargetName(target));
+        for (int samples : {4, 16})
+            for (int r = 0; r < raster::limits::kTileSize; r += 7)
+                for (int w = 1; w <= raster::limits::kTileSize; ++w) {
+                    const size_t row = size_t(r) * raster::detail::kTileStride;
+                    uint64_t want = 0;
+                    for (int x = 0; x < w; ++x)
+                        for (int k = 1; k < samples; ++k)
+                            if (t[k]->prim[row + size_t(x)] != t[0]->prim[row + size_t(x)])
+                                want |= uint64_t(1) << x;
+                    INFO(samples << " samples, row " << r << ", width " << w);
+                    CHECK(raster::detail::differing_samples(t, samples, row, w) == want);
+                }
+    }
+    hwy::SetSupportedTargetsForTest(0);
 }
