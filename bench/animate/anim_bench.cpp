@@ -3,7 +3,10 @@
 // threads; PNG writing is timed apart on a few frames.
 //   canopy_anim_bench [--sizes 512,1024] [--frames 240] [--threads 1,2]
 //                     [--styles blobs,blobs-none,photo,regions,regions-wind] [--preset NAME]
-//                     [--every 8] [--png-frames 4]
+//                     [--every 8] [--png-frames 4] [--samples 1]
+// --samples: per pixel of every style's frames (1, 4, 8 or 16). The default
+// of 1 keeps the rows comparable with the runs before multisampling;
+// `canopy animate` draws 4 unless told otherwise.
 // For each run: frames per second over the whole run (render only), the
 // median frame, and for keyframed blobs the median keyframe-starting frame
 // (a segment's first frame, which computes one new keyframe) against the
@@ -41,6 +44,7 @@
 #include "raster/dmath.hpp"
 #include "raster/gbuffer.hpp"
 #include "raster/rasterizer.hpp"
+#include "raster/samples.hpp"
 #include "raster/shade.hpp"
 #include "scene/load_scene.hpp"
 
@@ -88,10 +92,10 @@ struct Run {
 int main(int argc, char** argv) {
     std::string sizes = "512,1024", threads = "1,2", styles = "blobs,blobs-none,photo,regions";
     std::string preset_name = "broadleaf";
-    int frames = 240, every = 8, png_frames = 4;
+    int frames = 240, every = 8, png_frames = 4, samples = 1;
     const char* usage = "usage: canopy_anim_bench [--sizes 512,1024] [--frames N] [--threads 1,2] "
                         "[--styles blobs,blobs-none,photo,regions,regions-wind] [--preset NAME] [--every N] "
-                        "[--png-frames N]\n";
+                        "[--png-frames N] [--samples 1|4|8|16]\n";
     if (const auto rc = canopy::bench::lone_option(argc, argv, usage)) return *rc;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string k = argv[i], v = argv[i + 1];
@@ -109,13 +113,15 @@ int main(int argc, char** argv) {
             every = std::atoi(v.c_str());
         else if (k == "--png-frames")
             png_frames = std::atoi(v.c_str());
+        else if (k == "--samples")
+            samples = std::atoi(v.c_str());
         else {
             std::fprintf(stderr, "canopy_anim_bench: unknown option %s\n", k.c_str());
             return 2;
         }
     }
     const plant::Preset* preset = plant::find_preset(preset_name);
-    if (!preset || frames < 1 || every < 1) {
+    if (!preset || frames < 1 || every < 1 || !raster::valid_sample_count(samples)) {
         std::fputs(usage, stderr);
         return 2;
     }
@@ -163,10 +169,11 @@ int main(int argc, char** argv) {
                     model.segments.size(), model.leaves.size(), median(pose_s) * 1e3,
                     tree_mesh->mesh.positions.size(), median(skin_s) * 1e3);
     }
-    std::printf("canopy_anim_bench: preset %s, %d-frame turntable (one turn), keyframes every %d; %zu blob "
-                "groups, %zu triangles (photo)\n",
-                preset_name.c_str(), frames, every, blob_scene->leafy.size(),
-                tree_mesh->mesh.triangle_count());
+    std::printf(
+        "canopy_anim_bench: preset %s, %d-frame turntable (one turn), keyframes every %d, %d sample(s) "
+        "per pixel; %zu blob groups, %zu triangles (photo)\n",
+        preset_name.c_str(), frames, every, samples, blob_scene->leafy.size(),
+        tree_mesh->mesh.triangle_count());
     double la[3] = {0, 0, 0};
     if (getloadavg(la, 3) == 3) std::printf("load average at start: %.2f %.2f %.2f\n", la[0], la[1], la[2]);
     std::printf("\n%-11s %5s %3s | %8s %9s %9s | %9s %9s %6s | %8s\n", "style", "size", "thr", "fps",
@@ -191,6 +198,7 @@ int main(int argc, char** argv) {
                 raster::GBuffer region_gbuffer;
                 anim::BlobAnimation ba;
                 ba.keyframe_every = every;
+                ba.samples = samples;
                 ba.coherence = style == "blobs-none" ? anim::Coherence::None : anim::Coherence::Keyframes;
                 const double cpu0 = cpu_seconds();
                 const auto t0 = Clock::now();
@@ -228,12 +236,15 @@ int main(int argc, char** argv) {
                         const raster::ClipMesh cm = raster::transform(tree_mesh->mesh, cam, pool);
                         raster::ShadeOptions so;
                         so.background = glm::vec4(0.86f, 0.89f, 0.92f, 1.0f);
-                        if (!raster::render_phong(cm, {}, raster::default_lights(), so, img, pool)) return 1;
+                        raster::DrawOptions d;
+                        d.samples = samples;
+                        if (!raster::render_phong(cm, d, raster::default_lights(), so, img, pool)) return 1;
                     } else if (style == "regions" || style == "regions-wind") {
                         const raster::Camera cam = anim::camera_at(shot, framing, double(f));
                         npr::regions::RegionRenderOptions ro;
                         ro.gbuffer = &region_gbuffer;  // as canopy animate keeps one for the shot
                         ro.shading = &*region_shading; // and the SLFs' fixed part (still or rest-pose tree)
+                        ro.samples = samples;
                         plant::TreeModel posed;
                         const plant::TreeModel* drawn = &model;
                         if (style == "regions-wind") {

@@ -137,6 +137,11 @@ struct GroupKeep {
     // as blob_shapes sees it). A grown region's new pixels are charged once
     // per sample.
     int samples = 1;
+    // Multisampled with lights: whether the one-sample draw is wanted at all.
+    // An in-between (or any frame whose outline and depth are given) without
+    // silhouettes reads only the multisampled detail, and skips it (sc.cov
+    // then covers nothing and the depth is infinite).
+    bool shape = true;
 };
 
 // Group render (into sc.cov and what `keep` says) and, with `shrink`, the

@@ -121,6 +121,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
         keep.prim = sh.opt.silhouettes;
     }
     keep.samples = sh.samples; // (also what a grown region's pixels are charged)
+    keep.shape = !planned || sh.opt.silhouettes;
     // The detail multisampled (its coverage in alpha): every group of one
     // batch; a larger one keeps its one-sample G-buffer detail.
     const bool detail_alpha = sh.samples > 1 && tris.size() <= raster::limits::kBatchTriangles;

@@ -179,7 +179,10 @@ Status render_kept(const raster::ClipMesh& tree, const std::vector<uint32_t>& tr
         KeptPlain c;
         c.kept = &kept;
         d.barycentrics = false;
-        s = raster::rasterize_tiles(tree, d, c, one);
+        if (keep.shape)
+            s = raster::rasterize_tiles(tree, d, c, one);
+        else
+            std::fill(sc.cov.covered.begin(), sc.cov.covered.end(), uint8_t(0));
         if (s) {
             d.samples = keep.samples;
             s = raster::render_phong(tree, d, *keep.lights, keep.so, sc.detail, one);
