@@ -379,7 +379,13 @@ void CoverItemsSamples(const DrawContext* dcs, int samples, const uint32_t* item
             if (!Prepare(dcs[0], e, p)) continue;
             Edges ed;
             MakeEdges(e, p, ed);
-            if (!scalar_reference && !p.cutout && CoverRowsSamples(dcs, samples, e, p, ed, ctx, tiles))
+            // Under 3 pixels wide, the box spans at most 4 pixel centres at
+            // any sample (the offsets lie within one pixel), so it takes the
+            // stamp: CoverRowsSamples would work out the samples' boxes only
+            // to say so (16 % of a 1 M sphere's frame at 4 samples).
+            const bool narrow = ed.small_span && p.maxx - p.minx < 3 * limits::kSubpixel;
+            if (!scalar_reference && !p.cutout && !narrow &&
+                CoverRowsSamples(dcs, samples, e, p, ed, ctx, tiles))
                 continue;
             for (int s = 0; s < samples; ++s)
                 CoverPrepared(dcs[s], e, p, &ed, ctx, *tiles[s], scalar_reference);
