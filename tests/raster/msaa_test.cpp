@@ -85,8 +85,9 @@ raster::Mesh rectangle(float x0, float y0, float x1, float y1) {
 }
 
 // Every sample of a multisampled draw of `m` over a w x h frame against the
-// one-sample draw of the scene moved by minus the sample's offset.
-void check_samples_are_moved_draws(const raster::Mesh& m, int w, int h) {
+// one-sample draw of the scene moved by minus the sample's offset (both
+// under `scissor`, when it has an area).
+void check_samples_are_moved_draws(const raster::Mesh& m, int w, int h, raster::Rect scissor = {}) {
     raster::ThreadPool pool(2);
     const raster::ClipMesh cm = raster::transform(m, pixel_camera(w, h), pool);
     for (int samples : {4, 8, 16}) {
@@ -97,6 +98,7 @@ void check_samples_are_moved_draws(const raster::Mesh& m, int w, int h) {
             raster::DrawOptions d;
             d.samples = samples;
             d.scalar_reference = scalar;
+            d.scissor = scissor;
             const std::vector<raster::GBuffer> got = sample_buffers(cm, d, pool);
             for (int k = 0; k < samples; ++k) {
                 // The scene moved by minus the offset has its pixel centres on the sample.
@@ -107,6 +109,7 @@ void check_samples_are_moved_draws(const raster::Mesh& m, int w, int h) {
                 }
                 raster::DrawOptions one;
                 one.scalar_reference = scalar;
+                one.scissor = scissor;
                 raster::GBuffer ref;
                 REQUIRE(raster::rasterize(moved, one, ref, pool));
                 INFO("sample " << k);
@@ -130,6 +133,12 @@ TEST_CASE("msaa: big triangles: each sample is the one-sample draw moved by its 
     // than int32 edge values allow (the samples' reference walk beside the
     // shared row kernel), many tiles each.
     check_samples_are_moved_draws(soup(60, 60.0, 300.0), 300, 260);
+}
+
+TEST_CASE("msaa: under a scissor, each sample is the one-sample draw moved by its offset", "[raster][msaa]") {
+    // The scissor's edges inside tiles, so the samples' boxes (and their union)
+    // are cut to it within a tile.
+    check_samples_are_moved_draws(soup(3000, 0.5, 40.0), 150, 130, raster::Rect{7, 11, 120, 97});
 }
 
 TEST_CASE("msaa: clipped triangles: each sample is the one-sample draw at its points", "[raster][msaa]") {
