@@ -168,9 +168,7 @@ void render_blob(const Shared& sh, size_t k, raster::Rect region, const BlobShap
     const bool clip_samples = sh.samples > 1;
     const std::vector<uint8_t>& drawn = clip_samples ? sc.any : inside;
     if (clip_samples) {
-        // (`need` as working storage: it is made below)
-        fill_polygon_samples(poly, W, H, raster::sample_pattern(sh.samples), sc.cover, sc.shifted, sc.need,
-                             sc.fill);
+        fill_polygon_samples(poly, W, H, raster::sample_pattern(sh.samples), sc.cover, sc.shifted, sc.fill);
         sc.any.resize(npix);
         for (size_t i = 0; i < npix; ++i) sc.any[i] = uint8_t(sc.cover[i] != 0);
     }

@@ -33,10 +33,10 @@ void fill_polygon(std::span<const glm::vec2> polygon, int width, int height, std
 // in 1/16 pixel from every pixel centre, raster/samples.hpp) lie inside,
 // each by fill_polygon's rule (the polygon moved by minus the offset), so a
 // pixel every point of which is inside has cover == offsets.size().
-// `moved` and `mask` are working storage (their capacity kept).
+// `moved` is working storage (its capacity kept).
 void fill_polygon_samples(std::span<const glm::vec2> polygon, int width, int height,
                           std::span<const raster::SampleOffset> offsets, std::vector<uint8_t>& cover,
-                          std::vector<glm::vec2>& moved, std::vector<uint8_t>& mask, PolygonScratch& scratch);
+                          std::vector<glm::vec2>& moved, PolygonScratch& scratch);
 
 // Twice the signed area, positive when the points turn counter-clockwise as
 // seen on the (y-down) screen.

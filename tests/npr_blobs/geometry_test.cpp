@@ -7,6 +7,12 @@
 #include "npr/blobs/outline.hpp"
 #include "npr/common/polygon.hpp"
 
+#include <limits>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "raster/samples.hpp"
+
 using namespace canopy::npr::blobs;
 
 TEST_CASE("closed cubic B-spline against hand-computed points", "[blobs][bspline]") {
@@ -109,5 +115,35 @@ TEST_CASE("outline: wider on the side facing the direction", "[blobs][outline]")
         // Outside: the soft fringe is 0.5 at a centre half a pixel away... zero beyond.
         CHECK(ink[size_t(30 * 60 + 9)] == 0.0f);
         CHECK(ink[size_t(30 * 60 + 50)] == 0.0f);
+    }
+}
+
+TEST_CASE("fill_polygon_samples: each pixel counts the moved fills that hold it", "[blobs][polygon]") {
+    // The definition: cover = the sum over the offsets of fill_polygon of the
+    // polygon moved by minus the offset. Star polygons (self-intersecting,
+    // so even-odd runs), some over the rectangle's edges, and a NaN vertex.
+    canopy::Rng rng(9);
+    canopy::npr::PolygonScratch scratch;
+    std::vector<glm::vec2> moved;
+    for (int trial = 0; trial < 40; ++trial) {
+        const int w = 20 + int(rng.uniform(0.0, 60.0)), h = 20 + int(rng.uniform(0.0, 60.0));
+        std::vector<glm::vec2> poly;
+        const int n = 3 + int(rng.uniform(0.0, 30.0));
+        for (int i = 0; i < n; ++i)
+            poly.push_back({float(rng.uniform(-10.0, w + 10.0)), float(rng.uniform(-10.0, h + 10.0))});
+        if (trial == 7) poly[1].x = std::numeric_limits<float>::quiet_NaN();
+        for (int samples : {4, 8, 16}) {
+            const auto offsets = canopy::raster::sample_pattern(samples);
+            std::vector<uint8_t> want(size_t(w) * size_t(h), 0), mask, got;
+            for (const canopy::raster::SampleOffset& o : offsets) {
+                std::vector<glm::vec2> m = poly;
+                for (glm::vec2& p : m) p -= glm::vec2(float(o.x) / 16.0f, float(o.y) / 16.0f);
+                canopy::npr::fill_polygon(m, w, h, mask);
+                for (size_t i = 0; i < want.size(); ++i) want[i] = uint8_t(want[i] + mask[i]);
+            }
+            canopy::npr::fill_polygon_samples(poly, w, h, offsets, got, moved, scratch);
+            INFO("trial " << trial << ", " << samples << " samples");
+            CHECK(got == want);
+        }
     }
 }
