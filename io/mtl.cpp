@@ -240,7 +240,11 @@ KdSpace detect_kd_space(std::string_view text) {
     const std::string_view first = text.substr(0, std::min(text.find('\n'), size_t(200)));
     const bool blender =
         first.substr(0, 9) == "# Blender" && first.find("MTL File") != std::string_view::npos;
-    return blender ? KdSpace::Linear : KdSpace::Display;
+    // Assimp's OBJ exporter writes the colours its importers hold, and those
+    // are linear for the formats people convert from (glTF's base colour is
+    // linear by its specification; FBX and COLLADA from Blender alike).
+    const bool assimp = first.substr(0, 46) == "# File produced by Open Asset Import Library (";
+    return blender || assimp ? KdSpace::Linear : KdSpace::Display;
 }
 
 glm::vec3 display_diffuse(glm::vec3 kd, KdSpace space) {

@@ -24,8 +24,9 @@ namespace canopy::io {
 // What a library's Kd values are (docs/colour.md). Canopy lights display
 // (sRGB-encoded) colours; Blender's exporters, whose files open with
 // "# Blender ... MTL File", write Kd as the material's linear base colour,
-// which shown as it is makes a tree nearly black. parse_mtl tells them by
-// that first line.
+// which shown as it is makes a tree nearly black, and so does assimp's
+// ("# File produced by Open Asset Import Library (...)") converting glTF
+// or FBX. parse_mtl tells them by that first line.
 enum class KdSpace : uint8_t { Display, Linear };
 const char* kd_space_name(KdSpace space);
 
@@ -54,7 +55,8 @@ Result<MtlLibrary> parse_mtl(std::string_view text, const std::string& file_name
 
 // The space a library's header says its Kd values are in: Linear when its
 // first line is a Blender exporter's ("# Blender v2.79 (sub 0) MTL File:
-// ...", "# Blender 3.6.0 MTL File: ..."), else Display.
+// ...", "# Blender 3.6.0 MTL File: ...") or assimp's ("# File produced by
+// Open Asset Import Library (http://www.assimp.sf.net)"), else Display.
 KdSpace detect_kd_space(std::string_view text);
 
 // The display colour a material is drawn with: Kd, sRGB-encoded first when

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "core/text.hpp"
@@ -580,6 +582,33 @@ bool obj_keyword(std::string_view k) {
     return false;
 }
 
+// The mesh format another tool wrote, by its signature, for a refusal that
+// says what the file is (users bring what their tools export); empty when
+// it looks like none of them. Each signature starts with what no OBJ may
+// start with (none is an OBJ statement), and a text file cannot pass for a
+// binary STL (its count bytes would make it gigabytes long), so no OBJ that
+// would be read is refused by it.
+std::string_view other_mesh_format(std::string_view src) {
+    auto starts = [&](std::string_view p) { return src.substr(0, p.size()) == p; };
+    const std::string_view head = src.substr(0, 1024);
+    if (starts("glTF")) return "a glTF binary (.glb)";
+    if (starts("Kaydara FBX Binary")) return "an FBX";
+    if (starts("; FBX ")) return "an FBX (ASCII)";
+    if (starts("ply\n") || starts("ply\r\n")) return "a PLY";
+    if (starts("BLENDER")) return "a Blender (.blend)";
+    if (starts("{") && head.find("\"asset\"") != std::string_view::npos) return "a glTF (JSON)";
+    if ((starts("<?xml") || starts("<COLLADA")) && head.find("<COLLADA") != std::string_view::npos)
+        return "a COLLADA (.dae)";
+    if (starts("solid") && head.find("facet") != std::string_view::npos) return "an STL (ASCII)";
+    // Binary STL: an 80-byte header, a triangle count, 50 bytes a triangle.
+    if (src.size() >= 84) {
+        const auto* b = reinterpret_cast<const unsigned char*>(src.data()) + 80;
+        const uint64_t n = uint64_t(b[0]) | uint64_t(b[1]) << 8 | uint64_t(b[2]) << 16 | uint64_t(b[3]) << 24;
+        if (n > 0 && src.size() == 84 + 50 * n) return "a binary STL";
+    }
+    return {};
+}
+
 } // namespace
 
 Result<ObjScene> parse_obj(std::string_view src, const std::string& file_name, const MtlReader& read_mtl) {
@@ -590,6 +619,12 @@ Result<ObjScene> parse_obj(std::string_view src, const std::string& file_name, c
                             (uint8_t(src[0]) == 0xFF && uint8_t(src[1]) == 0xFE)))
         return make_error(ErrorKind::Unsupported,
                           "UTF-16 text is not supported; save the file as UTF-8 or ASCII", file_name, 1);
+    if (const std::string_view other = other_mesh_format(src); !other.empty())
+        return make_error(ErrorKind::Unsupported,
+                          "this is " + std::string(other) +
+                              " file, not OBJ: canopy reads Wavefront OBJ; convert it first (e.g. `assimp "
+                              "export FILE out.obj`, Debian's assimp-utils)",
+                          file_name, 1);
     if (Status st = text::check_text_kind(src, file_name, "OBJ", obj_keyword); !st) return st.error();
     ObjScene scene;
     Parser ps(file_name, read_mtl, scene);

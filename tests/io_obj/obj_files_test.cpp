@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "io/mesh_source.hpp"
+#include "io/mtl.hpp"
+#include "raster/image.hpp"
 
 using canopy::ErrorKind;
 using canopy::Result;
@@ -162,12 +164,35 @@ TEST_CASE("obj files: malformed files are refused with file, line and reason", "
     CHECK(none.error().kind == ErrorKind::Io);
 }
 
+TEST_CASE("obj files: a glTF model converted by assimp has its linear colours; the .glb is named",
+          "[obj][files]") {
+    // Quaternius' Bush_1 as GLB (FBX2glTF) and as assimp 5.2.0 wrote it to
+    // OBJ: its leaf green is the Blender OBJ's (#4b623e), not near-black.
+    const std::string dir = kData + "meshes/quaternius-nature-assimp/";
+    Result<ObjScene> r = load_obj(dir + "Bush_1.obj");
+    REQUIRE(r);
+    CHECK(r->mesh.triangle_count() == 364);
+    REQUIRE(r->materials.size() == 1);
+    CHECK(r->materials[0].mtl.name == "Green");
+    CHECK(r->materials[0].mtl.kd_space == canopy::io::KdSpace::Linear);
+    CHECK(canopy::raster::to_u8(r->mesh.materials[0].diffuse.r) == 0x4b);
+    CHECK(canopy::raster::to_u8(r->mesh.materials[0].diffuse.g) == 0x62);
+    CHECK(canopy::raster::to_u8(r->mesh.materials[0].diffuse.b) == 0x3e);
+    Result<ObjScene> glb = load_obj(dir + "Bush_1.glb");
+    REQUIRE_FALSE(glb);
+    CHECK(glb.error().kind == ErrorKind::Unsupported);
+    CHECK(glb.error().to_string() == dir +
+                                         "Bush_1.glb:1: this is a glTF binary (.glb) file, not OBJ: canopy "
+                                         "reads Wavefront OBJ; convert it "
+                                         "first (e.g. `assimp export FILE out.obj`, Debian's assimp-utils)");
+}
+
 TEST_CASE("obj files: every file is read or refused cleanly, and deterministically", "[obj][files]") {
     std::vector<std::string> files;
     for (const auto& e : std::filesystem::recursive_directory_iterator(kData))
         if (e.is_regular_file() && e.path().extension() == ".obj") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
-    CHECK(files.size() == 88);
+    CHECK(files.size() == 89);
     size_t read = 0, refused = 0;
     for (const std::string& f : files) {
         INFO(f);

@@ -276,6 +276,38 @@ TEST_CASE("obj: errors name the file, the line and what was wrong", "[obj]") {
     CHECK(u.error().to_string() == "u.obj:1: UTF-16 text is not supported; save the file as UTF-8 or ASCII");
 }
 
+TEST_CASE("obj: another tool's mesh format is named in the refusal", "[obj]") {
+    const std::string tail =
+        " file, not OBJ: canopy reads Wavefront OBJ; convert it first (e.g. `assimp export "
+        "FILE out.obj`, Debian's assimp-utils)";
+    std::string stl(84 + 50, '\0');
+    stl.replace(0, 5, "model");
+    stl[80] = 1; // one triangle
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {std::string("glTF\x02\0\0\0", 8), "a glTF binary (.glb)"},
+        {"{\n  \"asset\": {\"version\": \"2.0\"}\n}\n", "a glTF (JSON)"},
+        {"Kaydara FBX Binary  \0\x1a\0", "an FBX"},
+        {"; FBX 7.4.0 project file\n", "an FBX (ASCII)"},
+        {"ply\r\nformat ascii 1.0\n", "a PLY"},
+        {"BLENDER-v293", "a Blender (.blend)"},
+        {"<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"x\">\n", "a COLLADA (.dae)"},
+        {"solid tree\n facet normal 0 0 1\n", "an STL (ASCII)"},
+        {stl, "a binary STL"}};
+    for (const auto& [text, name] : cases) {
+        Result<ObjScene> r = parse_obj(text, "m.obj", {});
+        REQUIRE_FALSE(r);
+        CHECK(r.error().kind == ErrorKind::Unsupported);
+        CHECK(r.error().to_string() == "m.obj:1: this is " + name + tail);
+    }
+    // Not another format: refused as before (a one-byte-longer binary STL is not one).
+    Result<ObjScene> odd = parse_obj(stl + "x", "m.obj", {});
+    REQUIRE_FALSE(odd);
+    CHECK(odd.error().to_string().find("this is") == std::string::npos);
+    // An OBJ that names these formats in a comment is read.
+    CHECK(parse_obj("# from <COLLADA> via glTF, solid facet\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "m.obj",
+                    {}));
+}
+
 TEST_CASE("obj: limits are LimitExceeded", "[obj]") {
     std::string big = "v 0 0 0\nf";
     for (int i = 0; i <= canopy::io::limits::kMaxPolygonVertices; ++i) big += " 1";
@@ -321,6 +353,11 @@ TEST_CASE("mtl: Blender's linear Kd is sRGB-encoded for display; others are draw
           KdSpace::Linear);
     CHECK(detect_kd_space("# Blender v2.79 (sub 0) MTL File: 'x.blend'\n") == KdSpace::Linear);
     CHECK(detect_kd_space("\xEF\xBB\xBF# Blender 3.6.0 MTL File: 'None'\r\n") == KdSpace::Linear);
+    CHECK(
+        detect_kd_space("# File produced by Open Asset Import Library (http://www.assimp.sf.net)\n# (assimp "
+                        "v5.2.0)\n") == KdSpace::Linear);
+    CHECK(detect_kd_space("# File produced by Open Asset Import Library\n") ==
+          KdSpace::Display); // not its line
     CHECK(detect_kd_space("# 3ds Max Wavefront OBJ Exporter\n") == KdSpace::Display);
     CHECK(detect_kd_space("newmtl a\n# Blender MTL File\n") == KdSpace::Display); // not the first line
     CHECK(detect_kd_space("") == KdSpace::Display);
