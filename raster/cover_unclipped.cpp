@@ -132,6 +132,18 @@ HWY_INLINE void MakeEdges(uint32_t tri, const Prepared& pr, Edges& ed) {
     ed.small_span = pr.maxx - pr.minx <= span && pr.maxy - pr.miny <= span;
 }
 
+// The pixels whose centres lie in a prepared triangle's vertex box at dc's
+// origin, cut to the writable box (inclusive; empty when x0 > x1 or y0 > y1).
+HWY_INLINE PixelBox BoxAt(const DrawContext& dc, const Prepared& pr) {
+    const int64_t half = limits::kSubpixel / 2;
+    const int64_t minx = pr.minx - dc.ox, maxx = pr.maxx - dc.ox;
+    const int64_t miny = pr.miny - dc.oy, maxy = pr.maxy - dc.oy;
+    return {std::max<int64_t>((minx - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.x0),
+            std::max<int64_t>((miny - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.y0),
+            std::min<int64_t>((maxx - half) >> limits::kSubpixelBits, dc.wbox.x1),
+            std::min<int64_t>((maxy - half) >> limits::kSubpixelBits, dc.wbox.y1)};
+}
+
 // Covers a prepared triangle at dc's origin (a sample's, when multisampled).
 // Relative to an origin (ox, oy) every vertex moves by -(ox, oy): the box
 // with it, the edges' slopes not at all, and their constant term
@@ -143,15 +155,8 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr,
                               const CoverContext& ctx, TileBuffer& tile, bool scalar_reference) {
     const ClipMesh& cm = *dc.cm;
     const Mesh& mesh = *cm.mesh;
-    const int64_t half = limits::kSubpixel / 2;
-    const int64_t minx = pr.minx - dc.ox, maxx = pr.maxx - dc.ox;
-    const int64_t miny = pr.miny - dc.oy, maxy = pr.maxy - dc.oy;
-    const int64_t bx0 =
-        std::max<int64_t>((minx - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.x0);
-    const int64_t bx1 = std::min<int64_t>((maxx - half) >> limits::kSubpixelBits, dc.wbox.x1);
-    const int64_t by0 =
-        std::max<int64_t>((miny - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.y0);
-    const int64_t by1 = std::min<int64_t>((maxy - half) >> limits::kSubpixelBits, dc.wbox.y1);
+    const PixelBox box = BoxAt(dc, pr);
+    const int64_t bx0 = box.x0, bx1 = box.x1, by0 = box.y0, by1 = box.y1;
     const int xa = int(std::max<int64_t>(bx0, ctx.tile_x)),
               xb = int(std::min<int64_t>(bx1, ctx.tile_x + ctx.width - 1));
     const int ya = int(std::max<int64_t>(by0, ctx.tile_y)),
@@ -274,18 +279,13 @@ HWY_INLINE void CoverPrepared(const DrawContext& dc, uint32_t tri, Prepared& pr,
 HWY_INLINE bool CoverRowsSamples(const DrawContext* dcs, int samples, uint32_t tri, Prepared& pr,
                                  const Edges& ed, const CoverContext& ctx, TileBuffer* const* tiles) {
     const Mesh& mesh = *dcs[0].cm->mesh;
-    const int64_t half = limits::kSubpixel / 2;
     SampleEdges se;
     int64_t ux0 = 0, ux1 = -1, uy0 = 0, uy1 = -1; // the union of the samples' boxes
     int m = 0;
     for (int s = 0; s < samples; ++s) {
         const DrawContext& dc = dcs[s];
-        const int64_t bx0 = std::max<int64_t>(
-            (pr.minx - dc.ox - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.x0);
-        const int64_t bx1 = std::min<int64_t>((pr.maxx - dc.ox - half) >> limits::kSubpixelBits, dc.wbox.x1);
-        const int64_t by0 = std::max<int64_t>(
-            (pr.miny - dc.oy - half + limits::kSubpixel - 1) >> limits::kSubpixelBits, dc.wbox.y0);
-        const int64_t by1 = std::min<int64_t>((pr.maxy - dc.oy - half) >> limits::kSubpixelBits, dc.wbox.y1);
+        const PixelBox box = BoxAt(dc, pr);
+        const int64_t bx0 = box.x0, bx1 = box.x1, by0 = box.y0, by1 = box.y1;
         if (std::max<int64_t>(bx0, ctx.tile_x) > std::min<int64_t>(bx1, ctx.tile_x + ctx.width - 1) ||
             std::max<int64_t>(by0, ctx.tile_y) > std::min<int64_t>(by1, ctx.tile_y + ctx.height - 1))
             continue; // this sample covers nothing in the tile
