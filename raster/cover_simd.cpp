@@ -1,7 +1,8 @@
 // The SIMD coverage kernel: the same pixels, depths and barycentrics as
-// cover_scalar, a row of pixels per vector. Edge values are exact int32
-// lanes (fits_int32 guards the range), converted and interpolated with the
-// same float operations in the same order as the reference.
+// cover_scalar, a row of pixels per vector (two rows for a narrow box), and
+// every sample of a multisampled triangle in one call. Edge values are exact
+// int32 lanes (fits_int32 guards the range), converted and interpolated with
+// the same float operations in the same order as the reference.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "raster/cover_simd.cpp"
 #include "hwy/foreach_target.h" // IWYU pragma: keep
@@ -111,7 +112,7 @@ HWY_INLINE void CoverTwoRows(DI di, DF df, DU du, const TriSetup& t, const Sampl
 // sample's own box is outside the triangle there, so its edge tests fail.
 // t.simd and the lane width are the caller's to check.
 template <bool kMaskedStores>
-HWY_INLINE void CoverSamplesSimd(const TriSetup& t, const SampleEdges& se, const CoverContext& ctx) {
+HWY_INLINE void CoverRowKernel(const TriSetup& t, const SampleEdges& se, const CoverContext& ctx) {
     const hn::ScalableTag<int32_t> di;
     const hn::ScalableTag<float> df;
     const hn::ScalableTag<uint32_t> du;
@@ -230,12 +231,12 @@ void CoverSimd(const TriSetup& t, const CoverContext& ctx, TileBuffer& tile) {
     se.y0[0] = t.y0;
     se.y1[0] = t.y1;
     se.tile[0] = &tile;
-    CoverSamplesSimd<false>(t, se, ctx);
+    CoverRowKernel<false>(t, se, ctx);
 }
 
 void CoverSimdSamples(const TriSetup& t, const SampleEdges& se, const CoverContext& ctx) {
     if (!t.cutout && t.simd && VectorFitsTile()) {
-        CoverSamplesSimd<HWY_TARGET <= HWY_AVX3>(t, se, ctx);
+        CoverRowKernel<HWY_TARGET <= HWY_AVX3>(t, se, ctx);
         return;
     }
     // The reference, sample by sample: t with each sample's constants and rows.
