@@ -1,5 +1,6 @@
 // rasterize + shade_phong fused tile by tile (see shade.hpp).
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <string>
 
@@ -52,7 +53,7 @@ struct PhongSink final : detail::TileSink {
             int n = 0, m = 0;
             for (uint64_t differ = detail::differing_samples(t, samples, row, w); differ != 0;
                  differ &= differ - 1) {
-                const int px = __builtin_ctzll(differ);
+                const int px = std::countr_zero(differ);
                 const size_t i = row + size_t(px);
                 const uint32_t p0 = p0_row[px];
                 where[m] = px;
