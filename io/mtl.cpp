@@ -148,33 +148,52 @@ using text::parse_float;
 using text::trim;
 
 // Texture statement: options ("-o 1 2 3", "-clamp on", ...) then the path,
-// which may contain spaces. Returns the path; empty if none.
-std::string texture_path(std::string_view rest) {
+// which may contain spaces. Returns the path; empty if none. The options
+// that would change the picture and that Canopy does not apply (a uv offset,
+// scale or turbulence other than the identity, "-clamp on", "-mm", "-cc on",
+// "-type", "-imfchan") are appended to `ignored` as written, so the caller
+// can say so; the others (blending, boost, resolution, bump, colour space)
+// change nothing here.
+std::string texture_path(std::string_view rest, std::string& ignored, int& ignored_count) {
+    auto note = [&](std::string_view written) {
+        if (!ignored.empty()) ignored += ' ';
+        ignored += std::string(trim(written));
+        ++ignored_count;
+    };
     for (;;) {
         std::string_view probe = rest;
         std::string_view tok = next_token(&probe);
         if (tok.size() < 2 || tok[0] != '-') break;
+        const char* start = tok.data();
         // Options with up to three numbers.
         if (tok == "-o" || tok == "-s" || tok == "-t") {
+            const float identity = tok == "-s" ? 1.0f : 0.0f;
+            bool changes = false;
             rest = probe;
             for (int i = 0; i < 3; ++i) {
                 std::string_view p2 = rest;
                 float v;
                 if (!parse_float(next_token(&p2), &v)) break;
+                changes = changes || v != identity;
                 rest = p2;
             }
+            if (changes) note(std::string_view(start, size_t(rest.data() - start)));
             continue;
         }
         if (tok == "-mm") { // base gain
             next_token(&probe);
             next_token(&probe);
             rest = probe;
+            note(std::string_view(start, size_t(rest.data() - start)));
             continue;
         }
         if (tok == "-blendu" || tok == "-blendv" || tok == "-boost" || tok == "-texres" || tok == "-clamp" ||
             tok == "-bm" || tok == "-imfchan" || tok == "-type" || tok == "-colorspace" || tok == "-cc") {
-            next_token(&probe);
+            const std::string_view value = next_token(&probe);
             rest = probe;
+            if (((tok == "-clamp" || tok == "-cc") && iequals(value, "on")) || tok == "-type" ||
+                tok == "-imfchan")
+                note(std::string_view(start, size_t(rest.data() - start)));
             continue;
         }
         break; // an unknown "-x": take it as the start of the path
@@ -333,12 +352,17 @@ Result<MtlLibrary> parse_mtl(std::string_view src, const std::string& file_name)
             if (next_token(&r2) == "-halo") rest = r2; // "d -halo 0.5": take the number
             if (!parse_one(rest, &v)) return bad("expected one number");
             cur->opacity = iequals(key, "d") ? v : 1.0f - v;
-        } else if (iequals(key, "map_Kd")) {
-            cur->map_kd = texture_path(rest);
-            cur->map_kd_line = ln;
-        } else if (iequals(key, "map_d")) {
-            cur->map_d = texture_path(rest);
-            cur->map_d_line = ln;
+        } else if (iequals(key, "map_Kd") || iequals(key, "map_d")) {
+            std::string ignored;
+            int count = 0;
+            const bool kd = iequals(key, "map_Kd");
+            (kd ? cur->map_kd : cur->map_d) = texture_path(rest, ignored, count);
+            (kd ? cur->map_kd_line : cur->map_d_line) = ln;
+            if (count > 0)
+                warn(std::string(key) + (count == 1 ? " option '" : " options '") + quote_input(ignored, 80) +
+                         (count == 1 ? "' is" : "' are") + " not supported; the texture is drawn without " +
+                         (count == 1 ? "it" : "them"),
+                     ln);
         }
     }
     if (reader.failed()) return reader.error();

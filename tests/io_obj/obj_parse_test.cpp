@@ -192,8 +192,12 @@ TEST_CASE("obj: groups, objects, materials per triangle", "[obj]") {
     CHECK(s.mesh.materials.size() == 3);
     CHECK(s.mesh.materials[0].diffuse == glm::vec3(0.5f, 0.25f, 0.125f));
     CHECK(s.libraries == std::vector<std::string>{"trees.mtl"});
-    REQUIRE(s.warnings.size() == 1);
-    CHECK(s.warnings[0].to_string() ==
+    REQUIRE(s.warnings.size() == 2);
+    // What a peer renderer would apply and Canopy does not is said (-bm, a bump
+    // multiplier, changes nothing here).
+    CHECK(s.warnings[0].to_string() == "trees.mtl:5: map_Kd options '-o 0.1 0.2 -clamp on' are not "
+                                       "supported; the texture is drawn without them");
+    CHECK(s.warnings[1].to_string() ==
           "t.obj:15: material 'nope' is not defined by any material library; defaults used");
 }
 
@@ -334,12 +338,29 @@ TEST_CASE("mtl: statements, options, repeats, errors", "[mtl]") {
     CHECK(lib->materials[0].opacity == 0.75f);
     CHECK(lib->materials[0].map_kd == "C:\\tex\\a b.jpg");
     CHECK(lib->materials[1].opacity == 0.5f);
-    REQUIRE(lib->warnings.size() == 4);
+    REQUIRE(lib->warnings.size() == 5);
     CHECK(lib->warnings[0].to_string() == "m.mtl:1: Kd before any newmtl is ignored");
-    CHECK(lib->warnings[1].to_string() == "m.mtl:7: unknown statement 'Kq' skipped");
-    CHECK(lib->warnings[2].to_string() ==
+    CHECK(lib->warnings[1].to_string() ==
+          "m.mtl:5: map_Kd option '-s 1 2 3' is not supported; the texture is drawn without it");
+    CHECK(lib->warnings[2].to_string() == "m.mtl:7: unknown statement 'Kq' skipped");
+    CHECK(lib->warnings[3].to_string() ==
           "m.mtl:9: material 'a' defined again; the first definition is kept");
-    CHECK(lib->warnings[3].to_string() == "m.mtl:12: Kd spectral is not supported; the default is kept");
+    CHECK(lib->warnings[4].to_string() == "m.mtl:12: Kd spectral is not supported; the default is kept");
+    // Identity options, and those that change nothing here, are not remarked on.
+    auto quiet = parse_mtl("newmtl a\nmap_Kd -s 1 1 1 -o 0 0 -blendu off -texres 512 -bm 2 -clamp off a.png\n"
+                           "map_d -colorspace sRGB -boost 2 -cc off a.png\n",
+                           "q.mtl");
+    REQUIRE(quiet);
+    CHECK(quiet->materials[0].map_kd == "a.png");
+    CHECK(quiet->materials[0].map_d == "a.png");
+    CHECK(quiet->warnings.empty());
+    auto loud = parse_mtl("newmtl a\nmap_d -t 0 0.5 -mm 0.1 2 -type sphere -imfchan r a b.png\n", "l.mtl");
+    REQUIRE(loud);
+    CHECK(loud->materials[0].map_d == "a b.png");
+    REQUIRE(loud->warnings.size() == 1);
+    CHECK(loud->warnings[0].to_string() ==
+          "l.mtl:2: map_d options '-t 0 0.5 -mm 0.1 2 -type sphere -imfchan r' "
+          "are not supported; the texture is drawn without them");
     auto bad = parse_mtl("newmtl a\nNs 1 2\n", "m.mtl");
     REQUIRE_FALSE(bad);
     CHECK(bad.error().to_string() == "m.mtl:2: Ns: expected one number, got '1 2'");
